@@ -1,0 +1,145 @@
+cmake_minimum_required(VERSION 3.16)
+project(rfid_stereo_nav)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# The sanitizer build of the core tests (scripts/test) sets this.
+option(RSN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(RSN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(RSN_CATKIN_COMPONENTS
+  roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs visualization_msgs
+  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs rosbag message_generation)
+find_package(catkin REQUIRED COMPONENTS ${RSN_CATKIN_COMPONENTS})
+find_package(mrpt-containers REQUIRED)
+find_package(mrpt-math REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(benchmark QUIET)
+
+add_message_files(FILES
+  RfidReading.msg
+  RfidInventory.msg
+  TagEstimate.msg
+  TagEstimateArray.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES rfid_stereo_nav_core_rfid rfid_stereo_nav_ros
+  CATKIN_DEPENDS message_runtime roscpp nodelet std_msgs geometry_msgs nav_msgs
+                 visualization_msgs diagnostic_msgs tf2_ros)
+
+include_directories(include)
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
+
+# Warnings are errors on the project's own code; third-party headers are SYSTEM.
+function(rsn_strict target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
+# ---------------------------------------------------------------- core (ROS-free)
+add_library(rfid_stereo_nav_core_common
+  src/core/common/crc16.cpp
+  src/core/common/json.cpp
+  src/core/common/yaml_params.cpp)
+target_link_libraries(rfid_stereo_nav_core_common PUBLIC yaml-cpp)
+rsn_strict(rfid_stereo_nav_core_common)
+
+add_library(rfid_stereo_nav_core_drivers
+  src/core/drivers/tag_memory.cpp)
+target_link_libraries(rfid_stereo_nav_core_drivers PUBLIC rfid_stereo_nav_core_common)
+rsn_strict(rfid_stereo_nav_core_drivers)
+
+add_library(rfid_stereo_nav_core_rfid
+  src/core/rfid/cycle_csv.cpp
+  src/core/rfid/detection_buffer.cpp
+  src/core/rfid/detection_trajectory.cpp
+  src/core/rfid/sensor_model.cpp
+  src/core/rfid/sensor_model_fit.cpp
+  src/core/rfid/simplified_sensor_model.cpp
+  src/core/rfid/table_sensor_model.cpp
+  src/core/rfid/tag_posterior.cpp
+  src/core/rfid/tag_tracker.cpp
+  src/core/rfid/tracker_config.cpp)
+target_link_libraries(rfid_stereo_nav_core_rfid PUBLIC
+  rfid_stereo_nav_core_drivers mrpt::containers mrpt::math)
+rsn_strict(rfid_stereo_nav_core_rfid)
+
+add_library(rfid_stereo_nav_core_sim
+  src/core/sim/rfid_pass.cpp
+  src/core/sim/rfid_truth_model.cpp
+  src/core/sim/rfid_experiment.cpp)
+target_link_libraries(rfid_stereo_nav_core_sim PUBLIC rfid_stereo_nav_core_rfid)
+rsn_strict(rfid_stereo_nav_core_sim)
+
+# ---------------------------------------------------------------- ros tier
+add_library(rfid_stereo_nav_ros
+  src/ros/conversions.cpp
+  src/ros/inventory_conversions.cpp)
+target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid ${catkin_LIBRARIES})
+add_dependencies(rfid_stereo_nav_ros ${PROJECT_NAME}_generate_messages_cpp)
+rsn_strict(rfid_stereo_nav_ros)
+
+# ---------------------------------------------------------------- nodelets (one plugin library)
+add_library(rfid_stereo_nav_nodelets
+  src/nodelets/tag_localizer_nodelet.cpp)
+target_link_libraries(rfid_stereo_nav_nodelets PUBLIC rfid_stereo_nav_ros ${catkin_LIBRARIES})
+rsn_strict(rfid_stereo_nav_nodelets)
+
+# ---------------------------------------------------------------- tools
+function(rsn_tool name)
+  add_executable(${name} src/tools/${name}.cpp)
+  target_link_libraries(${name} ${ARGN})
+  rsn_strict(${name})
+endfunction()
+rsn_tool(localize_tags rfid_stereo_nav_ros)
+rsn_tool(fit_sensor_model rfid_stereo_nav_core_rfid)
+rsn_tool(simulate_rfid rfid_stereo_nav_core_sim)
+rsn_tool(eval_rfid rfid_stereo_nav_core_sim)
+rsn_tool(make_rfid_bag rfid_stereo_nav_core_sim rfid_stereo_nav_ros)
+
+# ---------------------------------------------------------------- benchmarks
+if(benchmark_FOUND)
+  add_executable(rfid_bench bench/rfid_bench.cpp)
+  target_link_libraries(rfid_bench rfid_stereo_nav_core_sim benchmark::benchmark)
+  target_compile_definitions(rfid_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  rsn_strict(rfid_bench)
+endif()
+
+# ---------------------------------------------------------------- tests
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  set(RSN_UNIT_TESTS
+    crc16 yaml_params tag_memory detection_buffer sensor_model table_sensor_model
+    tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
+    rfid_truth_model config_files rfid_localization)
+  foreach(t ${RSN_UNIT_TESTS})
+    catkin_add_gtest(${t}_test test/unit/${t}_test.cpp
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${t}_test rfid_stereo_nav_core_sim ${GTEST_MAIN_LIBRARIES})
+    target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    rsn_strict(${t}_test)
+  endforeach()
+
+  # Generic rostest checkers (gtest executables, not tests of their own).
+  foreach(checker tag_estimate_checker rosout_checker)
+    catkin_add_executable_with_gtest(${checker} src/tools/${checker}.cpp EXCLUDE_FROM_ALL)
+    target_link_libraries(${checker} rfid_stereo_nav_ros ${catkin_LIBRARIES})
+    add_dependencies(tests ${checker})
+    rsn_strict(${checker})
+  endforeach()
+
+  catkin_add_gtest(ros_conversions_test test/unit/ros_conversions_test.cpp)
+  target_link_libraries(ros_conversions_test rfid_stereo_nav_ros ${GTEST_MAIN_LIBRARIES})
+  rsn_strict(ros_conversions_test)
+
+  add_rostest(test/ros/tag_localizer_bag.test)
+  add_rostest(test/ros/tag_localizer_bad_config.test)
+endif()

@@ -1,0 +1,45 @@
+// Conversions between the core tag-localization types and ROS messages.
+#pragma once
+
+#include "rfid_stereo_nav/core/rfid/tag_tracker.h"
+
+#include <geometry_msgs/Transform.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <rfid_stereo_nav/TagEstimate.h>
+#include <ros/time.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <string>
+
+namespace rfid_stereo_nav
+{
+
+/**
+ * The posterior as an OccupancyGrid in @p frame: cell value = round(100 * p / p_max), so the
+ * most probable cell is 100 and rviz's map colour scheme shows where the mass is; cells below
+ * 1% of the peak are 0. Resolution and origin are the posterior grid's [m].
+ */
+nav_msgs::OccupancyGrid toOccupancyGrid(const core::TagPosterior& posterior,
+                                        const std::string& frame, const ros::Time& stamp);
+
+/// The estimate message; position in @p map_frame [m], covariance [m^2].
+TagEstimate toMsg(const core::TagEstimate& estimate, const std::string& map_frame,
+                  const ros::Time& stamp);
+
+/**
+ * Markers of one tag in @p frame, namespace "tags", ids from @p id_base: a sphere at the
+ * estimate, the outline of its credible region (LINE_LIST along the region's cell edges) and
+ * a text label (class, label or id, area).
+ */
+void appendTagMarkers(const core::TagEstimate& estimate, const core::TagPosterior& posterior,
+                      const std::string& frame, const ros::Time& stamp, int id_base,
+                      visualization_msgs::MarkerArray& markers);
+
+/// A valid ROS graph name segment for @p tag_id: characters other than [A-Za-z0-9_] become
+/// '_', and "tag_" is prefixed when the id does not start with a letter.
+std::string rosNameForTag(const std::string& tag_id);
+
+/// The planar pose (x, y, yaw) of a 3-D transform [m, rad].
+mrpt::math::TPose2D toPose2D(const geometry_msgs::Transform& transform);
+
+}  // namespace rfid_stereo_nav

@@ -1,0 +1,3 @@
+# All tags tracked by tag_localizer. frame_id: the map frame.
+Header header
+TagEstimate[] estimates

@@ -1,0 +1,99 @@
+// Every shipped YAML file loads; bad files fail naming the file and the key.
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/rfid/tracker_config.h"
+
+#include <gtest/gtest.h>
+
+#include <dirent.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace rfid_stereo_nav::core;
+
+namespace
+{
+
+std::vector<std::string> yamlFiles(const std::string& dir)
+{
+  std::vector<std::string> out;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (const dirent* e = readdir(d)) {
+      const std::string name = e->d_name;
+      if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") out.push_back(dir + "/" + name);
+    }
+    closedir(d);
+  }
+  return out;
+}
+
+std::string writeTemp(const std::string& name, const std::string& text)
+{
+  const std::string path = testing::TempDir() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string loadError(const std::string& path)
+{
+  try {
+    loadTagLocalizerConfig(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ConfigFiles, EveryShippedConfigLoads)
+{
+  const std::vector<std::string> files = yamlFiles(std::string(RSN_SOURCE_DIR) + "/launch/config");
+  ASSERT_FALSE(files.empty());
+  for (const std::string& f : files) {
+    const std::string name = f.substr(f.rfind('/') + 1);
+    if (name.rfind("tag_localizer", 0) == 0) {
+      TagLocalizerConfig c;
+      ASSERT_NO_THROW(c = loadTagLocalizerConfig(f)) << f;
+      EXPECT_FALSE(c.antennas.empty()) << f;
+      for (const AntennaConfig& a : c.antennas) EXPECT_NE(a.model, nullptr) << f;
+    } else if (name.rfind("sensor_model", 0) == 0) {
+      EXPECT_NO_THROW(loadSensorModel(f)) << f;
+    } else {
+      ADD_FAILURE() << f << ": no loader test knows this file; add one here";
+    }
+  }
+}
+
+TEST(ConfigFiles, ATypoNamesTheFileAndTheKey)
+{
+  const std::string model = writeTemp("m.yaml", "type: simplified\n");
+  const std::string path = writeTemp(
+      "typo.yaml", "antennas:\n  - {id: 0, frame: a, sensor_model_file: m.yaml}\n"
+                   "posterior:\n  cell_sise_m: 0.04\n");
+  const std::string e = loadError(path);
+  EXPECT_NE(e.find(path), std::string::npos) << e;
+  EXPECT_NE(e.find("'posterior.cell_sise_m'"), std::string::npos) << e;
+  (void)model;
+}
+
+TEST(ConfigFiles, BadValuesAndReferencesAreNamed)
+{
+  writeTemp("m.yaml", "type: simplified\n");
+  const std::string head = "antennas:\n  - {id: 0, frame: a, sensor_model_file: m.yaml}\n";
+  EXPECT_NE(loadError(writeTemp("c1.yaml", head + "estimate_point: median\n")).find("'estimate_point'"),
+            std::string::npos);
+  EXPECT_NE(loadError(writeTemp("c2.yaml", head + "publish_rate_hz: 0\n")).find("'publish_rate_hz'"),
+            std::string::npos);
+  EXPECT_NE(loadError(writeTemp("c3.yaml", head + "max_tracked_tags: 0\n")).find("c3.yaml"),
+            std::string::npos);
+  const std::string missing_model =
+      loadError(writeTemp("c4.yaml", "antennas:\n  - {id: 0, frame: a, sensor_model_file: no.yaml}\n"));
+  EXPECT_NE(missing_model.find("no.yaml"), std::string::npos) << missing_model;
+  const std::string twice = loadError(writeTemp(
+      "c5.yaml", "antennas:\n  - {id: 0, frame: a, sensor_model_file: m.yaml}\n"
+                 "  - {id: 0, frame: b, sensor_model_file: m.yaml}\n"));
+  EXPECT_NE(twice.find("'antennas[1].id'"), std::string::npos) << twice;
+  EXPECT_NE(loadError(writeTemp("c6.yaml", "map_frame: map\n")).find("'antennas'"), std::string::npos);
+}

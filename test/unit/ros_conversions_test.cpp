@@ -1,0 +1,155 @@
+// The ros tier: grid and estimate messages, names, and antenna poses from TF (incl. missing).
+#include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
+#include "rfid_stereo_nav/ros/conversions.h"
+#include "rfid_stereo_nav/ros/inventory_conversions.h"
+
+#include <gtest/gtest.h>
+#include <tf2/LinearMath/Quaternion.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace rfid_stereo_nav;
+using mrpt::math::TPose2D;
+
+namespace
+{
+
+core::SensorModelPtr paperModel()
+{
+  return std::make_shared<core::SimplifiedSensorModel>(core::SimplifiedSensorModelParams{});
+}
+
+geometry_msgs::TransformStamped tf(const std::string& parent, const std::string& child, double x,
+                                   double y, double yaw, double t)
+{
+  geometry_msgs::TransformStamped m;
+  m.header.frame_id = parent;
+  m.header.stamp = ros::Time(t);
+  m.child_frame_id = child;
+  m.transform.translation.x = x;
+  m.transform.translation.y = y;
+  tf2::Quaternion q;
+  q.setRPY(0, 0, yaw);
+  m.transform.rotation.x = q.x();
+  m.transform.rotation.y = q.y();
+  m.transform.rotation.z = q.z();
+  m.transform.rotation.w = q.w();
+  return m;
+}
+
+}  // namespace
+
+TEST(RosConversions, OccupancyGridPeaksAtHundredWhereTheMassIs)
+{
+  core::PosteriorParams p;
+  core::TagPosterior post(p, core::AntennaObservation{TPose2D(0, 0, 0), paperModel(), true});
+  const nav_msgs::OccupancyGrid g = toOccupancyGrid(post, "map", ros::Time(5.0));
+  EXPECT_EQ(g.header.frame_id, "map");
+  EXPECT_EQ(g.info.width, post.grid().getSizeX());
+  EXPECT_FLOAT_EQ(g.info.resolution, 0.04f);
+  EXPECT_DOUBLE_EQ(g.info.origin.position.x, post.grid().getXMin());
+  EXPECT_EQ(*std::max_element(g.data.begin(), g.data.end()), 100);
+  // Inside the detection area 100, outside 0.5 / 0.9 of it: 56.
+  const auto at = [&](double x, double y) {
+    const int cx = static_cast<int>((x - g.info.origin.position.x) / g.info.resolution);
+    const int cy = static_cast<int>((y - g.info.origin.position.y) / g.info.resolution);
+    return g.data[static_cast<std::size_t>(cy) * g.info.width + static_cast<std::size_t>(cx)];
+  };
+  EXPECT_EQ(at(2.01, 0.01), 100);
+  EXPECT_EQ(at(2.01, 1.5), 56);
+}
+
+TEST(RosConversions, EstimateMessageCarriesCovarianceAndState)
+{
+  core::TagEstimate e;
+  e.tag_id = "chair_01";
+  e.x_m = 1.5;
+  e.y_m = -0.5;
+  e.posterior.cov_xx_m2 = 0.01;
+  e.posterior.cov_yy_m2 = 0.02;
+  e.posterior.cov_xy_m2 = 0.003;
+  e.posterior.cell_size_m = 0.04;
+  e.posterior.credible_area_m2 = 0.05;
+  e.state = core::TagState::kConverged;
+  e.description.object_class = core::ObjectClass::kChair;
+  const TagEstimate m = toMsg(e, "map", ros::Time(3.0));
+  EXPECT_EQ(m.header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(m.pose.pose.position.x, 1.5);
+  EXPECT_NEAR(m.pose.covariance[0], 0.01 + 0.04 * 0.04 / 12.0, 1e-12);
+  EXPECT_DOUBLE_EQ(m.pose.covariance[1], 0.003);
+  EXPECT_DOUBLE_EQ(m.pose.covariance[6], 0.003);
+  EXPECT_DOUBLE_EQ(m.pose.covariance[35], 1e6);
+  EXPECT_EQ(m.state, TagEstimate::STATE_CONVERGED);
+  EXPECT_EQ(m.object_class, TagEstimate::CLASS_CHAIR);
+  EXPECT_FLOAT_EQ(m.area90_m2, 0.05f);
+}
+
+TEST(RosConversions, MarkersOutlineTheCredibleRegion)
+{
+  core::PosteriorParams p;
+  core::TagPosterior post(p, core::AntennaObservation{TPose2D(0, 0, 0), paperModel(), true});
+  core::TagEstimate e;
+  e.tag_id = "t";
+  e.posterior = post.summarize();
+  visualization_msgs::MarkerArray markers;
+  appendTagMarkers(e, post, "map", ros::Time(1.0), 9, markers);
+  ASSERT_EQ(markers.markers.size(), 3u);
+  EXPECT_EQ(markers.markers[0].id, 9);
+  const visualization_msgs::Marker& outline = markers.markers[1];
+  EXPECT_EQ(outline.type, visualization_msgs::Marker::LINE_LIST);
+  ASSERT_FALSE(outline.points.empty());
+  EXPECT_EQ(outline.points.size() % 2, 0u);
+  for (const geometry_msgs::Point& q : outline.points) {
+    EXPECT_GE(q.x, post.grid().getXMin() - 1e-9);
+    EXPECT_LE(q.x, post.grid().getXMax() + 1e-9);
+  }
+}
+
+TEST(RosConversions, TagIdsBecomeValidTopicNames)
+{
+  EXPECT_EQ(rosNameForTag("chair_01"), "chair_01");
+  EXPECT_EQ(rosNameForTag("E2003412"), "E2003412");
+  EXPECT_EQ(rosNameForTag("0A1B"), "tag_0A1B");
+  EXPECT_EQ(rosNameForTag("a-b c"), "a_b_c");
+  EXPECT_EQ(rosNameForTag(""), "tag_");
+}
+
+TEST(InventoryConversions, AntennaPosesComeFromTfAndMissingOnesAreReported)
+{
+  core::TagLocalizerConfig config;
+  config.antennas = {core::AntennaConfig{0, "ant_left", "", paperModel()},
+                     core::AntennaConfig{1, "ant_right", "", paperModel()}};
+  tf2::BufferCore buffer;
+  buffer.setTransform(tf("map", "base_link", 1.0, 2.0, M_PI / 2, 10.0), "test");
+  buffer.setTransform(tf("map", "base_link", 1.0, 3.0, M_PI / 2, 11.0), "test");
+  buffer.setTransform(tf("base_link", "ant_left", 0.25, 0.1, M_PI / 4, 0.0), "test", true);
+  RfidInventory msg;
+  msg.header.stamp = ros::Time(10.5);
+  msg.header.frame_id = "base_link";
+  msg.antennas = {0, 1, 5};
+  RfidReading r;
+  r.tag_id = "x";
+  r.antenna = 0;
+  msg.readings.push_back(r);
+
+  const AntennaLookup lookup = lookupAntennas(buffer, config, msg);
+  ASSERT_EQ(lookup.missing_tf, std::vector<int>{1});
+  ASSERT_EQ(lookup.problems.size(), 1u);
+  EXPECT_NE(lookup.problems[0].find("ant_right"), std::string::npos);
+  ASSERT_EQ(lookup.antennas.size(), 2u);  // antenna 0 and the unknown 5 (for the tracker to count)
+  const core::CycleAntenna& left = lookup.antennas[0];
+  // base_link interpolated at 10.5 s: (1.0, 2.5, 90 deg); the mount rotated by 90 deg.
+  EXPECT_NEAR(left.pose_in_map.x, 1.0 - 0.1, 1e-9);
+  EXPECT_NEAR(left.pose_in_map.y, 2.5 + 0.25, 1e-9);
+  EXPECT_NEAR(left.pose_in_map.phi, M_PI / 2 + M_PI / 4, 1e-9);
+  EXPECT_EQ(lookup.antennas[1].antenna, 5);
+
+  const core::InventoryCycle c = toCycle(msg, lookup.antennas);
+  EXPECT_DOUBLE_EQ(c.stamp_s, 10.5);
+  ASSERT_EQ(c.reads.size(), 1u);
+  EXPECT_EQ(c.reads[0].tag_id, "x");
+  const RfidInventory back = toMsg(c, "base_link", 0.1);
+  EXPECT_EQ(back.readings.size(), 1u);
+  EXPECT_EQ(back.antennas.size(), 2u);
+}
