@@ -3,11 +3,13 @@
 // BM_Update/<model>       one Bayes update of a 100 x 100 grid (4 m at 4 cm) as TagPosterior does it
 // BM_NaiveUpdate/<model>  the same update written the obvious way: every cell through the MRPT
 //                         accessors, the model's probability, a log, and a normalisation pass
+// BM_Summarize/<model>    estimate, covariance and 90% region of a 100 x 100 grid
 // BM_TrackerSecond        one second of a 10 Hz reader with 200 tags in view of both antennas
-//                         (every tag updated every cycle) plus one estimates() call
+//                         (every tag updated every cycle) plus two estimates() calls (2 Hz)
 
 #include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
 #include "rfid_stereo_nav/core/rfid/tag_tracker.h"
+#include "rfid_stereo_nav/core/sim/rfid_truth_model.h"
 
 #include <benchmark/benchmark.h>
 
@@ -101,45 +103,73 @@ void BM_NaiveUpdate(benchmark::State& state)
   state.SetLabel(model->describe().substr(0, 10));
 }
 
+void BM_Summarize(benchmark::State& state)
+{
+  const SensorModelPtr model = modelFor(static_cast<int>(state.range(0)));
+  PosteriorParams params;
+  params.max_size_m = params.initial_size_m;
+  TagPosterior post(params, AntennaObservation{TPose2D(0, 0, 0), model, true});
+  const std::vector<TPose2D> ps = poses(200);
+  for (std::size_t i = 0; i < ps.size(); ++i) post.update({ps[i], model, (i % 3) != 0});
+  for (auto _ : state) benchmark::DoNotOptimize(post.summarize());
+  state.SetLabel(model->describe().substr(0, 10));
+}
+
 void BM_TrackerSecond(benchmark::State& state)
 {
   const SensorModelPtr model = modelFor(static_cast<int>(state.range(0)));
   const int n_tags = 200;
   std::mt19937_64 rng(2);
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  // Antennas 45 deg left and right of a robot at the origin; tags where both can see them.
+  std::uniform_real_distribution<double> ux(0.5, 4.0), uy(-3.0, 3.0);
+  // A robot at the origin with antennas 45 deg left and right; 200 tags in front of it where
+  // the antennas reach, reads drawn from the truth model: every tag is updated every cycle.
   const std::vector<CycleAntenna> antennas{CycleAntenna{0, TPose2D(0.25, 0.1, M_PI / 4)},
                                            CycleAntenna{1, TPose2D(0.25, -0.1, -M_PI / 4)}};
-  TagTracker tracker(TrackerParams{}, {{0, model}, {1, model}});
-  double t = 0.0;
-  auto cycle = [&] {
+  const RfidTruthModel truth{RfidTruthParams{}};
+  std::vector<TruthTag> tags;
+  for (int k = 0; k < n_tags; ++k) {
+    tags.push_back(truth.makeTag("tag_" + std::to_string(k), ux(rng), uy(rng), rng));
+  }
+  auto cycle = [&](double t) {
     InventoryCycle c;
-    t += 0.1;
     c.stamp_s = t;
     c.antennas = antennas;
-    for (int k = 0; k < n_tags; ++k) {
-      for (const int a : {0, 1}) {
-        if (u01(rng) < 0.4) {
+    for (TruthTag& tag : tags) {
+      truth.advanceCycle(tag, rng);
+      for (const CycleAntenna& a : antennas) {
+        // Every tag is read at least once, so that all 200 are tracked.
+        if (truth.sample(tag, a.pose_in_map, rng) || t < 0.15) {
           TagRead r;
-          r.tag_id = "tag_" + std::to_string(k);
-          r.antenna = a;
+          r.tag_id = tag.id;
+          r.antenna = a.antenna;
           c.reads.push_back(r);
         }
       }
     }
     return c;
   };
+  TagTracker tracker(TrackerParams{}, {{0, model}, {1, model}});
+  double t = 0.0;
+  std::vector<InventoryCycle> warmup;
+  for (int k = 0; k < 50; ++k) tracker.process(cycle(t += 0.1));
   std::vector<InventoryCycle> second;
-  for (int k = 0; k < 10; ++k) second.push_back(cycle());
-  for (const InventoryCycle& c : second) tracker.process(c);  // all 200 tags tracked
+  for (int k = 0; k < 10; ++k) second.push_back(cycle(0.0));
   for (auto _ : state) {
     for (InventoryCycle& c : second) {
       c.stamp_s = (t += 0.1);
       tracker.process(c);
     }
+    // The nodelet publishes at 2 Hz.
+    benchmark::DoNotOptimize(tracker.estimates(t - 0.5));
     benchmark::DoNotOptimize(tracker.estimates(t));
   }
   state.counters["tracked_tags"] = static_cast<double>(tracker.trackedCount());
+  double cells = 0.0;
+  for (const TagEstimate& e : tracker.estimates(t)) {
+    const LogGrid& g = tracker.posterior(e.tag_id)->grid();
+    cells += static_cast<double>(g.getSizeX() * g.getSizeY());
+  }
+  state.counters["mean_grid_cells"] = cells / static_cast<double>(tracker.trackedCount());
   state.SetLabel(model->describe().substr(0, 10));
 }
 
@@ -147,6 +177,7 @@ void BM_TrackerSecond(benchmark::State& state)
 
 BENCHMARK(BM_Update)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NaiveUpdate)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Summarize)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TrackerSecond)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -28,10 +28,11 @@ posterior:
   initial_size_m: 4.0           # side of the grid made at the first detection [m] (paper: 4)
   cell_size_m: 0.04             # cell side [m] (paper: 0.04)
   max_size_m: 10.0              # the grid never grows beyond this side [m]
-  grow_step_m: 1.0              # a side moves out by this when the 90% region reaches it [m]
+  grow_step_m: 1.0              # a side moves out by this when the mass reaches it [m]
   border_cells: 2               # width of the border band that triggers growth [cells]
   growth_check_interval: 10     # check growth every this many updates
-  growth_max_region_fraction: 0.5  # no growth while the region covers more of the grid
+  growth_relative_probability: 0.01  # cells above this fraction of the peak hold mass
+  growth_max_region_fraction: 0.5  # no growth while such cells cover more of the grid
   likelihood_weight: 1.0        # exponent of each cycle's likelihood, (0, 1]; < 1 widens
                                 # the posterior for correlated cycles (see README)
   credible_mass: 0.9            # mass of the credible region reported as area90_m2

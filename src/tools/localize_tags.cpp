@@ -8,6 +8,10 @@
 // Bag: RfidInventory on the inventory topic; antenna poses from /tf and /tf_static, or the
 // robot pose from a pose topic (geometry_msgs/PoseStamped, PoseWithCovarianceStamped or
 // nav_msgs/Odometry, in the map frame) composed with the antenna mounts from /tf_static.
+// --dump-dir DIR writes, for the figures, each tag's posterior after 1 and 5 updates and at the
+// end (posterior_<tag>_<n>.txt: "x_min y_min cell nx ny updates stamp" then the
+// probabilities, x fastest)
+// and the antenna poses of every cycle (path.csv: t,antenna,x,y,yaw,seen).
 // Prints a table, then as its last line a JSON array:
 //   [{"tag_id": ..., "x": ..., "y": ..., "area90_m2": ..., "updates": ...}]
 
@@ -28,7 +32,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <set>
 #include <string>
 
 using namespace rfid_stereo_nav;
@@ -42,6 +48,68 @@ struct Options
   std::string inventory_topic = "/rfid/inventory";
   std::string pose_topic;
   std::string base_frame = "base_link";
+  std::string dump_dir;
+};
+
+/// Writes posterior snapshots and the path for the figures (--dump-dir).
+class Dumper
+{
+ public:
+  explicit Dumper(const std::string& dir) : dir_(dir)
+  {
+    if (dir_.empty()) return;
+    path_.open(dir_ + "/path.csv");
+    if (!path_) throw std::runtime_error("cannot write " + dir_ + "/path.csv");
+    path_ << "t,antenna,x,y,yaw,seen\n";
+  }
+
+  void cycle(const core::InventoryCycle& c, const core::TagTracker& tracker)
+  {
+    if (dir_.empty()) return;
+    for (const core::CycleAntenna& a : c.antennas) {
+      bool seen = false;
+      for (const core::TagRead& r : c.reads) seen = seen || r.antenna == a.antenna;
+      path_ << c.stamp_s << ',' << a.antenna << ',' << a.pose_in_map.x << ',' << a.pose_in_map.y
+            << ',' << a.pose_in_map.phi << ',' << (seen ? 1 : 0) << '\n';
+    }
+    for (const core::TagRead& r : c.reads) {
+      const core::TagPosterior* p = tracker.posterior(r.tag_id);
+      if (!p) continue;
+      for (const std::size_t n : {std::size_t{1}, std::size_t{5}}) {
+        if (p->updates() >= n && !written_.count({r.tag_id, n})) {
+          write(*p, r.tag_id, std::to_string(n), c.stamp_s);
+          written_.insert({r.tag_id, n});
+        }
+      }
+    }
+  }
+
+  void finish(const core::TagTracker& tracker, const std::vector<core::TagEstimate>& estimates)
+  {
+    if (dir_.empty()) return;
+    for (const core::TagEstimate& e : estimates) {
+      write(*tracker.posterior(e.tag_id), e.tag_id, "final", e.last_seen_s);
+    }
+  }
+
+ private:
+  void write(const core::TagPosterior& p, const std::string& tag_id, const std::string& suffix,
+             double stamp_s)
+  {
+    const std::string file = dir_ + "/posterior_" + tag_id + "_" + suffix + ".txt";
+    std::ofstream out(file);
+    if (!out) throw std::runtime_error("cannot write " + file);
+    const core::LogGrid& g = p.grid();
+    out << g.getXMin() << ' ' << g.getYMin() << ' ' << g.getResolution() << ' ' << g.getSizeX()
+        << ' ' << g.getSizeY() << ' ' << p.updates() << ' ' << std::setprecision(12) << stamp_s
+        << '\n' << std::setprecision(6);
+    for (const float v : p.probabilities()) out << v << ' ';
+    out << '\n';
+  }
+
+  std::string dir_;
+  std::ofstream path_;
+  std::set<std::pair<std::string, std::size_t>> written_;
 };
 
 [[noreturn]] void usage(const std::string& why)
@@ -49,7 +117,7 @@ struct Options
   std::cerr << "localize_tags: " << why
             << "\nusage: localize_tags (--csv FILE | --bag FILE) [--sensor-model FILE.yaml]"
                " [--config tag_localizer.yaml] [--inventory-topic T] [--pose-topic T]"
-               " [--base-frame F]\n";
+               " [--base-frame F] [--dump-dir DIR]\n";
   std::exit(2);
 }
 
@@ -74,6 +142,8 @@ Options parse(int argc, char** argv)
       o.pose_topic = v;
     } else if (a == "--base-frame") {
       o.base_frame = v;
+    } else if (a == "--dump-dir") {
+      o.dump_dir = v;
     } else {
       usage("unknown argument " + a);
     }
@@ -117,7 +187,7 @@ geometry_msgs::TransformStamped poseToTransform(const std_msgs::Header& h,
 /// Feeds the bag's cycles to @p tracker; returns the number of cycles, sets @p end_s to the
 /// last stamp.
 std::size_t runBag(const Options& o, const core::TagLocalizerConfig& config,
-                   core::TagTracker& tracker, double& end_s)
+                   core::TagTracker& tracker, Dumper& dumper, double& end_s)
 {
   rosbag::Bag bag(o.bag, rosbag::bagmode::Read);
   rosbag::View all(bag);
@@ -146,7 +216,9 @@ std::size_t runBag(const Options& o, const core::TagLocalizerConfig& config,
     if (!msg) continue;
     AntennaLookup lookup = lookupAntennas(tf, config, *msg);
     missing_tf += lookup.missing_tf.size();
-    tracker.process(toCycle(*msg, std::move(lookup.antennas)));
+    const core::InventoryCycle cycle = toCycle(*msg, std::move(lookup.antennas));
+    tracker.process(cycle);
+    dumper.cycle(cycle, tracker);
     end_s = std::max(end_s, msg->header.stamp.toSec());
     ++cycles;
   }
@@ -163,6 +235,7 @@ int main(int argc, char** argv)
   try {
     const core::TagLocalizerConfig config = makeConfig(o);
     core::TagTracker tracker(config.tracker, config.models());
+    Dumper dumper(o.dump_dir);
     std::size_t cycles = 0;
     double end_s = 0.0;
     if (!o.csv.empty()) {
@@ -170,11 +243,12 @@ int main(int argc, char** argv)
       if (!in) throw core::ConfigError(o.csv + ": cannot open");
       for (const core::InventoryCycle& c : core::readCyclesCsv(in, o.csv)) {
         tracker.process(c);
+        dumper.cycle(c, tracker);
         end_s = std::max(end_s, std::isfinite(c.stamp_s) ? c.stamp_s : end_s);
         ++cycles;
       }
     } else {
-      cycles = runBag(o, config, tracker, end_s);
+      cycles = runBag(o, config, tracker, dumper, end_s);
     }
     const core::InputCounters& c = tracker.counters();
     if (c.dropped() > 0) {
@@ -182,6 +256,7 @@ int main(int argc, char** argv)
                    static_cast<unsigned long>(c.dropped()));
     }
     const std::vector<core::TagEstimate> estimates = tracker.estimates(end_s);
+    dumper.finish(tracker, estimates);
     std::printf("%zu cycles, %zu tags\n%-20s %9s %9s %10s %8s\n", cycles, estimates.size(), "tag_id",
                 "x_m", "y_m", "area90_m2", "updates");
     for (const core::TagEstimate& e : estimates) {

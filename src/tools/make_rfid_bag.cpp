@@ -2,6 +2,7 @@
 // would: rfid/inventory cycles, TF map->odom->base_link->antennas, and the ground truth.
 //
 //   make_rfid_bag --seed 7 --out test/data/rfid_pass_seed7.bag [--alpha-deg 30]
+//                 [--truth-json truth.json]
 //
 // Topics: /rfid/inventory (RfidInventory, frame base_link), /tf, /tf_static,
 // /ground_truth/tags (TagEstimateArray: true positions, zero covariance),
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -31,7 +33,8 @@ namespace
 [[noreturn]] void usage(const std::string& why)
 {
   std::cerr << "make_rfid_bag: " << why
-            << "\nusage: make_rfid_bag --seed N --out FILE.bag [--alpha-deg A]\n";
+            << "\nusage: make_rfid_bag --seed N --out FILE.bag [--alpha-deg A]"
+               " [--truth-json FILE]\n";
   std::exit(2);
 }
 
@@ -59,7 +62,7 @@ int main(int argc, char** argv)
 {
   std::uint64_t seed = 7;
   double alpha_deg = 30.0;
-  std::string out;
+  std::string out, truth_json;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) usage(a + " needs a value");
@@ -70,6 +73,8 @@ int main(int argc, char** argv)
       alpha_deg = std::stod(v);
     } else if (a == "--out") {
       out = v;
+    } else if (a == "--truth-json") {
+      truth_json = v;
     } else {
       usage("unknown argument " + a);
     }
@@ -151,6 +156,16 @@ int main(int argc, char** argv)
   }
   bag.write("/ground_truth/tags", ros::Time(t0 + rec.cycles.back().cycle.stamp_s), truth_msg);
   bag.close();
+  if (!truth_json.empty()) {
+    std::ofstream t(truth_json);
+    if (!t) usage("cannot write " + truth_json);
+    t << "[";
+    for (std::size_t i = 0; i < rec.tags.size(); ++i) {
+      t << (i ? ", " : "") << "{\"tag_id\": \"" << rec.tags[i].id << "\", \"x\": " << rec.tags[i].x_m
+        << ", \"y\": " << rec.tags[i].y_m << "}";
+    }
+    t << "]\n";
+  }
   std::printf("%zu cycles, tag %s at (%.3f, %.3f) -> %s\n", rec.cycles.size(),
               rec.tags.front().id.c_str(), rec.tags.front().x_m, rec.tags.front().y_m, out.c_str());
   return 0;

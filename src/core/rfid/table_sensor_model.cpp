@@ -45,8 +45,27 @@ SensorTable TableSensorModel::tableFromYaml(const YamlParams& yaml)
 TableSensorModel::TableSensorModel(SensorTable table) : table_(std::move(table))
 {
   table_.validate("table sensor model");
-  box_ = AntennaBox{table_.x_min_m, table_.x_min_m + table_.size_x * table_.cell_size_m,
-                    table_.y_min_m, table_.y_min_m + table_.size_y * table_.cell_size_m};
+  const double cs = table_.cell_size_m;
+  // The support: the cells that differ from the outside level (fitted tables have many equal
+  // to it, clamped); elsewhere the log-ratio is exactly 0 and need not be added.
+  {
+    int lo_x = table_.size_x, hi_x = -1, lo_y = table_.size_y, hi_y = -1;
+    for (int iy = 0; iy < table_.size_y; ++iy) {
+      for (int ix = 0; ix < table_.size_x; ++ix) {
+        if (table_.p_seen[static_cast<std::size_t>(iy * table_.size_x + ix)] == table_.p_outside) {
+          continue;
+        }
+        lo_x = std::min(lo_x, ix);
+        hi_x = std::max(hi_x, ix);
+        lo_y = std::min(lo_y, iy);
+        hi_y = std::max(hi_y, iy);
+      }
+    }
+    if (hi_x < 0) lo_x = lo_y = hi_x = hi_y = 0;  // all outside: an empty support
+    box_ = AntennaBox{table_.x_min_m + lo_x * cs, table_.x_min_m + (hi_x + 1) * cs,
+                      table_.y_min_m + lo_y * cs, table_.y_min_m + (hi_y + 1) * cs};
+    if (hi_x < 0) box_.x_max_m = box_.x_min_m;
+  }
   const double p_max = *std::max_element(table_.p_seen.begin(), table_.p_seen.end());
   int ix_lo = table_.size_x, ix_hi = -1, iy_lo = table_.size_y, iy_hi = -1;
   for (int iy = 0; iy < table_.size_y; ++iy) {
@@ -58,7 +77,6 @@ TableSensorModel::TableSensorModel(SensorTable table) : table_(std::move(table))
       iy_hi = std::max(iy_hi, iy);
     }
   }
-  const double cs = table_.cell_size_m;
   major_ = AntennaBox{table_.x_min_m + ix_lo * cs, table_.x_min_m + (ix_hi + 1) * cs,
                       table_.y_min_m + iy_lo * cs, table_.y_min_m + (iy_hi + 1) * cs};
   const double log_out_seen = std::log(table_.p_outside);

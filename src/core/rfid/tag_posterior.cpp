@@ -33,6 +33,9 @@ void PosteriorParams::validate() const
   if (!(grow_step_m > 0.0)) bad("grow_step_m must be > 0");
   if (border_cells < 1) bad("border_cells must be >= 1");
   if (growth_check_interval < 1) bad("growth_check_interval must be >= 1");
+  if (!(growth_relative_probability > 0.0 && growth_relative_probability < 1.0)) {
+    bad("growth_relative_probability must be in (0, 1)");
+  }
   if (!(growth_max_region_fraction > 0.0 && growth_max_region_fraction <= 1.0)) {
     bad("growth_max_region_fraction must be in (0, 1]");
   }
@@ -146,28 +149,34 @@ PosteriorSummary TagPosterior::summarize() const
   const std::size_t n = static_cast<std::size_t>(size_x) * static_cast<std::size_t>(size_y);
   const std::size_t argmax = static_cast<std::size_t>(std::max_element(data, data + n) - data);
   const float max_value = data[argmax];
+  const float bin_scale = static_cast<float>(kBins / kBinRange);
+  auto binOf = [&](float rel) { return std::min(kBins - 1, static_cast<int>(-rel * bin_scale)); };
 
+  // Pass 1: mass, moments and a histogram of the mass by relative log value.
   std::array<double, kBins> bin_mass{};
   std::array<std::size_t, kBins> bin_count{};
-  const double bin_scale = kBins / kBinRange;
   double z = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
   for (int cy = 0; cy < size_y; ++cy) {
     const double y = grid_.idx2y(cy);
     const float* row = data + static_cast<std::ptrdiff_t>(cy) * size_x;
+    double rz = 0.0, rx = 0.0, rxx = 0.0;
     for (int cx = 0; cx < size_x; ++cx) {
       const float rel = row[cx] - max_value;
-      const double p = std::exp(static_cast<double>(rel));
+      const double p = std::exp(rel);
       const double x = grid_.idx2x(cx);
-      z += p;
-      sx += p * x;
-      sy += p * y;
-      sxx += p * x * x;
-      sxy += p * x * y;
-      syy += p * y * y;
-      const int b = std::min(kBins - 1, static_cast<int>(-rel * bin_scale));
+      rz += p;
+      rx += p * x;
+      rxx += p * x * x;
+      const int b = binOf(rel);
       bin_mass[static_cast<std::size_t>(b)] += p;
       ++bin_count[static_cast<std::size_t>(b)];
     }
+    z += rz;
+    sx += rx;
+    sxx += rxx;
+    sy += rz * y;
+    syy += rz * y * y;
+    sxy += rx * y;
   }
   int acx = 0, acy = 0;
   grid_.idx2cxcy(static_cast<int>(argmax), acx, acy);
@@ -195,37 +204,44 @@ PosteriorSummary TagPosterior::summarize() const
     cumulated += bin_mass[static_cast<std::size_t>(b)];
     cells += bin_count[static_cast<std::size_t>(b)];
   }
-  std::vector<float> in_bin;
+
+  // Pass 2: the crossing bin's cells, and the bounding box of the bins above it.
+  s.region_cx_min = size_x;
+  s.region_cy_min = size_y;
+  s.region_cx_max = s.region_cy_max = -1;
+  auto extend = [&s](int cx, int cy) {
+    s.region_cx_min = std::min(s.region_cx_min, cx);
+    s.region_cx_max = std::max(s.region_cx_max, cx);
+    s.region_cy_min = std::min(s.region_cy_min, cy);
+    s.region_cy_max = std::max(s.region_cy_max, cy);
+  };
+  std::vector<std::pair<float, std::size_t>> in_bin;
   in_bin.reserve(bin_count[static_cast<std::size_t>(crossing)]);
-  for (std::size_t i = 0; i < n; ++i) {
-    const float rel = data[i] - max_value;
-    if (std::min(kBins - 1, static_cast<int>(-rel * bin_scale)) == crossing) in_bin.push_back(rel);
+  for (int cy = 0; cy < size_y; ++cy) {
+    const float* row = data + static_cast<std::ptrdiff_t>(cy) * size_x;
+    for (int cx = 0; cx < size_x; ++cx) {
+      const float rel = row[cx] - max_value;
+      const int b = binOf(rel);
+      if (b < crossing) {
+        extend(cx, cy);
+      } else if (b == crossing) {
+        in_bin.emplace_back(rel, static_cast<std::size_t>(cy) * size_x + cx);
+      }
+    }
   }
-  std::sort(in_bin.begin(), in_bin.end(), std::greater<float>());
-  float threshold = in_bin.empty() ? 0.0f : in_bin.front();
-  for (const float rel : in_bin) {
+  std::sort(in_bin.begin(), in_bin.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  float threshold = in_bin.empty() ? 0.0f : in_bin.front().first;
+  for (const auto& [rel, index] : in_bin) {
     threshold = rel;
     cumulated += std::exp(static_cast<double>(rel));
     ++cells;
+    extend(static_cast<int>(index % size_x), static_cast<int>(index / size_x));
     if (cumulated >= target) break;
   }
   s.credible_cells = cells;
   s.credible_log_threshold = threshold;
   s.credible_area_m2 = static_cast<double>(cells) * grid_.getResolution() * grid_.getResolution();
-
-  s.region_cx_min = size_x;
-  s.region_cy_min = size_y;
-  s.region_cx_max = s.region_cy_max = -1;
-  for (int cy = 0; cy < size_y; ++cy) {
-    const float* row = data + static_cast<std::ptrdiff_t>(cy) * size_x;
-    for (int cx = 0; cx < size_x; ++cx) {
-      if (row[cx] - max_value < threshold) continue;
-      s.region_cx_min = std::min(s.region_cx_min, cx);
-      s.region_cx_max = std::max(s.region_cx_max, cx);
-      s.region_cy_min = std::min(s.region_cy_min, cy);
-      s.region_cy_max = std::max(s.region_cy_max, cy);
-    }
-  }
   return s;
 }
 
@@ -285,20 +301,41 @@ double TagPosterior::massWithin(double x_m, double y_m, double radius_m) const
 void TagPosterior::maybeGrow()
 {
   if (!history_complete_) return;
-  const PosteriorSummary s = summarize();
-  const double cells = static_cast<double>(grid_.getSizeX() * grid_.getSizeY());
-  if (static_cast<double>(s.credible_cells) > params_.growth_max_region_fraction * cells) return;
+  // Cells within log(growth_relative_probability) of the peak: a region found by comparisons
+  // alone, cheap enough to check often.
+  const float* data = grid_.cellByIndex(0, 0);
+  const int size_x = static_cast<int>(grid_.getSizeX());
+  const int size_y = static_cast<int>(grid_.getSizeY());
+  const std::size_t n = static_cast<std::size_t>(size_x) * static_cast<std::size_t>(size_y);
+  const float cut =
+      *std::max_element(data, data + n) + static_cast<float>(std::log(params_.growth_relative_probability));
+  std::size_t count = 0;
+  int cx_min = size_x, cx_max = -1, cy_min = size_y, cy_max = -1;
+  for (int cy = 0; cy < size_y; ++cy) {
+    const float* row = data + static_cast<std::ptrdiff_t>(cy) * size_x;
+    int first = -1, last = -1;
+    for (int cx = 0; cx < size_x; ++cx) {
+      if (row[cx] < cut) continue;
+      if (first < 0) first = cx;
+      last = cx;
+      ++count;
+    }
+    if (first < 0) continue;
+    cx_min = std::min(cx_min, first);
+    cx_max = std::max(cx_max, last);
+    cy_min = std::min(cy_min, cy);
+    cy_max = cy;
+  }
+  if (static_cast<double>(count) > params_.growth_max_region_fraction * static_cast<double>(n)) {
+    return;
+  }
   const int band = params_.border_cells;
   Bounds b = gridBounds();
   const double step = params_.grow_step_m;
-  if (s.region_cx_min < band) b.x_min = std::max(max_bounds_.x_min, b.x_min - step);
-  if (s.region_cx_max >= static_cast<int>(grid_.getSizeX()) - band) {
-    b.x_max = std::min(max_bounds_.x_max, b.x_max + step);
-  }
-  if (s.region_cy_min < band) b.y_min = std::max(max_bounds_.y_min, b.y_min - step);
-  if (s.region_cy_max >= static_cast<int>(grid_.getSizeY()) - band) {
-    b.y_max = std::min(max_bounds_.y_max, b.y_max + step);
-  }
+  if (cx_min < band) b.x_min = std::max(max_bounds_.x_min, b.x_min - step);
+  if (cx_max >= size_x - band) b.x_max = std::min(max_bounds_.x_max, b.x_max + step);
+  if (cy_min < band) b.y_min = std::max(max_bounds_.y_min, b.y_min - step);
+  if (cy_max >= size_y - band) b.y_max = std::min(max_bounds_.y_max, b.y_max + step);
   const Bounds old = gridBounds();
   const double eps = 0.5 * grid_.getResolution();
   if (std::abs(b.x_min - old.x_min) < eps && std::abs(b.x_max - old.x_max) < eps &&

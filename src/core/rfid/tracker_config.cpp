@@ -29,6 +29,7 @@ PosteriorParams loadPosterior(const YamlParams& y)
   y.get("grow_step_m", p.grow_step_m);
   y.get("border_cells", p.border_cells);
   y.get("growth_check_interval", p.growth_check_interval);
+  y.get("growth_relative_probability", p.growth_relative_probability);
   y.get("growth_max_region_fraction", p.growth_max_region_fraction);
   y.get("likelihood_weight", p.likelihood_weight);
   y.get("credible_mass", p.credible_mass);

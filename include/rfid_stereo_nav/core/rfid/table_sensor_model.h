@@ -36,6 +36,7 @@ class TableSensorModel : public SensorModel
 
   double detectionProbability(double x_m, double y_m) const override;
   double outsideProbability() const override { return table_.p_outside; }
+  /// Bounding box of the cells whose P(seen) differs from p_outside.
   AntennaBox support() const override { return box_; }
   /// Bounding box of the cells whose P(seen) is at least half the table's largest.
   AntennaBox majorArea() const override { return major_; }

@@ -24,10 +24,13 @@ struct PosteriorParams
   double grow_step_m = 1.0;
   /// Width of the border band that triggers growth [cells].
   int border_cells = 2;
-  /// Growth is checked every this many updates (it costs one credible-region pass).
+  /// Growth is checked every this many updates (one pass over the grid, no exp).
   int growth_check_interval = 10;
-  /// Growth is considered only once the credible region is smaller than this fraction of the
-  /// grid: before that, the posterior is still the prior's spread, not mass at a border.
+  /// A cell holds non-negligible mass when its probability is at least this fraction of the
+  /// most probable cell's; the grid grows toward a border where such cells are.
+  double growth_relative_probability = 0.01;
+  /// Growth is considered only once the cells of non-negligible mass cover less than this
+  /// fraction of the grid: before that, the posterior is still the prior's spread.
   double growth_max_region_fraction = 0.5;
   /// Exponent of each observation's likelihood, in (0, 1]: below 1 it discounts cycles that
   /// are not independent (multipath fades last several cycles) and a sensor model that is not
