@@ -189,14 +189,16 @@ TEST(TagPosterior, GridGrowsWhenTheMassReachesItsBorderAndStaysExact)
   // except a first, spurious read from x = 0 whose grid (x in [0, 2]) does not contain it.
   const double tag_x = 2.6, tag_y = 0.0;
   std::vector<AntennaObservation> obs;
-  for (double x = 0.0; x < 2.6; x += 0.1) {
+  // Antenna positions off the cell grid: a cell centre exactly on an area's edge may round
+  // either way in the raster and in detectionProbability().
+  for (double x = 0.013; x < 2.6; x += 0.1) {
     const TPose2D a(x, 0.0, 0.0);
     const bool seen = insideOf(m, a, tag_x, tag_y) || obs.empty();
     obs.push_back({a, m, seen});
   }
-  for (double y = -1.5; y <= 1.5; y += 0.1) {
-    const TPose2D a(1.5, y, 0.0);
-    obs.push_back({a, m, m->detectionProbability(tag_x - 1.5, tag_y - y) > 0.5});
+  for (double y = -1.487; y <= 1.5; y += 0.1) {
+    const TPose2D a(1.513, y, 0.0);
+    obs.push_back({a, m, m->detectionProbability(tag_x - a.x, tag_y - y) > 0.5});
   }
   TagPosterior post(params, obs.front());
   const double initial_x_max = post.grid().getXMax();
