@@ -15,8 +15,10 @@
     <arg name="manager" value="rfid_manager"/>
     <arg name="config" value="$(arg config)"/>
   </include>
-  <node pkg="rosbag" type="play" name="player"
-        args="--clock -d 2 -r $(arg rate) $(eval '--loop' if arg('loop') else '') $(arg bag)"/>
+  <node unless="$(arg loop)" pkg="rosbag" type="play" name="player"
+        args="--clock -d 2 -r $(arg rate) $(arg bag)"/>
+  <node if="$(arg loop)" pkg="rosbag" type="play" name="player"
+        args="--clock -d 2 -r $(arg rate) --loop $(arg bag)"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find rfid_stereo_nav)/rviz/tag_localization.rviz"/>
 </launch>

@@ -1,7 +1,7 @@
 # RFID sensor model fitted from calibration data (fit_sensor_model).
 # P(seen) per antenna-frame cell: x along the boresight, y to the left [m].
 type: table
-description: "fitted from /tmp/q/calib8.csv, 455792 samples"
+description: "simulated calibration, seed 1 (scripts/calibrate_sensor_model)"
 x_min_m: -2
 y_min_m: -3
 cell_size_m: 0.1

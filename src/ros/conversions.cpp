@@ -134,7 +134,7 @@ void appendTagMarkers(const core::TagEstimate& e, const core::TagPosterior& post
   text.pose.position.x = e.x_m;
   text.pose.position.y = e.y_m;
   text.pose.position.z = 0.4;
-  text.scale.z = 0.15;
+  text.scale.z = 0.22;
   text.color.r = text.color.g = text.color.b = 1.0f;
   const std::string name = e.description.label.empty() ? e.tag_id : e.description.label;
   char buf[160];

@@ -66,6 +66,28 @@ TEST(ConfigFiles, EveryShippedConfigLoads)
   }
 }
 
+TEST(ConfigFiles, EveryRvizViewIsValidYaml)
+{
+  // rviz silently falls back to an empty window on a file it cannot parse.
+  const std::string dir = std::string(RSN_SOURCE_DIR) + "/rviz";
+  std::vector<std::string> files;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (const dirent* e = readdir(d)) {
+      const std::string name = e->d_name;
+      if (name.size() > 5 && name.substr(name.size() - 5) == ".rviz") files.push_back(dir + "/" + name);
+    }
+    closedir(d);
+  }
+  ASSERT_FALSE(files.empty());
+  for (const std::string& f : files) {
+    YAML::Node root;
+    ASSERT_NO_THROW(root = YAML::LoadFile(f)) << f;
+    ASSERT_TRUE(root["Visualization Manager"]["Displays"].IsSequence()) << f;
+    EXPECT_EQ(root["Visualization Manager"]["Global Options"]["Fixed Frame"].as<std::string>(), "map")
+        << f;
+  }
+}
+
 TEST(ConfigFiles, ATypoNamesTheFileAndTheKey)
 {
   const std::string model = writeTemp("m.yaml", "type: simplified\n");
