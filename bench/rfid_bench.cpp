@@ -1,7 +1,7 @@
 // Benchmarks of the tag posterior (scripts/bench rfid).
 //
-// BM_Update/<model>       one Bayes update of a 100 x 100 grid (4 m at 4 cm) as TagPosterior does it
-// BM_NaiveUpdate/<model>  the same update written the obvious way: every cell through the MRPT
+// BM_Update/<model>       one Bayes update of a 100 x 100 grid (4 m at 4 cm) as TagPosterior does
+// it BM_NaiveUpdate/<model>  the same update written the obvious way: every cell through the MRPT
 //                         accessors, the model's probability, a log, and a normalisation pass
 // BM_Summarize/<model>    estimate, covariance and 90% region of a 100 x 100 grid
 // BM_TrackerSecond        one second of a 10 Hz reader with 200 tags in view of both antennas
@@ -88,8 +88,8 @@ void BM_NaiveUpdate(benchmark::State& state)
     float max_value = -1e30f;
     for (std::size_t cy = 0; cy < grid.getSizeY(); ++cy) {
       for (std::size_t cx = 0; cx < grid.getSizeX(); ++cx) {
-        max_value = std::max(max_value, *grid.cellByIndex(static_cast<unsigned>(cx),
-                                                          static_cast<unsigned>(cy)));
+        max_value = std::max(
+            max_value, *grid.cellByIndex(static_cast<unsigned>(cx), static_cast<unsigned>(cy)));
       }
     }
     for (std::size_t cy = 0; cy < grid.getSizeY(); ++cy) {

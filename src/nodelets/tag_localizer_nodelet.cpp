@@ -15,13 +15,13 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
-#include <pluginlib/class_list_macros.hpp>
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <pluginlib/class_list_macros.hpp>
 
 #include <deque>
 #include <map>
@@ -103,8 +103,8 @@ class TagLocalizerNodelet : public nodelet::Nodelet
     while (!pending_.empty()) {
       const Pending& p = pending_.front();
       AntennaLookup lookup = lookupAntennas(*tf_buffer_, config_, *p.msg);
-      const bool waited_enough =
-          (ros::Time::now() - p.received).toSec() >= config_.tf_timeout_s || ros::Time::now() < p.received;
+      const bool waited_enough = (ros::Time::now() - p.received).toSec() >= config_.tf_timeout_s ||
+                                 ros::Time::now() < p.received;
       if (!lookup.missing_tf.empty() && !waited_enough) return;
       missing_tf_ += lookup.missing_tf.size();
       for (const std::string& problem : lookup.problems) {
@@ -173,7 +173,8 @@ class TagLocalizerNodelet : public nodelet::Nodelet
       // A new subscriber (rviz opened late) gets the last grid at once.
       it = grid_pubs_
                .emplace(tag_id, getNodeHandle().advertise<nav_msgs::OccupancyGrid>(
-                                    topic, 1, [this, tag_id](const ros::SingleSubscriberPublisher&) {
+                                    topic, 1,
+                                    [this, tag_id](const ros::SingleSubscriberPublisher&) {
                                       std::lock_guard<std::mutex> lock(mutex_);
                                       grid_updates_.erase(tag_id);
                                     }))

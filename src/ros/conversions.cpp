@@ -59,9 +59,15 @@ TagEstimate toMsg(const core::TagEstimate& e, const std::string& map_frame, cons
   m.detections = static_cast<std::uint32_t>(e.detections);
   m.detection_rate = static_cast<float>(e.detection_rate);
   switch (e.state) {
-    case core::TagState::kTracking: m.state = TagEstimate::STATE_TRACKING; break;
-    case core::TagState::kConverged: m.state = TagEstimate::STATE_CONVERGED; break;
-    case core::TagState::kLost: m.state = TagEstimate::STATE_LOST; break;
+    case core::TagState::kTracking:
+      m.state = TagEstimate::STATE_TRACKING;
+      break;
+    case core::TagState::kConverged:
+      m.state = TagEstimate::STATE_CONVERGED;
+      break;
+    case core::TagState::kLost:
+      m.state = TagEstimate::STATE_LOST;
+      break;
   }
   m.last_seen = ros::Time(std::max(0.0, e.last_seen_s));
   return m;

@@ -124,11 +124,9 @@ int main(int argc, char** argv)
   for (const auto& [name, model] : models) {
     for (const bool negative : {false, true}) {
       for (const double alpha : alphas) {
-        PassScenario scenario;
+        PassScenario scenario = passWithAlpha(alpha);
         scenario.antenna_mounts = antenna_mounts;
         scenario.speed_mps = speed_mps;
-        scenario.use_detection_trajectory = alpha > 0.0;
-        scenario.trajectory.alpha_rad = alpha * M_PI / 180.0;
         TrackerParams params;
         params.use_negative_information = negative;
         if (estimate_mean) params.estimate_point = EstimatePoint::kMean;
@@ -154,8 +152,9 @@ int main(int argc, char** argv)
     }
   }
 
-  std::printf("RFID tag localization, simulated corridor pass, %d seeds (truth model != filter model)\n",
-              seeds);
+  std::printf(
+      "RFID tag localization, simulated corridor pass, %d seeds (truth model != filter model)\n",
+      seeds);
   std::printf("%-11s %5s %9s %10s %10s %11s %11s %9s %8s\n", "model", "alpha", "negative",
               "median_m", "p90_m", "worst_m", "area90_m2", "coverage", "detected");
   for (const Row& r : rows) {

@@ -48,7 +48,8 @@ int main(int argc, char** argv)
       } else if (a == "--tag") {
         const auto c1 = v.find(':'), c2 = v.rfind(':');
         if (c1 == std::string::npos || c1 == c2) usage("--tag takes ID:X:Y");
-        tags[v.substr(0, c1)] = {std::stod(v.substr(c1 + 1, c2 - c1 - 1)), std::stod(v.substr(c2 + 1))};
+        tags[v.substr(0, c1)] = {std::stod(v.substr(c1 + 1, c2 - c1 - 1)),
+                                 std::stod(v.substr(c2 + 1))};
       } else if (a == "--cell-size-m") {
         params.cell_size_m = std::stod(v);
       } else if (a == "--smoothing-cells") {
@@ -80,10 +81,11 @@ int main(int argc, char** argv)
       }
     }
     const SensorTable table = fitter.fit();
-    writeTableSensorModel(table, out_path,
-                          "fitted from " + csv + ", " + std::to_string(fitter.samples()) + " samples");
-    std::printf("%zu samples, %d x %d cells, p_outside %.3f -> %s\n", fitter.samples(), table.size_x,
-                table.size_y, table.p_outside, out_path.c_str());
+    writeTableSensorModel(
+        table, out_path,
+        "fitted from " + csv + ", " + std::to_string(fitter.samples()) + " samples");
+    std::printf("%zu samples, %d x %d cells, p_outside %.3f -> %s\n", fitter.samples(),
+                table.size_x, table.size_y, table.p_outside, out_path.c_str());
   } catch (const std::exception& e) {
     std::cerr << "fit_sensor_model: " << e.what() << "\n";
     return 1;

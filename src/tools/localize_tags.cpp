@@ -2,7 +2,8 @@
 //
 //   localize_tags --csv cycles.csv --sensor-model model.yaml
 //   localize_tags --bag run.bag [--config tag_localizer.yaml] [--sensor-model model.yaml]
-//                 [--inventory-topic /rfid/inventory] [--pose-topic /robot_pose --base-frame base_link]
+//                 [--inventory-topic /rfid/inventory] [--pose-topic /robot_pose --base-frame
+//                 base_link]
 //
 // CSV: header t,x,y,yaw,tag_id,seen (one row per tag per cycle, antenna pose in the map frame).
 // Bag: RfidInventory on the inventory topic; antenna poses from /tf and /tf_static, or the
@@ -102,7 +103,8 @@ class Dumper
     const core::LogGrid& g = p.grid();
     out << g.getXMin() << ' ' << g.getYMin() << ' ' << g.getResolution() << ' ' << g.getSizeX()
         << ' ' << g.getSizeY() << ' ' << p.updates() << ' ' << std::setprecision(12) << stamp_s
-        << '\n' << std::setprecision(6);
+        << '\n'
+        << std::setprecision(6);
     for (const float v : p.probabilities()) out << v << ' ';
     out << '\n';
   }
@@ -211,7 +213,8 @@ std::size_t runBag(const Options& o, const core::TagLocalizerConfig& config,
     }
   }
   std::size_t cycles = 0, missing_tf = 0;
-  for (const rosbag::MessageInstance& m : rosbag::View(bag, rosbag::TopicQuery(o.inventory_topic))) {
+  for (const rosbag::MessageInstance& m :
+       rosbag::View(bag, rosbag::TopicQuery(o.inventory_topic))) {
     const auto msg = m.instantiate<RfidInventory>();
     if (!msg) continue;
     AntennaLookup lookup = lookupAntennas(tf, config, *msg);
@@ -223,7 +226,8 @@ std::size_t runBag(const Options& o, const core::TagLocalizerConfig& config,
     ++cycles;
   }
   if (cycles == 0) throw std::runtime_error(o.bag + ": no RfidInventory on " + o.inventory_topic);
-  if (missing_tf) std::fprintf(stderr, "localize_tags: %zu antenna poses missing in TF\n", missing_tf);
+  if (missing_tf)
+    std::fprintf(stderr, "localize_tags: %zu antenna poses missing in TF\n", missing_tf);
   return cycles;
 }
 
@@ -257,8 +261,8 @@ int main(int argc, char** argv)
     }
     const std::vector<core::TagEstimate> estimates = tracker.estimates(end_s);
     dumper.finish(tracker, estimates);
-    std::printf("%zu cycles, %zu tags\n%-20s %9s %9s %10s %8s\n", cycles, estimates.size(), "tag_id",
-                "x_m", "y_m", "area90_m2", "updates");
+    std::printf("%zu cycles, %zu tags\n%-20s %9s %9s %10s %8s\n", cycles, estimates.size(),
+                "tag_id", "x_m", "y_m", "area90_m2", "updates");
     for (const core::TagEstimate& e : estimates) {
       std::printf("%-20s %9.3f %9.3f %10.4f %8zu\n", e.tag_id.c_str(), e.x_m, e.y_m,
                   e.posterior.credible_area_m2, e.updates);
@@ -266,10 +270,11 @@ int main(int argc, char** argv)
     std::printf("[");
     for (std::size_t i = 0; i < estimates.size(); ++i) {
       const core::TagEstimate& e = estimates[i];
-      std::printf("%s{\"tag_id\": \"%s\", \"x\": %.4f, \"y\": %.4f, \"area90_m2\": %.4f, "
-                  "\"updates\": %zu}",
-                  i ? ", " : "", core::jsonEscape(e.tag_id).c_str(), e.x_m, e.y_m, e.posterior.credible_area_m2,
-                  e.updates);
+      std::printf(
+          "%s{\"tag_id\": \"%s\", \"x\": %.4f, \"y\": %.4f, \"area90_m2\": %.4f, "
+          "\"updates\": %zu}",
+          i ? ", " : "", core::jsonEscape(e.tag_id).c_str(), e.x_m, e.y_m,
+          e.posterior.credible_area_m2, e.updates);
     }
     std::printf("]\n");
   } catch (const std::exception& e) {

@@ -94,9 +94,7 @@ int main(int argc, char** argv)
   chair.label = "red chair";
   const auto memory = core::encodeTagMemory(chair);
 
-  core::PassScenario scenario;
-  scenario.use_detection_trajectory = alpha_deg > 0.0;
-  scenario.trajectory.alpha_rad = alpha_deg * M_PI / 180.0;
+  core::PassScenario scenario = core::passWithAlpha(alpha_deg);
   scenario.tag_memory.assign(memory.begin(), memory.end());
   const core::RfidTruthModel truth{core::RfidTruthParams{}};
   const core::RfidRecording rec = core::simulatePass(scenario, truth, seed);
@@ -159,12 +157,7 @@ int main(int argc, char** argv)
   if (!truth_json.empty()) {
     std::ofstream t(truth_json);
     if (!t) usage("cannot write " + truth_json);
-    t << "[";
-    for (std::size_t i = 0; i < rec.tags.size(); ++i) {
-      t << (i ? ", " : "") << "{\"tag_id\": \"" << rec.tags[i].id << "\", \"x\": " << rec.tags[i].x_m
-        << ", \"y\": " << rec.tags[i].y_m << "}";
-    }
-    t << "]\n";
+    core::writeTruthJson(rec.tags, t);
   }
   std::printf("%zu cycles, tag %s at (%.3f, %.3f) -> %s\n", rec.cycles.size(),
               rec.tags.front().id.c_str(), rec.tags.front().x_m, rec.tags.front().y_m, out.c_str());

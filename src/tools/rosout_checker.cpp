@@ -6,9 +6,9 @@
 // refused to start).
 
 #include <gtest/gtest.h>
-#include <rosgraph_msgs/Log.h>
 #include <ros/master.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 
 #include <map>
 #include <string>
@@ -20,10 +20,11 @@ namespace
 TEST(RosoutChecker, ExpectedMessageIsLogged)
 {
   ros::NodeHandle nh, pnh("~");
-  const std::map<std::string, std::uint8_t> levels{
-      {"debug", rosgraph_msgs::Log::DEBUG}, {"info", rosgraph_msgs::Log::INFO},
-      {"warn", rosgraph_msgs::Log::WARN},   {"error", rosgraph_msgs::Log::ERROR},
-      {"fatal", rosgraph_msgs::Log::FATAL}};
+  const std::map<std::string, std::uint8_t> levels{{"debug", rosgraph_msgs::Log::DEBUG},
+                                                   {"info", rosgraph_msgs::Log::INFO},
+                                                   {"warn", rosgraph_msgs::Log::WARN},
+                                                   {"error", rosgraph_msgs::Log::ERROR},
+                                                   {"fatal", rosgraph_msgs::Log::FATAL}};
   const std::string level_name = pnh.param<std::string>("level", "error");
   ASSERT_TRUE(levels.count(level_name)) << "bad ~level " << level_name;
   const std::uint8_t level = levels.at(level_name);
@@ -33,8 +34,8 @@ TEST(RosoutChecker, ExpectedMessageIsLogged)
   const std::string absent_topic = pnh.param<std::string>("absent_topic", "");
 
   std::string found;
-  ros::Subscriber sub = nh.subscribe<rosgraph_msgs::Log>(
-      "/rosout", 100, [&](const rosgraph_msgs::Log::ConstPtr& m) {
+  ros::Subscriber sub =
+      nh.subscribe<rosgraph_msgs::Log>("/rosout", 100, [&](const rosgraph_msgs::Log::ConstPtr& m) {
         if (m->level != level) return;
         for (const std::string& e : expect) {
           if (m->msg.find(e) == std::string::npos) return;

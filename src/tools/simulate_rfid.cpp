@@ -61,10 +61,7 @@ int main(int argc, char** argv)
   const RfidTruthModel truth{truth_params};
   RfidRecording rec;
   if (mode == "pass") {
-    PassScenario scenario;
-    scenario.use_detection_trajectory = alpha_deg > 0.0;
-    scenario.trajectory.alpha_rad = alpha_deg * M_PI / 180.0;
-    rec = simulatePass(scenario, truth, seed);
+    rec = simulatePass(passWithAlpha(alpha_deg), truth, seed);
   } else if (mode == "calibration") {
     rec = simulateCalibration(CalibrationScenario{}, truth, seed);
   } else {
@@ -79,12 +76,8 @@ int main(int argc, char** argv)
   writeCyclesCsv(out, cycles, ids);
   if (!truth_path.empty()) {
     std::ofstream t(truth_path);
-    t << "[";
-    for (std::size_t i = 0; i < rec.tags.size(); ++i) {
-      t << (i ? ", " : "") << "{\"tag_id\": \"" << rec.tags[i].id << "\", \"x\": " << rec.tags[i].x_m
-        << ", \"y\": " << rec.tags[i].y_m << "}";
-    }
-    t << "]\n";
+    if (!t) usage("cannot write " + truth_path);
+    writeTruthJson(rec.tags, t);
   }
   std::printf("%zu cycles, %zu tags -> %s\n", cycles.size(), ids.size(), out_path.c_str());
   return 0;

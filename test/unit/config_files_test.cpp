@@ -21,7 +21,8 @@ std::vector<std::string> yamlFiles(const std::string& dir)
   if (DIR* d = opendir(dir.c_str())) {
     while (const dirent* e = readdir(d)) {
       const std::string name = e->d_name;
-      if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml") out.push_back(dir + "/" + name);
+      if (name.size() > 5 && name.substr(name.size() - 5) == ".yaml")
+        out.push_back(dir + "/" + name);
     }
     closedir(d);
   }
@@ -74,7 +75,8 @@ TEST(ConfigFiles, EveryRvizViewIsValidYaml)
   if (DIR* d = opendir(dir.c_str())) {
     while (const dirent* e = readdir(d)) {
       const std::string name = e->d_name;
-      if (name.size() > 5 && name.substr(name.size() - 5) == ".rviz") files.push_back(dir + "/" + name);
+      if (name.size() > 5 && name.substr(name.size() - 5) == ".rviz")
+        files.push_back(dir + "/" + name);
     }
     closedir(d);
   }
@@ -83,7 +85,8 @@ TEST(ConfigFiles, EveryRvizViewIsValidYaml)
     YAML::Node root;
     ASSERT_NO_THROW(root = YAML::LoadFile(f)) << f;
     ASSERT_TRUE(root["Visualization Manager"]["Displays"].IsSequence()) << f;
-    EXPECT_EQ(root["Visualization Manager"]["Global Options"]["Fixed Frame"].as<std::string>(), "map")
+    EXPECT_EQ(root["Visualization Manager"]["Global Options"]["Fixed Frame"].as<std::string>(),
+              "map")
         << f;
   }
 }
@@ -91,9 +94,9 @@ TEST(ConfigFiles, EveryRvizViewIsValidYaml)
 TEST(ConfigFiles, ATypoNamesTheFileAndTheKey)
 {
   const std::string model = writeTemp("m.yaml", "type: simplified\n");
-  const std::string path = writeTemp(
-      "typo.yaml", "antennas:\n  - {id: 0, frame: a, sensor_model_file: m.yaml}\n"
-                   "posterior:\n  cell_sise_m: 0.04\n");
+  const std::string path = writeTemp("typo.yaml",
+                                     "antennas:\n  - {id: 0, frame: a, sensor_model_file: m.yaml}\n"
+                                     "posterior:\n  cell_sise_m: 0.04\n");
   const std::string e = loadError(path);
   EXPECT_NE(e.find(path), std::string::npos) << e;
   EXPECT_NE(e.find("'posterior.cell_sise_m'"), std::string::npos) << e;
@@ -104,18 +107,22 @@ TEST(ConfigFiles, BadValuesAndReferencesAreNamed)
 {
   writeTemp("m.yaml", "type: simplified\n");
   const std::string head = "antennas:\n  - {id: 0, frame: a, sensor_model_file: m.yaml}\n";
-  EXPECT_NE(loadError(writeTemp("c1.yaml", head + "estimate_point: median\n")).find("'estimate_point'"),
-            std::string::npos);
-  EXPECT_NE(loadError(writeTemp("c2.yaml", head + "publish_rate_hz: 0\n")).find("'publish_rate_hz'"),
-            std::string::npos);
+  EXPECT_NE(
+      loadError(writeTemp("c1.yaml", head + "estimate_point: median\n")).find("'estimate_point'"),
+      std::string::npos);
+  EXPECT_NE(
+      loadError(writeTemp("c2.yaml", head + "publish_rate_hz: 0\n")).find("'publish_rate_hz'"),
+      std::string::npos);
   EXPECT_NE(loadError(writeTemp("c3.yaml", head + "max_tracked_tags: 0\n")).find("c3.yaml"),
             std::string::npos);
-  const std::string missing_model =
-      loadError(writeTemp("c4.yaml", "antennas:\n  - {id: 0, frame: a, sensor_model_file: no.yaml}\n"));
+  const std::string missing_model = loadError(
+      writeTemp("c4.yaml", "antennas:\n  - {id: 0, frame: a, sensor_model_file: no.yaml}\n"));
   EXPECT_NE(missing_model.find("no.yaml"), std::string::npos) << missing_model;
-  const std::string twice = loadError(writeTemp(
-      "c5.yaml", "antennas:\n  - {id: 0, frame: a, sensor_model_file: m.yaml}\n"
-                 "  - {id: 0, frame: b, sensor_model_file: m.yaml}\n"));
+  const std::string twice =
+      loadError(writeTemp("c5.yaml",
+                          "antennas:\n  - {id: 0, frame: a, sensor_model_file: m.yaml}\n"
+                          "  - {id: 0, frame: b, sensor_model_file: m.yaml}\n"));
   EXPECT_NE(twice.find("'antennas[1].id'"), std::string::npos) << twice;
-  EXPECT_NE(loadError(writeTemp("c6.yaml", "map_frame: map\n")).find("'antennas'"), std::string::npos);
+  EXPECT_NE(loadError(writeTemp("c6.yaml", "map_frame: map\n")).find("'antennas'"),
+            std::string::npos);
 }

@@ -50,12 +50,13 @@ TEST(DetectionTrajectory, PosesAreEvenlySpacedAndTangent)
   p.alpha_rad = 45.0 * M_PI / 180.0;
   const std::vector<PathPose> path = detectionTrajectory(TPose2D(0.0, 0.0, 1.0), p);
   for (std::size_t i = 1; i < path.size(); ++i) {
-    const double d = std::hypot(path[i].pose.x - path[i - 1].pose.x, path[i].pose.y - path[i - 1].pose.y);
+    const double d =
+        std::hypot(path[i].pose.x - path[i - 1].pose.x, path[i].pose.y - path[i - 1].pose.y);
     EXPECT_LE(d, p.spacing_m + 1e-9);
     EXPECT_NEAR(path[i].s_m - path[i - 1].s_m, d, 1e-4);
     if (d > 1e-6) {
-      const double heading = std::atan2(path[i].pose.y - path[i - 1].pose.y,
-                                        path[i].pose.x - path[i - 1].pose.x);
+      const double heading =
+          std::atan2(path[i].pose.y - path[i - 1].pose.y, path[i].pose.x - path[i - 1].pose.x);
       const double mid = 0.5 * (path[i].pose.phi + path[i - 1].pose.phi);
       EXPECT_NEAR(std::remainder(heading - mid, 2 * M_PI), 0.0, 1e-3);
     }

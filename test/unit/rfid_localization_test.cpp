@@ -18,9 +18,7 @@ Figures run(const std::string& model_file, bool negative, double alpha_deg, int 
 {
   const SensorModelPtr model = loadSensorModel(std::string(RSN_SOURCE_DIR) + "/" + model_file);
   const RfidTruthModel truth{RfidTruthParams{}};
-  PassScenario scenario;
-  scenario.trajectory.alpha_rad = alpha_deg * M_PI / 180.0;
-  scenario.use_detection_trajectory = alpha_deg > 0.0;
+  const PassScenario scenario = passWithAlpha(alpha_deg);
   TrackerParams params;
   params.use_negative_information = negative;
   std::vector<double> errors, areas;

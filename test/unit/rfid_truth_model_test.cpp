@@ -1,6 +1,6 @@
 // The simulated reads' truth model: its physics, and that it is NOT the filter's model.
-#include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
 #include "rfid_stereo_nav/core/sim/rfid_truth_model.h"
+#include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
 
 #include <gtest/gtest.h>
 

@@ -12,7 +12,10 @@ namespace
 {
 
 /// A known detection probability in the antenna frame: 0.8 in a 2 x 1 m box, 0.05 elsewhere.
-double knownModel(double u, double v) { return (u > 0.5 && u < 2.5 && std::abs(v) < 0.5) ? 0.8 : 0.05; }
+double knownModel(double u, double v)
+{
+  return (u > 0.5 && u < 2.5 && std::abs(v) < 0.5) ? 0.8 : 0.05;
+}
 
 }  // namespace
 

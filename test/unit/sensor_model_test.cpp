@@ -65,7 +65,8 @@ TEST(SimplifiedSensorModel, RasterAgreesWithPerCellReferenceAtAnyPose)
     for (std::size_t cy = 0; cy < g.getSizeY(); ++cy) {
       for (std::size_t cx = 0; cx < g.getSizeX(); ++cx) {
         const double ref = 0.5 * referenceLogRatio(m, a, g.idx2x(cx), g.idx2y(cy), seen);
-        ASSERT_NEAR(*g.cellByIndex(cx, cy), ref, 1e-5) << "pose " << k << " cell " << cx << "," << cy;
+        ASSERT_NEAR(*g.cellByIndex(cx, cy), ref, 1e-5)
+            << "pose " << k << " cell " << cx << "," << cy;
       }
     }
   }

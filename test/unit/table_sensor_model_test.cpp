@@ -1,5 +1,5 @@
-#include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/rfid/table_sensor_model.h"
+#include "rfid_stereo_nav/core/common/yaml_params.h"
 
 #include <gtest/gtest.h>
 

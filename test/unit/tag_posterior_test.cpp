@@ -1,8 +1,8 @@
 // The Bayes update against values computed by hand and by an independent product-form
 // reference; the credible region; grid growth.
+#include "rfid_stereo_nav/core/rfid/tag_posterior.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
-#include "rfid_stereo_nav/core/rfid/tag_posterior.h"
 
 #include <gtest/gtest.h>
 
@@ -168,7 +168,8 @@ TEST(TagPosterior, MeanAndCovarianceOfAUniformRectangle)
   TagPosterior post(params, AntennaObservation{TPose2D(0.0, 0.0, 0.0), m, true});
   for (int k = 0; k < 3; ++k) post.update({TPose2D(0.0, 0.0, 0.0), m, true});
   const PosteriorSummary s = post.summarize();
-  // Nearly all mass in x in [0, 1], y in [-0.2, 0.2]: mean (0.5, 0), var_x = 1/12, var_y = 0.4^2/12.
+  // Nearly all mass in x in [0, 1], y in [-0.2, 0.2]: mean (0.5, 0), var_x = 1/12, var_y =
+  // 0.4^2/12.
   EXPECT_NEAR(s.mean_x_m, 0.5, 0.01);
   EXPECT_NEAR(s.mean_y_m, 0.0, 0.01);
   EXPECT_NEAR(s.cov_xx_m2, 1.0 / 12.0, 0.005);

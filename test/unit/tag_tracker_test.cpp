@@ -1,9 +1,9 @@
 // The tracker's handling of whole cycles: misses, lifecycle, capacity, and every kind of bad
 // input (counted, never applied, never corrupting a posterior).
-#include "rfid_stereo_nav/core/drivers/tag_memory.h"
-#include "rfid_stereo_nav/core/common/yaml_params.h"
-#include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
 #include "rfid_stereo_nav/core/rfid/tag_tracker.h"
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/drivers/tag_memory.h"
+#include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
 
 #include <gtest/gtest.h>
 

@@ -50,7 +50,8 @@ TEST(YamlParams, MissingRequiredKeyIsAnError)
 {
   const YamlParams p = fromText("x: 1");
   int v = 0;
-  EXPECT_NE(errorOf([&] { p.require("needed", v); }).find("'needed' is missing"), std::string::npos);
+  EXPECT_NE(errorOf([&] { p.require("needed", v); }).find("'needed' is missing"),
+            std::string::npos);
 }
 
 TEST(YamlParams, UnknownKeysAreReportedByFinish)
@@ -76,8 +77,9 @@ TEST(YamlParams, NestedKeysCarryTheirPath)
 
 TEST(YamlParams, MissingAndMalformedFilesAreNamed)
 {
-  EXPECT_NE(errorOf([] { YamlParams::loadFile("/nonexistent/x.yaml"); }).find("/nonexistent/x.yaml"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([] { YamlParams::loadFile("/nonexistent/x.yaml"); }).find("/nonexistent/x.yaml"),
+      std::string::npos);
   const std::string path = testing::TempDir() + "/broken.yaml";
   std::ofstream(path) << "a: [1, 2\n";
   EXPECT_NE(errorOf([&] { YamlParams::loadFile(path); }).find("not valid YAML"), std::string::npos);

@@ -24,8 +24,7 @@ YamlParams::YamlParams(YAML::Node node, std::string file, std::string key_prefix
       file_(std::move(file)),
       prefix_(std::move(key_prefix)),
       used_(std::make_shared<std::set<std::string>>())
-{
-}
+{}
 
 bool YamlParams::has(const std::string& key) const
 {

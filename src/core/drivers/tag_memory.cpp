@@ -65,10 +65,14 @@ std::int32_t millimetresI32(double metres, const char* field)
 const char* toString(TagKind kind)
 {
   switch (kind) {
-    case TagKind::kLandmark: return "landmark";
-    case TagKind::kObstacle: return "obstacle";
-    case TagKind::kPerson: return "person";
-    case TagKind::kUnknown: break;
+    case TagKind::kLandmark:
+      return "landmark";
+    case TagKind::kObstacle:
+      return "obstacle";
+    case TagKind::kPerson:
+      return "person";
+    case TagKind::kUnknown:
+      break;
   }
   return "unknown";
 }
@@ -76,13 +80,20 @@ const char* toString(TagKind kind)
 const char* toString(ObjectClass object_class)
 {
   switch (object_class) {
-    case ObjectClass::kChair: return "chair";
-    case ObjectClass::kTable: return "table";
-    case ObjectClass::kPerson: return "person";
-    case ObjectClass::kBox: return "box";
-    case ObjectClass::kWallLandmark: return "wall_landmark";
-    case ObjectClass::kDoor: return "door";
-    case ObjectClass::kUnknown: break;
+    case ObjectClass::kChair:
+      return "chair";
+    case ObjectClass::kTable:
+      return "table";
+    case ObjectClass::kPerson:
+      return "person";
+    case ObjectClass::kBox:
+      return "box";
+    case ObjectClass::kWallLandmark:
+      return "wall_landmark";
+    case ObjectClass::kDoor:
+      return "door";
+    case ObjectClass::kUnknown:
+      break;
   }
   return "unknown";
 }
@@ -90,13 +101,20 @@ const char* toString(ObjectClass object_class)
 const char* toString(TagMemoryStatus status)
 {
   switch (status) {
-    case TagMemoryStatus::kOk: return "ok";
-    case TagMemoryStatus::kBlank: return "blank";
-    case TagMemoryStatus::kWrongSize: return "wrong size";
-    case TagMemoryStatus::kBadMagic: return "not this project's layout";
-    case TagMemoryStatus::kBadVersion: return "unknown layout version";
-    case TagMemoryStatus::kBadChecksum: return "checksum mismatch";
-    case TagMemoryStatus::kBadField: return "field out of range";
+    case TagMemoryStatus::kOk:
+      return "ok";
+    case TagMemoryStatus::kBlank:
+      return "blank";
+    case TagMemoryStatus::kWrongSize:
+      return "wrong size";
+    case TagMemoryStatus::kBadMagic:
+      return "not this project's layout";
+    case TagMemoryStatus::kBadVersion:
+      return "unknown layout version";
+    case TagMemoryStatus::kBadChecksum:
+      return "checksum mismatch";
+    case TagMemoryStatus::kBadField:
+      return "field out of range";
   }
   return "?";
 }
@@ -167,8 +185,7 @@ TagMemoryStatus decodeTagMemory(const std::vector<std::uint8_t>& b, TagDescripti
   const auto label_begin = b.begin() + kLabel;
   const auto label_end = std::find(label_begin, label_begin + kLabelBytes, 0);
   d.label.assign(label_begin, label_end);
-  if (!std::all_of(d.label.begin(), d.label.end(),
-                   [](char c) { return c >= 0x20 && c < 0x7F; })) {
+  if (!std::all_of(d.label.begin(), d.label.end(), [](char c) { return c >= 0x20 && c < 0x7F; })) {
     return TagMemoryStatus::kBadField;
   }
   out = d;

@@ -53,7 +53,8 @@ std::vector<InventoryCycle> readCyclesCsv(std::istream& in, const std::string& s
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string where = source + ": line " + std::to_string(line_no);
     const std::vector<std::string> f = splitCsv(line);
-    if (f.size() != 6) throw ConfigError(where + ": expected 6 fields, got " + std::to_string(f.size()));
+    if (f.size() != 6)
+      throw ConfigError(where + ": expected 6 fields, got " + std::to_string(f.size()));
     const double t = parseNumber(f[0], where);
     const mrpt::math::TPose2D pose(parseNumber(f[1], where), parseNumber(f[2], where),
                                    parseNumber(f[3], where));

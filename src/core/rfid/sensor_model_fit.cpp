@@ -104,8 +104,8 @@ SensorTable TableModelFitter::fit() const
   const std::vector<double> total = blur(total_, size_x_, size_y_, params_.smoothing_sigma_cells);
   t.p_seen.resize(seen.size());
   for (std::size_t i = 0; i < seen.size(); ++i) {
-    const double p = (seen[i] + params_.prior_strength * t.p_outside) /
-                     (total[i] + params_.prior_strength);
+    const double p =
+        (seen[i] + params_.prior_strength * t.p_outside) / (total[i] + params_.prior_strength);
     t.p_seen[i] = std::clamp(p, params_.p_min, params_.p_max);
   }
   return t;

@@ -16,13 +16,12 @@ void SensorTable::validate(const std::string& context) const
   if (size_x <= 0 || size_y <= 0) bad("size_x and size_y must be > 0");
   if (!std::isfinite(x_min_m) || !std::isfinite(y_min_m)) bad("x_min_m, y_min_m must be finite");
   if (p_seen.size() != static_cast<std::size_t>(size_x) * static_cast<std::size_t>(size_y)) {
-    bad("p_seen has " + std::to_string(p_seen.size()) + " values, size_x * size_y = " +
-        std::to_string(size_x * size_y));
+    bad("p_seen has " + std::to_string(p_seen.size()) +
+        " values, size_x * size_y = " + std::to_string(size_x * size_y));
   }
   for (std::size_t i = 0; i < p_seen.size(); ++i) {
     if (!(p_seen[i] > 0.0 && p_seen[i] < 1.0)) {
-      bad("p_seen[" + std::to_string(i) + "] = " + std::to_string(p_seen[i]) +
-          " is not in (0, 1)");
+      bad("p_seen[" + std::to_string(i) + "] = " + std::to_string(p_seen[i]) + " is not in (0, 1)");
     }
   }
   if (!(p_outside > 0.0 && p_outside < 1.0)) bad("p_outside must be in (0, 1)");
@@ -108,8 +107,8 @@ double TableSensorModel::detectionProbability(double x_m, double y_m) const
   return i < 0 ? table_.p_outside : table_.p_seen[static_cast<std::size_t>(i)];
 }
 
-void TableSensorModel::addLogLikelihoodRatio(const mrpt::math::TPose2D& antenna_in_map,
-                                             bool seen, LogGrid& grid, float weight) const
+void TableSensorModel::addLogLikelihoodRatio(const mrpt::math::TPose2D& antenna_in_map, bool seen,
+                                             LogGrid& grid, float weight) const
 {
   const std::vector<float>& lut = seen ? log_ratio_seen_ : log_ratio_missed_;
   const double c = std::cos(antenna_in_map.phi);

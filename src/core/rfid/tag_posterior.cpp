@@ -54,10 +54,10 @@ TagPosterior::TagPosterior(const PosteriorParams& params, const AntennaObservati
   const double res = params_.cell_size_m;
   const double cx = 0.5 * (area.x_min + area.x_max);
   const double cy = 0.5 * (area.y_min + area.y_max);
-  const double side_x = std::min(params_.max_size_m,
-                                 std::max(params_.initial_size_m, area.x_max - area.x_min));
-  const double side_y = std::min(params_.max_size_m,
-                                 std::max(params_.initial_size_m, area.y_max - area.y_min));
+  const double side_x =
+      std::min(params_.max_size_m, std::max(params_.initial_size_m, area.x_max - area.x_min));
+  const double side_y =
+      std::min(params_.max_size_m, std::max(params_.initial_size_m, area.y_max - area.y_min));
   // Whole cells, aligned to multiples of the resolution so grids of different tags agree.
   const auto lo = [res](double v) { return res * std::floor(v / res); };
   const auto hi = [res](double v) { return res * std::ceil(v / res); };
@@ -307,8 +307,8 @@ void TagPosterior::maybeGrow()
   const int size_x = static_cast<int>(grid_.getSizeX());
   const int size_y = static_cast<int>(grid_.getSizeY());
   const std::size_t n = static_cast<std::size_t>(size_x) * static_cast<std::size_t>(size_y);
-  const float cut =
-      *std::max_element(data, data + n) + static_cast<float>(std::log(params_.growth_relative_probability));
+  const float cut = *std::max_element(data, data + n) +
+                    static_cast<float>(std::log(params_.growth_relative_probability));
   std::size_t count = 0;
   int cx_min = size_x, cx_max = -1, cy_min = size_y, cy_max = -1;
   for (int cy = 0; cy < size_y; ++cy) {

@@ -37,9 +37,12 @@ void TrackerParams::validate() const
 const char* toString(TagState state)
 {
   switch (state) {
-    case TagState::kTracking: return "tracking";
-    case TagState::kConverged: return "converged";
-    case TagState::kLost: return "lost";
+    case TagState::kTracking:
+      return "tracking";
+    case TagState::kConverged:
+      return "converged";
+    case TagState::kLost:
+      return "lost";
   }
   return "?";
 }
@@ -94,8 +97,9 @@ void TagTracker::process(const InventoryCycle& cycle, std::vector<std::string>* 
       note(problems, "antenna " + std::to_string(a.antenna) + " pose is not finite: ignored");
       continue;
     }
-    const bool duplicate = std::any_of(antennas.begin(), antennas.end(),
-                                       [&](const CycleAntenna& b) { return b.antenna == a.antenna; });
+    const bool duplicate =
+        std::any_of(antennas.begin(), antennas.end(),
+                    [&](const CycleAntenna& b) { return b.antenna == a.antenna; });
     if (!duplicate) antennas.push_back(a);
   }
   auto usable = [&](int antenna) {
@@ -156,8 +160,8 @@ void TagTracker::process(const InventoryCycle& cycle, std::vector<std::string>* 
     if (tags_.count(id)) continue;
     if (static_cast<int>(tags_.size()) >= params_.max_tracked_tags && !makeRoom(problems)) {
       ++counters_.tags_refused_capacity;
-      note(problems, "new tag " + id + " not tracked: " +
-                         std::to_string(params_.max_tracked_tags) + " tags tracked, none lost");
+      note(problems, "new tag " + id + " not tracked: " + std::to_string(params_.max_tracked_tags) +
+                         " tags tracked, none lost");
       continue;
     }
     createTrack(id, std::vector<int>(antennas_seeing.begin(), antennas_seeing.end()), antennas,
@@ -215,7 +219,8 @@ bool TagTracker::makeRoom(std::vector<std::string>* problems)
   auto oldest = tags_.end();
   for (auto it = tags_.begin(); it != tags_.end(); ++it) {
     if (last_stamp_s_ - it->second.estimate.last_seen_s <= params_.lost_timeout_s) continue;
-    if (oldest == tags_.end() || it->second.estimate.last_seen_s < oldest->second.estimate.last_seen_s) {
+    if (oldest == tags_.end() ||
+        it->second.estimate.last_seen_s < oldest->second.estimate.last_seen_s) {
       oldest = it;
     }
   }

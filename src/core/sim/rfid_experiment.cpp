@@ -45,6 +45,9 @@ double quantile(std::vector<double> values, double q)
   return values[lo] + (pos - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
-double median(std::vector<double> values) { return quantile(std::move(values), 0.5); }
+double median(std::vector<double> values)
+{
+  return quantile(std::move(values), 0.5);
+}
 
 }  // namespace rfid_stereo_nav::core

@@ -1,5 +1,7 @@
 #include "rfid_stereo_nav/core/sim/rfid_pass.h"
 
+#include "rfid_stereo_nav/core/common/json.h"
+
 #include <mrpt/math/TPose2D.h>
 
 #include <cmath>
@@ -48,6 +50,24 @@ mrpt::math::TPose2D compose(const mrpt::math::TPose2D& a, const mrpt::math::TPos
 }
 
 }  // namespace
+
+PassScenario passWithAlpha(double alpha_deg)
+{
+  PassScenario scenario;
+  scenario.use_detection_trajectory = alpha_deg > 0.0;
+  scenario.trajectory.alpha_rad = alpha_deg * M_PI / 180.0;
+  return scenario;
+}
+
+void writeTruthJson(const std::vector<TruthTag>& tags, std::ostream& out)
+{
+  out << "[";
+  for (std::size_t i = 0; i < tags.size(); ++i) {
+    out << (i ? ", " : "") << "{\"tag_id\": \"" << jsonEscape(tags[i].id)
+        << "\", \"x\": " << tags[i].x_m << ", \"y\": " << tags[i].y_m << "}";
+  }
+  out << "]\n";
+}
 
 RfidRecording simulatePass(const PassScenario& sc, const RfidTruthModel& truth, std::uint64_t seed)
 {

@@ -10,7 +10,10 @@ namespace rfid_stereo_nav::core
 namespace
 {
 
-double logistic(double z) { return 1.0 / (1.0 + std::exp(-z)); }
+double logistic(double z)
+{
+  return 1.0 / (1.0 + std::exp(-z));
+}
 
 }  // namespace
 
@@ -65,7 +68,8 @@ double RfidTruthModel::detectionProbability(const TruthTag& tag,
 
   double p_front = 0.0;
   if (std::abs(off_axis) < M_PI / 2) {
-    const double range = params_.range_m * scale * std::pow(std::cos(off_axis), params_.lobe_exponent);
+    const double range =
+        params_.range_m * scale * std::pow(std::cos(off_axis), params_.lobe_exponent);
     p_front = params_.p_max * logistic((range - d) / params_.edge_width_m);
   }
   double p_back = 0.0;

@@ -50,7 +50,8 @@ void forEachRowSpanInBox(const LogGrid& grid, const mrpt::math::TPose2D& antenna
       y_hi = std::max(y_hi, y);
     }
   }
-  const int cy_begin = std::max(0, static_cast<int>(std::ceil((y_lo - grid.getYMin()) / res - 0.5)));
+  const int cy_begin =
+      std::max(0, static_cast<int>(std::ceil((y_lo - grid.getYMin()) / res - 0.5)));
   const int cy_end =
       std::min(size_y, static_cast<int>(std::floor((y_hi - grid.getYMin()) / res - 0.5)) + 1);
 

@@ -34,8 +34,8 @@ class SimplifiedSensorModel : public SensorModel
   double outsideProbability() const override { return params_.p_outside; }
   AntennaBox support() const override { return box_; }
   AntennaBox majorArea() const override { return box_; }
-  void addLogLikelihoodRatio(const mrpt::math::TPose2D& antenna_in_map, bool seen,
-                             LogGrid& grid, float weight = 1.0f) const override;
+  void addLogLikelihoodRatio(const mrpt::math::TPose2D& antenna_in_map, bool seen, LogGrid& grid,
+                             float weight = 1.0f) const override;
   double maxAbsLogRatio() const override;
   std::string describe() const override;
 

@@ -40,8 +40,8 @@ class TableSensorModel : public SensorModel
   AntennaBox support() const override { return box_; }
   /// Bounding box of the cells whose P(seen) is at least half the table's largest.
   AntennaBox majorArea() const override { return major_; }
-  void addLogLikelihoodRatio(const mrpt::math::TPose2D& antenna_in_map, bool seen,
-                             LogGrid& grid, float weight = 1.0f) const override;
+  void addLogLikelihoodRatio(const mrpt::math::TPose2D& antenna_in_map, bool seen, LogGrid& grid,
+                             float weight = 1.0f) const override;
   double maxAbsLogRatio() const override { return max_abs_log_ratio_; }
   std::string describe() const override;
 

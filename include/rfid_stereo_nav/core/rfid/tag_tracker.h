@@ -104,16 +104,16 @@ struct TagEstimate
 struct InputCounters
 {
   std::uint64_t cycles_accepted = 0;
-  std::uint64_t cycles_bad_stamp = 0;         ///< NaN/inf stamp: cycle dropped
-  std::uint64_t cycles_stamp_backwards = 0;   ///< stamp <= previous: cycle dropped
-  std::uint64_t antennas_bad_pose = 0;        ///< NaN/inf pose: antenna treated as silent
-  std::uint64_t antennas_unknown = 0;         ///< antenna id without a model: ignored
-  std::uint64_t reads_unknown_antenna = 0;    ///< read by an antenna not usable this cycle
-  std::uint64_t reads_empty_id = 0;           ///< read without a tag id: dropped
-  std::uint64_t reads_bad_rssi = 0;           ///< NaN/inf signal strength: rssi ignored
-  std::uint64_t reads_bad_memory = 0;         ///< memory failing its checks: memory ignored
-  std::uint64_t tags_refused_capacity = 0;    ///< new tag not tracked: max_tracked_tags
-  std::uint64_t tags_evicted = 0;             ///< lost tag dropped to make room
+  std::uint64_t cycles_bad_stamp = 0;        ///< NaN/inf stamp: cycle dropped
+  std::uint64_t cycles_stamp_backwards = 0;  ///< stamp <= previous: cycle dropped
+  std::uint64_t antennas_bad_pose = 0;       ///< NaN/inf pose: antenna treated as silent
+  std::uint64_t antennas_unknown = 0;        ///< antenna id without a model: ignored
+  std::uint64_t reads_unknown_antenna = 0;   ///< read by an antenna not usable this cycle
+  std::uint64_t reads_empty_id = 0;          ///< read without a tag id: dropped
+  std::uint64_t reads_bad_rssi = 0;          ///< NaN/inf signal strength: rssi ignored
+  std::uint64_t reads_bad_memory = 0;        ///< memory failing its checks: memory ignored
+  std::uint64_t tags_refused_capacity = 0;   ///< new tag not tracked: max_tracked_tags
+  std::uint64_t tags_evicted = 0;            ///< lost tag dropped to make room
 
   std::uint64_t dropped() const;
 };

@@ -9,10 +9,10 @@ namespace rfid_stereo_nav::core
 /// Score of one tag after a whole recording.
 struct PassScore
 {
-  bool detected = false;        ///< the tag was tracked at all
-  double error_m = 0.0;         ///< distance of the reported position from the truth [m]
-  double area_m2 = 0.0;         ///< credible region [m^2]
-  bool covered = false;         ///< the truth lies inside the credible region
+  bool detected = false;  ///< the tag was tracked at all
+  double error_m = 0.0;   ///< distance of the reported position from the truth [m]
+  double area_m2 = 0.0;   ///< credible region [m^2]
+  bool covered = false;   ///< the truth lies inside the credible region
   std::size_t updates = 0;
 };
 

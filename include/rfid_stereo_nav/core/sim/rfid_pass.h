@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <ostream>
 #include <vector>
 
 namespace rfid_stereo_nav::core
@@ -15,9 +16,9 @@ namespace rfid_stereo_nav::core
 /// One simulated inventory cycle: what the filter gets, and the truth beside it.
 struct RecordedCycle
 {
-  InventoryCycle cycle;               ///< antenna poses as the robot believes them
-  mrpt::math::TPose2D true_robot;     ///< base_link in the map frame, true
-  mrpt::math::TPose2D reported_robot; ///< base_link in the map frame, as localised
+  InventoryCycle cycle;                ///< antenna poses as the robot believes them
+  mrpt::math::TPose2D true_robot;      ///< base_link in the map frame, true
+  mrpt::math::TPose2D reported_robot;  ///< base_link in the map frame, as localised
 };
 
 struct RfidRecording
@@ -62,6 +63,9 @@ struct PassScenario
   int memory_every = 10;
 };
 
+/// The default pass with the detection trajectory at @p alpha_deg [deg] (0: straight on).
+PassScenario passWithAlpha(double alpha_deg);
+
 /// One pass; everything random is drawn from @p seed.
 RfidRecording simulatePass(const PassScenario& scenario, const RfidTruthModel& truth,
                            std::uint64_t seed);
@@ -87,5 +91,8 @@ struct CalibrationScenario
 
 RfidRecording simulateCalibration(const CalibrationScenario& scenario, const RfidTruthModel& truth,
                                   std::uint64_t seed);
+
+/// The true tag positions as JSON: [{"tag_id": ..., "x": ..., "y": ...}] (map frame, m).
+void writeTruthJson(const std::vector<TruthTag>& tags, std::ostream& out);
 
 }  // namespace rfid_stereo_nav::core
