@@ -53,8 +53,9 @@ target_link_libraries(rfid_stereo_nav_core_common PUBLIC yaml-cpp)
 rsn_strict(rfid_stereo_nav_core_common)
 
 add_library(rfid_stereo_nav_core_drivers
+  src/core/drivers/serial_port.cpp
   src/core/drivers/tag_memory.cpp)
-target_link_libraries(rfid_stereo_nav_core_drivers PUBLIC rfid_stereo_nav_core_common)
+target_link_libraries(rfid_stereo_nav_core_drivers PUBLIC rfid_stereo_nav_core_common util)
 rsn_strict(rfid_stereo_nav_core_drivers)
 
 add_library(rfid_stereo_nav_core_rfid
@@ -117,7 +118,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   set(RSN_UNIT_TESTS
-    crc16 yaml_params tag_memory detection_buffer sensor_model table_sensor_model
+    crc16 yaml_params tag_memory serial_port detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
     rfid_truth_model config_files rfid_localization)
   foreach(t ${RSN_UNIT_TESTS})
