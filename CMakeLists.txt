@@ -58,6 +58,12 @@ add_library(rfid_stereo_nav_core_drivers
 target_link_libraries(rfid_stereo_nav_core_drivers PUBLIC rfid_stereo_nav_core_common util)
 rsn_strict(rfid_stereo_nav_core_drivers)
 
+add_library(rfid_stereo_nav_core_base
+  src/core/base/diff_drive.cpp
+  src/core/base/odometry.cpp)
+target_link_libraries(rfid_stereo_nav_core_base PUBLIC rfid_stereo_nav_core_common)
+rsn_strict(rfid_stereo_nav_core_base)
+
 add_library(rfid_stereo_nav_core_rfid
   src/core/rfid/cycle_csv.cpp
   src/core/rfid/detection_buffer.cpp
@@ -118,13 +124,14 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   set(RSN_UNIT_TESTS
-    crc16 yaml_params tag_memory serial_port detection_buffer sensor_model table_sensor_model
+    crc16 yaml_params tag_memory serial_port diff_drive odometry detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
     rfid_truth_model config_files rfid_localization)
   foreach(t ${RSN_UNIT_TESTS})
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${t}_test rfid_stereo_nav_core_sim ${GTEST_MAIN_LIBRARIES})
+    target_link_libraries(${t}_test rfid_stereo_nav_core_sim rfid_stereo_nav_core_base
+      ${GTEST_MAIN_LIBRARIES})
     target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rsn_strict(${t}_test)
   endforeach()
