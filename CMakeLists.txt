@@ -134,7 +134,10 @@ if(CATKIN_ENABLE_TESTING)
       ${GTEST_MAIN_LIBRARIES})
     target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rsn_strict(${t}_test)
+    list(APPEND RSN_CORE_TEST_TARGETS ${t}_test)
   endforeach()
+  # The ROS-free unit tests alone, for the sanitizer build (scripts/test).
+  add_custom_target(core_unit_tests DEPENDS ${RSN_CORE_TEST_TARGETS})
 
   # Generic rostest checkers (gtest executables, not tests of their own).
   foreach(checker tag_estimate_checker rosout_checker)
