@@ -59,6 +59,7 @@ target_link_libraries(rfid_stereo_nav_core_drivers PUBLIC rfid_stereo_nav_core_c
 rsn_strict(rfid_stereo_nav_core_drivers)
 
 add_library(rfid_stereo_nav_core_base
+  src/core/base/base_controller.cpp
   src/core/base/diff_drive.cpp
   src/core/base/odometry.cpp)
 target_link_libraries(rfid_stereo_nav_core_base PUBLIC rfid_stereo_nav_core_common)
@@ -124,7 +125,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   set(RSN_UNIT_TESTS
-    crc16 yaml_params tag_memory serial_port diff_drive odometry detection_buffer sensor_model table_sensor_model
+    crc16 yaml_params tag_memory serial_port diff_drive odometry base_controller detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
     rfid_truth_model config_files rfid_localization)
   foreach(t ${RSN_UNIT_TESTS})
