@@ -15,7 +15,8 @@ endif()
 
 set(RSN_CATKIN_COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs visualization_msgs
-  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs rosbag message_generation)
+  diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs rosbag std_srvs
+  message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RSN_CATKIN_COMPONENTS})
 find_package(mrpt-containers REQUIRED)
 find_package(mrpt-math REQUIRED)
@@ -53,16 +54,24 @@ target_link_libraries(rfid_stereo_nav_core_common PUBLIC yaml-cpp)
 rsn_strict(rfid_stereo_nav_core_common)
 
 add_library(rfid_stereo_nav_core_drivers
+  src/core/drivers/des_amplifier.cpp
+  src/core/drivers/des_protocol.cpp
+  src/core/drivers/rfid_protocol.cpp
+  src/core/drivers/rfid_reader.cpp
+  src/core/drivers/rfid_reader_config.cpp
   src/core/drivers/serial_port.cpp
-  src/core/drivers/tag_memory.cpp)
+  src/core/drivers/tag_memory.cpp
+  src/core/drivers/tag_registry.cpp)
 target_link_libraries(rfid_stereo_nav_core_drivers PUBLIC rfid_stereo_nav_core_common util)
 rsn_strict(rfid_stereo_nav_core_drivers)
 
 add_library(rfid_stereo_nav_core_base
   src/core/base/base_controller.cpp
+  src/core/base/base_driver_config.cpp
+  src/core/base/des_motor_amplifier.cpp
   src/core/base/diff_drive.cpp
   src/core/base/odometry.cpp)
-target_link_libraries(rfid_stereo_nav_core_base PUBLIC rfid_stereo_nav_core_common)
+target_link_libraries(rfid_stereo_nav_core_base PUBLIC rfid_stereo_nav_core_drivers)
 rsn_strict(rfid_stereo_nav_core_base)
 
 add_library(rfid_stereo_nav_core_rfid
@@ -81,7 +90,10 @@ target_link_libraries(rfid_stereo_nav_core_rfid PUBLIC
 rsn_strict(rfid_stereo_nav_core_rfid)
 
 add_library(rfid_stereo_nav_core_sim
+  src/core/sim/des_simulator.cpp
+  src/core/sim/device_server.cpp
   src/core/sim/rfid_pass.cpp
+  src/core/sim/rfid_reader_simulator.cpp
   src/core/sim/rfid_truth_model.cpp
   src/core/sim/rfid_experiment.cpp)
 target_link_libraries(rfid_stereo_nav_core_sim PUBLIC rfid_stereo_nav_core_rfid)
@@ -91,12 +103,15 @@ rsn_strict(rfid_stereo_nav_core_sim)
 add_library(rfid_stereo_nav_ros
   src/ros/conversions.cpp
   src/ros/inventory_conversions.cpp)
-target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid ${catkin_LIBRARIES})
+target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid rfid_stereo_nav_core_base
+  ${catkin_LIBRARIES})
 add_dependencies(rfid_stereo_nav_ros ${PROJECT_NAME}_generate_messages_cpp)
 rsn_strict(rfid_stereo_nav_ros)
 
 # ---------------------------------------------------------------- nodelets (one plugin library)
 add_library(rfid_stereo_nav_nodelets
+  src/nodelets/base_driver_nodelet.cpp
+  src/nodelets/rfid_reader_nodelet.cpp
   src/nodelets/tag_localizer_nodelet.cpp)
 target_link_libraries(rfid_stereo_nav_nodelets PUBLIC rfid_stereo_nav_ros ${catkin_LIBRARIES})
 rsn_strict(rfid_stereo_nav_nodelets)
@@ -112,6 +127,7 @@ rsn_tool(fit_sensor_model rfid_stereo_nav_core_rfid)
 rsn_tool(simulate_rfid rfid_stereo_nav_core_sim)
 rsn_tool(eval_rfid rfid_stereo_nav_core_sim)
 rsn_tool(make_rfid_bag rfid_stereo_nav_core_sim rfid_stereo_nav_ros)
+rsn_tool(tag_memory rfid_stereo_nav_core_drivers)
 
 # ---------------------------------------------------------------- benchmarks
 if(benchmark_FOUND)
@@ -125,7 +141,9 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   set(RSN_UNIT_TESTS
-    crc16 yaml_params tag_memory serial_port diff_drive odometry base_controller detection_buffer sensor_model table_sensor_model
+    crc16 yaml_params tag_memory serial_port des_protocol des_amplifier des_simulator
+    rfid_protocol rfid_reader tag_registry diff_drive odometry base_controller base_end_to_end
+    detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
     rfid_truth_model config_files rfid_localization)
   foreach(t ${RSN_UNIT_TESTS})

@@ -6,4 +6,18 @@
       poses in TF; publishes tag estimates, posterior grids and rviz markers.
     </description>
   </class>
+  <class name="rfid_stereo_nav/base_driver" type="rfid_stereo_nav::BaseDriverNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      Differential-drive base on two Maxon DES 50/5 amplifiers (one serial port each):
+      cmd_vel with watchdog and emergency stop, odometry and TF, diagnostics, reconnection.
+    </description>
+  </class>
+  <class name="rfid_stereo_nav/rfid_reader" type="rfid_stereo_nav::RfidReaderNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      Driver of the RFID reader (serial): inventory cycles at a fixed rate published as
+      rfid/inventory, tag memories read on first sight, diagnostics, reconnection.
+    </description>
+  </class>
 </library>

@@ -29,6 +29,7 @@
   <depend>tf2_ros</depend>
   <depend>tf2_geometry_msgs</depend>
   <depend>rosbag</depend>
+  <depend>std_srvs</depend>
   <depend>mrpt2</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

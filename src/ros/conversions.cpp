@@ -167,4 +167,28 @@ mrpt::math::TPose2D toPose2D(const geometry_msgs::Transform& t)
   return mrpt::math::TPose2D(t.translation.x, t.translation.y, yaw);
 }
 
+geometry_msgs::Pose toPoseMsg(double x_m, double y_m, double yaw_rad)
+{
+  geometry_msgs::Pose p;
+  p.position.x = x_m;
+  p.position.y = y_m;
+  p.orientation.z = std::sin(0.5 * yaw_rad);
+  p.orientation.w = std::cos(0.5 * yaw_rad);
+  return p;
+}
+
+geometry_msgs::PoseWithCovariance::_covariance_type planarCovariance(const std::array<double, 9>& c)
+{
+  geometry_msgs::PoseWithCovariance::_covariance_type out{};
+  const int index[3] = {0, 1, 5};  // x, y, yaw in the 6-D order
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      out[static_cast<std::size_t>(index[i] * 6 + index[j])] =
+          c[static_cast<std::size_t>(i * 3 + j)];
+    }
+  }
+  for (const int k : {2, 3, 4}) out[static_cast<std::size_t>(k * 6 + k)] = 1e6;
+  return out;
+}
+
 }  // namespace rfid_stereo_nav

@@ -73,4 +73,24 @@ RfidInventory toMsg(const core::InventoryCycle& cycle, const std::string& frame_
   return m;
 }
 
+RfidInventory toMsg(const core::RfidCycle& cycle, const std::string& frame_id,
+                    const ros::Time& stamp)
+{
+  RfidInventory m;
+  m.header.stamp = stamp;
+  m.header.frame_id = frame_id;
+  m.cycle_duration_s = static_cast<float>(cycle.duration_s);
+  for (const int a : cycle.antennas) m.antennas.push_back(static_cast<std::uint8_t>(a));
+  for (const core::RfidTagRead& r : cycle.reads) {
+    RfidReading reading;
+    reading.tag_id = r.tag_id;
+    reading.antenna = static_cast<std::uint8_t>(r.antenna);
+    reading.rssi_valid = r.rssi_valid;
+    reading.rssi_dbm = static_cast<float>(r.rssi_dbm);
+    reading.memory = r.memory;
+    m.readings.push_back(std::move(reading));
+  }
+  return m;
+}
+
 }  // namespace rfid_stereo_nav

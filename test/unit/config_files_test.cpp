@@ -1,5 +1,7 @@
 // Every shipped YAML file loads; bad files fail naming the file and the key.
+#include "rfid_stereo_nav/core/base/base_driver_config.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/drivers/rfid_reader_config.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 
 #include <gtest/gtest.h>
@@ -61,6 +63,12 @@ TEST(ConfigFiles, EveryShippedConfigLoads)
       for (const AntennaConfig& a : c.antennas) EXPECT_NE(a.model, nullptr) << f;
     } else if (name.rfind("sensor_model", 0) == 0) {
       EXPECT_NO_THROW(loadSensorModel(f)) << f;
+    } else if (name == "base_driver.yaml") {
+      BaseDriverConfig c;
+      ASSERT_NO_THROW(c = loadBaseDriverConfig(f)) << f;
+      EXPECT_EQ(c.controller.drive.encoder_counts_per_rev, 2000) << "500 lines x 4 edges";
+    } else if (name == "rfid_reader.yaml") {
+      EXPECT_NO_THROW(loadRfidReaderConfig(f)) << f;
     } else {
       ADD_FAILURE() << f << ": no loader test knows this file; add one here";
     }

@@ -1,4 +1,7 @@
 #include "rfid_stereo_nav/core/drivers/tag_memory.h"
+#include "rfid_stereo_nav/core/common/crc16.h"
+
+#include <algorithm>
 
 #include <gtest/gtest.h>
 
@@ -104,4 +107,31 @@ TEST(TagMemory, ValuesThatDoNotFitAreRejected)
   d = chair();
   d.hue_max = 200;
   EXPECT_THROW(encodeTagMemory(d), std::invalid_argument);
+}
+
+TEST(TagMemory, OnlyTheCanonicalEncodingDecodes)
+{
+  // Memory that decodes must encode back to the same bytes (found by fuzz/tag_memory_fuzz).
+  const auto resealed = [](std::vector<std::uint8_t> b) {
+    const std::uint16_t crc = rfid_stereo_nav::core::crc16Xmodem(b.data(), 70);
+    b[70] = static_cast<std::uint8_t>(crc & 0xFF);
+    b[71] = static_cast<std::uint8_t>(crc >> 8);
+    return b;
+  };
+  const std::vector<std::uint8_t> good = bytesOf(chair());
+  TagDescription out;
+  std::vector<std::uint8_t> b = good;
+  b[30] = 1;  // reserved
+  EXPECT_EQ(decodeTagMemory(resealed(b), out), TagMemoryStatus::kBadField);
+  b = good;
+  b[69] = 'x';  // after the label's NUL
+  EXPECT_EQ(decodeTagMemory(resealed(b), out), TagMemoryStatus::kBadField);
+  b = good;
+  std::fill(b.begin() + 32, b.begin() + 70, 'a');  // 38 characters, no NUL
+  EXPECT_EQ(decodeTagMemory(resealed(b), out), TagMemoryStatus::kBadField);
+  b = good;
+  b[16] = b[17] = b[18] = 0x00;
+  b[19] = 0x80;  // world x = INT32_MIN, which encode refuses
+  EXPECT_EQ(decodeTagMemory(resealed(b), out), TagMemoryStatus::kBadField);
+  EXPECT_EQ(decodeTagMemory(resealed(good), out), TagMemoryStatus::kOk);
 }

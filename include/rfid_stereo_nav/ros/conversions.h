@@ -3,12 +3,15 @@
 
 #include "rfid_stereo_nav/core/rfid/tag_tracker.h"
 
+#include <geometry_msgs/Pose.h>
+#include <geometry_msgs/PoseWithCovariance.h>
 #include <geometry_msgs/Transform.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <rfid_stereo_nav/TagEstimate.h>
 #include <ros/time.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <array>
 #include <string>
 
 namespace rfid_stereo_nav
@@ -41,5 +44,15 @@ std::string rosNameForTag(const std::string& tag_id);
 
 /// The planar pose (x, y, yaw) of a 3-D transform [m, rad].
 mrpt::math::TPose2D toPose2D(const geometry_msgs::Transform& transform);
+
+/// A planar pose as a 3-D pose (z = 0, rotation about z by @p yaw_rad) [m, rad].
+geometry_msgs::Pose toPoseMsg(double x_m, double y_m, double yaw_rad);
+
+/**
+ * The 6x6 covariance (x, y, z, roll, pitch, yaw) of a planar pose from its 3x3 covariance
+ * over (x, y, yaw), row-major; the unobserved z, roll, pitch get 1e6.
+ */
+geometry_msgs::PoseWithCovariance::_covariance_type planarCovariance(
+    const std::array<double, 9>& xy_yaw);
 
 }  // namespace rfid_stereo_nav

@@ -1,6 +1,7 @@
 // RfidInventory messages <-> core inventory cycles, with the antenna poses from TF.
 #pragma once
 
+#include "rfid_stereo_nav/core/drivers/rfid_reader.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 
 #include <rfid_stereo_nav/RfidInventory.h>
@@ -34,5 +35,9 @@ core::InventoryCycle toCycle(const RfidInventory& msg, std::vector<core::CycleAn
 /// The message of @p cycle (antenna poses are not part of it: they come from TF).
 RfidInventory toMsg(const core::InventoryCycle& cycle, const std::string& frame_id,
                     double cycle_duration_s);
+
+/// The message of a cycle the reader driver ran, stamped @p stamp (the end of the cycle).
+RfidInventory toMsg(const core::RfidCycle& cycle, const std::string& frame_id,
+                    const ros::Time& stamp);
 
 }  // namespace rfid_stereo_nav

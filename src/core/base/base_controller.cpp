@@ -42,7 +42,9 @@ BaseController::BaseController(const BaseControllerParams& params, MotorAmplifie
       drive_(params.drive),
       odometry_(drive_, params.odometry),
       left_amp_(left),
-      right_amp_(right)
+      right_amp_(right),
+      left_state_(Backoff(params.reconnect_initial_s, params.reconnect_max_s)),
+      right_state_(Backoff(params.reconnect_initial_s, params.reconnect_max_s))
 {
   params_.validate();
 }
@@ -61,19 +63,17 @@ void BaseController::setEmergencyStop(bool engaged)
 
 void BaseController::connectIfDue(MotorAmplifier& amp, SideState& side, double now_s)
 {
-  if (side.connected || now_s < side.next_attempt_s) return;
+  if (side.connected || !side.backoff.due(now_s)) return;
   std::string why;
   if (amp.connect(&why)) {
     side.connected = true;
     side.consecutive_failures = 0;
-    side.backoff_s = 0.0;
+    side.backoff.succeeded();
     // A reconnected amplifier may have restarted its counter.
     odometry_.resetCounters();
     return;
   }
-  side.backoff_s = side.backoff_s > 0.0 ? std::min(params_.reconnect_max_s, 2.0 * side.backoff_s)
-                                        : params_.reconnect_initial_s;
-  side.next_attempt_s = now_s + side.backoff_s;
+  side.backoff.failed(now_s);
   side.last_problem = why;
 }
 
@@ -84,8 +84,9 @@ void BaseController::fail(MotorAmplifier& amp, SideState& side, double now_s,
   if (++side.consecutive_failures < params_.max_consecutive_failures) return;
   amp.disconnect();
   side.connected = false;
-  side.backoff_s = params_.reconnect_initial_s;
-  side.next_attempt_s = now_s + side.backoff_s;
+  // Lost now: the first reconnection attempt after the initial wait.
+  side.backoff.succeeded();
+  side.backoff.failed(now_s);
 }
 
 bool BaseController::send(MotorAmplifier& amp, SideState& side, double rpm, double now_s)
@@ -121,8 +122,12 @@ void BaseController::step(double now_s)
     }
   }
 
-  const bool healthy = left_state_.connected && right_state_.connected &&
-                       !left_state_.status.error && !right_state_.status.error;
+  // One failed exchange already means the line is in doubt: both motors stop until it
+  // answers again or is declared lost and reconnected.
+  const auto sound = [](const SideState& side) {
+    return side.connected && side.consecutive_failures == 0 && !side.status.error;
+  };
+  const bool healthy = sound(left_state_) && sound(right_state_);
   if (emergency_stop_) {
     mode_ = BaseMode::kEmergencyStop;
   } else if (!healthy) {
@@ -145,14 +150,12 @@ void BaseController::step(double now_s)
     if (right_ok) send(right_amp_, right_state_, 0.0, now_s);
   }
 
+  // Only sides that just answered are read: a dead line must not block the loop twice.
   std::int32_t left_counts = 0, right_counts = 0;
-  const bool left_read = left_state_.connected && left_amp_.readEncoder(left_counts);
-  const bool right_read = right_state_.connected && right_amp_.readEncoder(right_counts);
-  if (left_state_.connected && !left_read)
-    fail(left_amp_, left_state_, now_s, "encoder not readable");
-  if (right_state_.connected && !right_read) {
-    fail(right_amp_, right_state_, now_s, "encoder not readable");
-  }
+  const bool left_read = left_ok && left_amp_.readEncoder(left_counts);
+  const bool right_read = right_ok && right_amp_.readEncoder(right_counts);
+  if (left_ok && !left_read) fail(left_amp_, left_state_, now_s, "encoder not readable");
+  if (right_ok && !right_read) fail(right_amp_, right_state_, now_s, "encoder not readable");
   // The counters are cumulative: a missed read loses nothing, the next delta spans the gap.
   if (left_read && right_read) odometry_.update(left_counts, right_counts, now_s);
 }

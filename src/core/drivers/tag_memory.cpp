@@ -16,7 +16,7 @@ namespace
 constexpr std::size_t kMagic = 0, kVersion = 1, kKind = 2, kClass = 3, kHueMin = 4, kHueMax = 5,
                       kSatMin = 6, kValMin = 7, kLength = 8, kWidth = 10, kRadius = 12,
                       kHeight = 14, kWorldX = 16, kWorldY = 20, kWorldZ = 24, kNode = 28,
-                      kNodeIndex = 29, kLabel = 32, kLabelBytes = 38, kCrc = 70;
+                      kNodeIndex = 29, kReserved = 30, kLabel = 32, kLabelBytes = 38, kCrc = 70;
 
 void putU16(std::array<std::uint8_t, kTagMemoryBytes>& b, std::size_t at, std::uint16_t v)
 {
@@ -163,7 +163,10 @@ TagMemoryStatus decodeTagMemory(const std::vector<std::uint8_t>& b, TagDescripti
   if (crc16Xmodem(b.data(), kCrc) != getU16(b, kCrc)) return TagMemoryStatus::kBadChecksum;
   if (b[kKind] > static_cast<std::uint8_t>(TagKind::kPerson) ||
       b[kClass] > static_cast<std::uint8_t>(ObjectClass::kDoor) || b[kHueMin] > 179 ||
-      b[kHueMax] > 179 || b[kNodeIndex] > 4) {
+      b[kHueMax] > 179 || b[kNodeIndex] > 4 ||
+      getI32(b, kWorldX) == std::numeric_limits<std::int32_t>::min() ||
+      getI32(b, kWorldY) == std::numeric_limits<std::int32_t>::min() ||
+      getI32(b, kWorldZ) == std::numeric_limits<std::int32_t>::min()) {
     return TagMemoryStatus::kBadField;
   }
   TagDescription d;
@@ -184,6 +187,12 @@ TagMemoryStatus decodeTagMemory(const std::vector<std::uint8_t>& b, TagDescripti
   d.node_index = b[kNodeIndex];
   const auto label_begin = b.begin() + kLabel;
   const auto label_end = std::find(label_begin, label_begin + kLabelBytes, 0);
+  // Only the one canonical encoding decodes: reserved bytes zero, the label NUL-terminated
+  // and NUL-padded.
+  if (b[kReserved] != 0 || b[kReserved + 1] != 0 || label_end == label_begin + kLabelBytes ||
+      !std::all_of(label_end, label_begin + kLabelBytes, [](std::uint8_t v) { return v == 0; })) {
+    return TagMemoryStatus::kBadField;
+  }
   d.label.assign(label_begin, label_end);
   if (!std::all_of(d.label.begin(), d.label.end(), [](char c) { return c >= 0x20 && c < 0x7F; })) {
     return TagMemoryStatus::kBadField;

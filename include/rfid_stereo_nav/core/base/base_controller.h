@@ -5,6 +5,7 @@
 #include "rfid_stereo_nav/core/base/diff_drive.h"
 #include "rfid_stereo_nav/core/base/motor_amplifier.h"
 #include "rfid_stereo_nav/core/base/odometry.h"
+#include "rfid_stereo_nav/core/common/backoff.h"
 
 #include <string>
 
@@ -41,10 +42,10 @@ const char* toString(BaseMode mode);
 /// One amplifier as the controller sees it.
 struct SideState
 {
+  explicit SideState(const Backoff& b) : backoff(b) {}
   bool connected = false;
   int consecutive_failures = 0;
-  double next_attempt_s = 0.0;
-  double backoff_s = 0.0;
+  Backoff backoff;
   std::string last_problem;
   AmplifierStatus status;
   double last_rpm_sent = 0.0;
