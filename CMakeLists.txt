@@ -61,6 +61,7 @@ add_library(rfid_stereo_nav_core_drivers
   src/core/drivers/rfid_reader_config.cpp
   src/core/drivers/serial_port.cpp
   src/core/drivers/tag_memory.cpp
+  src/core/drivers/tag_memory_cache.cpp
   src/core/drivers/tag_registry.cpp)
 target_link_libraries(rfid_stereo_nav_core_drivers PUBLIC rfid_stereo_nav_core_common util)
 rsn_strict(rfid_stereo_nav_core_drivers)
@@ -128,12 +129,18 @@ rsn_tool(simulate_rfid rfid_stereo_nav_core_sim)
 rsn_tool(eval_rfid rfid_stereo_nav_core_sim)
 rsn_tool(make_rfid_bag rfid_stereo_nav_core_sim rfid_stereo_nav_ros)
 rsn_tool(tag_memory rfid_stereo_nav_core_drivers)
+rsn_tool(sim_devices rfid_stereo_nav_core_sim)
 
 # ---------------------------------------------------------------- benchmarks
 if(benchmark_FOUND)
   add_executable(rfid_bench bench/rfid_bench.cpp)
   target_link_libraries(rfid_bench rfid_stereo_nav_core_sim benchmark::benchmark)
   target_compile_definitions(rfid_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_executable(drivers_bench bench/drivers_bench.cpp)
+  target_link_libraries(drivers_bench rfid_stereo_nav_core_sim rfid_stereo_nav_core_base
+    benchmark::benchmark)
+  target_compile_definitions(drivers_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  rsn_strict(drivers_bench)
   rsn_strict(rfid_bench)
 endif()
 
@@ -142,7 +149,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   set(RSN_UNIT_TESTS
     crc16 yaml_params tag_memory serial_port des_protocol des_amplifier des_simulator
-    rfid_protocol rfid_reader tag_registry diff_drive odometry base_controller base_end_to_end
+    rfid_protocol rfid_reader tag_registry tag_memory_cache diff_drive odometry base_controller base_end_to_end
     detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
     rfid_truth_model config_files rfid_localization)
@@ -159,7 +166,7 @@ if(CATKIN_ENABLE_TESTING)
   add_custom_target(core_unit_tests DEPENDS ${RSN_CORE_TEST_TARGETS})
 
   # Generic rostest checkers (gtest executables, not tests of their own).
-  foreach(checker tag_estimate_checker rosout_checker)
+  foreach(checker tag_estimate_checker rosout_checker driver_checker)
     catkin_add_executable_with_gtest(${checker} src/tools/${checker}.cpp EXCLUDE_FROM_ALL)
     target_link_libraries(${checker} rfid_stereo_nav_ros ${catkin_LIBRARIES})
     add_dependencies(tests ${checker})
@@ -171,5 +178,6 @@ if(CATKIN_ENABLE_TESTING)
   rsn_strict(ros_conversions_test)
 
   add_rostest(test/ros/tag_localizer_bag.test)
+  add_rostest(test/ros/drivers_sim_devices.test)
   add_rostest(test/ros/tag_localizer_bad_config.test)
 endif()

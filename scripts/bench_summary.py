@@ -7,16 +7,45 @@ import json
 import sys
 
 
-def medians(path):
+def medians(path, field=None):
+    """Median real time per benchmark [us], or the median of a counter or field."""
     data = json.load(open(path))
     out = {}
     for b in data["benchmarks"]:
         if b.get("aggregate_name", "median") != "median":
             continue
-        name = b.get("run_name", b["name"])
+        # Names carry options ("BM_X/iterations:1/real_time"): keep the function name and its
+        # argument only.
+        name = "/".join(p for p in b.get("run_name", b["name"]).split("/")
+                        if ":" not in p and p != "real_time")
+        if field:
+            if field in b:
+                out[name] = b[field]
+            continue
         scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}[b["time_unit"]]
         out[name] = b["real_time"] * scale  # microseconds
     return out
+
+
+def drivers(path):
+    rates = medians(path, "bytes_per_second")
+    cpu = medians(path, "cpu_fraction")
+    rows = [
+        ("DES answer parser, valid + garbage", rates["BM_DesParse"] / 1e6, "MB/s"),
+        ("rsn_v1 reader codec, valid + garbage", rates["BM_RfidParse"] / 1e6, "MB/s"),
+        ("tag memory decode, half corrupted", rates["BM_TagMemoryDecode"] / 1e6, "MB/s"),
+        ("50 Hz control loop, both amplifiers", 100.0 * cpu["BM_ControlLoopCpu"], "% of a core"),
+    ]
+    print("\n%-42s %12s" % ("benchmark (median, one core)", "value"))
+    for name, value, unit in rows:
+        print("%-42s %9.2f %s" % (name, value, unit))
+    print(json.dumps({
+        "parse_mb_per_s": round(min(rates["BM_DesParse"], rates["BM_RfidParse"]) / 1e6, 1),
+        "des_parse_mb_per_s": round(rates["BM_DesParse"] / 1e6, 1),
+        "rfid_parse_mb_per_s": round(rates["BM_RfidParse"] / 1e6, 1),
+        "tag_memory_decode_mb_per_s": round(rates["BM_TagMemoryDecode"] / 1e6, 1),
+        "control_loop_cpu_pct": round(100.0 * cpu["BM_ControlLoopCpu"], 3),
+    }))
 
 
 def rfid(m):
@@ -48,4 +77,7 @@ def rfid(m):
 
 
 if __name__ == "__main__":
-    {"rfid": rfid}[sys.argv[1]](medians(sys.argv[2]))
+    if sys.argv[1] == "drivers":
+        drivers(sys.argv[2])
+    else:
+        {"rfid": rfid}[sys.argv[1]](medians(sys.argv[2]))

@@ -16,6 +16,8 @@ antennas:
     frame: rfid_antenna_right
     sensor_model_file: sensor_model_table.yaml
 
+tag_registry_file: ../../maps/tag_registry.yaml  # descriptions of tags with blank memory
+
 use_negative_information: true  # update on misses too; false reproduces the paper
 pre_detection_history_s: 0.0    # misses of the last seconds before a first detection [s]
 max_tracked_tags: 256           # posteriors kept; beyond, the longest-lost tag is evicted

@@ -4,6 +4,9 @@
 //             /diagnostics     (link state and every counter of the reader client)
 // Parameters  ~config_file (launch/config/rfid_reader.yaml), ~port, ~baud (override the file)
 //
+// A tag's memory is read once, on first sight, then attached again to its reads every 5 s
+// from a cache, so that a tag localizer started later still learns what each tag is.
+//
 // Cycles run in their own thread on the wall clock; a failed cycle is not published (a
 // partial cycle would turn lost reports into false misses) but counted and logged.
 
@@ -12,6 +15,7 @@
 #include "rfid_stereo_nav/core/drivers/rfid_reader.h"
 #include "rfid_stereo_nav/core/drivers/rfid_reader_config.h"
 #include "rfid_stereo_nav/core/drivers/serial_port.h"
+#include "rfid_stereo_nav/core/drivers/tag_memory_cache.h"
 #include "rfid_stereo_nav/ros/inventory_conversions.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -111,10 +115,11 @@ class RfidReaderNodelet : public nodelet::Nodelet
       reader_ = std::make_unique<core::RfidReader>(*port_, config_.reader);
       ++connections_;
     }
-    const core::RfidInventoryResult r = reader_->runInventory();
+    core::RfidInventoryResult r = reader_->runInventory();
     if (r.ok()) {
       consecutive_failures_ = 0;
       backoff_->succeeded();
+      memory_cache_.apply(r.cycle, wallNow());
       inventory_pub_.publish(toMsg(r.cycle, config_.frame_id, ros::Time::now()));
       return;
     }
@@ -162,6 +167,7 @@ class RfidReaderNodelet : public nodelet::Nodelet
   std::unique_ptr<core::SerialPort> port_;
   std::unique_ptr<core::RfidReader> reader_;
   std::unique_ptr<core::Backoff> backoff_;
+  core::TagMemoryCache memory_cache_{5.0};
   core::RfidReaderCounters saved_;
   std::uint64_t last_failed_ = 0, connections_ = 0;
   int consecutive_failures_ = 0;

@@ -58,6 +58,7 @@ class TagLocalizerNodelet : public nodelet::Nodelet
       fail(e.what());
     }
     tracker_ = std::make_unique<core::TagTracker>(config_.tracker, config_.models());
+    tracker_->setRegistry(config_.registry);
     for (const core::AntennaConfig& a : config_.antennas) {
       NODELET_INFO("antenna %d in frame '%s': %s", a.id, a.frame.c_str(),
                    a.model->describe().c_str());
@@ -128,6 +129,7 @@ class TagLocalizerNodelet : public nodelet::Nodelet
       NODELET_WARN("time jumped back from %.3f to %.3f s: all tag posteriors cleared",
                    last_now_.toSec(), now.toSec());
       tracker_ = std::make_unique<core::TagTracker>(config_.tracker, config_.models());
+      tracker_->setRegistry(config_.registry);
       tf_buffer_->clear();
       pending_.clear();
       grid_pubs_.clear();

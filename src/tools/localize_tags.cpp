@@ -239,6 +239,7 @@ int main(int argc, char** argv)
   try {
     const core::TagLocalizerConfig config = makeConfig(o);
     core::TagTracker tracker(config.tracker, config.models());
+    tracker.setRegistry(config.registry);
     Dumper dumper(o.dump_dir);
     std::size_t cycles = 0;
     double end_s = 0.0;

@@ -134,10 +134,16 @@ TEST_F(BaseEndToEnd, CorruptedAndDroppedBytesAreSurvived)
   left_server_.simulator().setDropEveryNthTxByte(0);
   right_server_.simulator().setDropEveryNthRxByte(0);
   run(1.5, BodyTwist{0.2, 0.0});
+  // Back at speed: measured over a second (one period's speed jitters with the loop timing).
+  const double x1 = base_->odometry().pose().x_m;
+  const auto t1 = std::chrono::steady_clock::now();
+  run(1.0, BodyTwist{0.2, 0.0});
+  const double window_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  EXPECT_NEAR((base_->odometry().pose().x_m - x1) / window_s, 0.2, 0.01);
   EXPECT_EQ(base_->mode(), BaseMode::kRunning);
   const AmplifierCounters l = left_->counters(), r = right_->counters();
   EXPECT_GT(l.timeouts + l.crc_errors + r.timeouts + r.naks, 0u) << "no fault was seen at all";
-  EXPECT_NEAR(base_->odometry().twist().linear_mps, 0.2, 0.01);
 }
 
 TEST_F(BaseEndToEnd, APortUnpluggedForTwoSecondsStopsBothAndRecovers)

@@ -243,3 +243,38 @@ TEST(TagTracker, NeedsAModelPerAntenna)
   EXPECT_THROW(TagTracker(TrackerParams{}, {}), ConfigError);
   EXPECT_THROW(TagTracker(TrackerParams{}, {{0, nullptr}}), ConfigError);
 }
+
+TEST(TagTracker, RegisteredTagsGetTheirDescriptionUntilTheirMemoryIsRead)
+{
+  TagDescription table;
+  table.kind = TagKind::kObstacle;
+  table.object_class = ObjectClass::kTable;
+  table.label = "desk";
+  TagRegistry registry;
+  registry.add("0A0B", table);
+  TagTracker t(TrackerParams{}, twoAntennas());
+  t.setRegistry(registry);
+  t.process(cycle(1.0, 0.0, {read("0a0b", 0), read("0C0D", 0)}));
+  const auto byId = [&](double now, const std::string& id) {
+    for (const TagEstimate& e : t.estimates(now)) {
+      if (e.tag_id == id) return e;
+    }
+    ADD_FAILURE() << "no estimate of " << id;
+    return TagEstimate{};
+  };
+  // The registry matches ids whatever their case.
+  const TagEstimate registered = byId(1.0, "0a0b");
+  EXPECT_TRUE(registered.has_description);
+  EXPECT_TRUE(registered.description_from_registry);
+  EXPECT_EQ(registered.description.label, "desk");
+  EXPECT_FALSE(byId(1.0, "0C0D").has_description);
+  TagDescription chair;
+  chair.object_class = ObjectClass::kChair;
+  const auto bytes = encodeTagMemory(chair);
+  TagRead with_memory = read("0a0b", 0);
+  with_memory.memory.assign(bytes.begin(), bytes.end());
+  t.process(cycle(1.1, 0.0, {with_memory}));
+  const TagEstimate from_memory = byId(1.1, "0a0b");
+  EXPECT_FALSE(from_memory.description_from_registry);
+  EXPECT_EQ(from_memory.description.object_class, ObjectClass::kChair);
+}

@@ -103,13 +103,23 @@ bool DesAmplifier::writeBytes(const std::uint8_t* data, std::size_t size)
 DesResult DesAmplifier::readByte(std::uint8_t& byte)
 {
   // A deadline rather than one read() call: read() may return 0 early (EINTR).
+  if (rx_pos_ < rx_len_) {
+    byte = rx_[rx_pos_++];
+    return DesResult::kOk;
+  }
   const Clock::time_point deadline = after(config_.protocol.ack_timeout_s);
   for (;;) {
     const double remaining = secondsUntil(deadline);
     if (remaining <= 0.0) break;
-    const long n = stream_.read(&byte, 1, remaining);
+    // An answer frame arrives in one piece: one read() takes all of it, not one per byte.
+    const long n = stream_.read(rx_.data(), rx_.size(), remaining);
     if (n < 0) return DesResult::kStreamClosed;
-    if (n == 1) return DesResult::kOk;
+    if (n > 0) {
+      rx_len_ = static_cast<std::size_t>(n);
+      rx_pos_ = 1;
+      byte = rx_[0];
+      return DesResult::kOk;
+    }
   }
   ++counters_.timeouts;
   return DesResult::kTimeout;
@@ -200,6 +210,7 @@ DesResult DesAmplifier::transact(const DesFrame& request, std::vector<std::uint1
   for (int i = 0; i <= config_.max_retries; ++i) {
     if (i > 0) ++counters_.retries;
     stream_.discardInput();
+    rx_pos_ = rx_len_ = 0;
     Phase phase = Phase::kOpCode;
     last = attempt(request, answer_words, answer, phase);
     if (last == DesResult::kOk || last == DesResult::kStreamClosed) return last;

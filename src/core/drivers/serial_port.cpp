@@ -118,9 +118,10 @@ long FdStream::read(std::uint8_t* data, std::size_t max, double timeout_s)
 void FdStream::discardInput()
 {
   if (fd_ < 0) return;
-  tcflush(fd_, TCIFLUSH);
+  // The descriptors are non-blocking: reading until EAGAIN drains what has arrived, in one
+  // system call when nothing is waiting (this runs before every command of the drivers).
   std::uint8_t sink[256];
-  while (read(sink, sizeof(sink), 0.0) > 0) {
+  while (::read(fd_, sink, sizeof(sink)) > 0) {
   }
 }
 

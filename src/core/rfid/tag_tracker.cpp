@@ -176,6 +176,7 @@ void TagTracker::process(const InventoryCycle& cycle, std::vector<std::string>* 
     if (memory.first == TagMemoryStatus::kOk) {
       e.description = memory.second;
       e.has_description = true;
+      e.description_from_registry = false;
     }
   }
 
@@ -208,6 +209,11 @@ void TagTracker::createTrack(const std::string& tag_id, const std::vector<int>& 
   }
   track.buffer.push(true);
   track.estimate.tag_id = tag_id;
+  if (const TagDescription* registered = registry_.find(tag_id)) {
+    track.estimate.description = *registered;
+    track.estimate.has_description = true;
+    track.estimate.description_from_registry = true;
+  }
   track.estimate.detections = 1;
   track.estimate.updates = track.posterior->updates();
   track.estimate.first_seen_s = track.estimate.last_seen_s = stamp_s;

@@ -75,6 +75,9 @@ TagLocalizerConfig loadTagLocalizerConfig(const std::string& path)
     y.fail("estimate_point", "must be 'argmax' or 'mean', not '" + point + "'");
   }
   if (y.has("posterior")) t.posterior = loadPosterior(y.child("posterior"));
+  if (y.get("tag_registry_file", c.tag_registry_file) && !c.tag_registry_file.empty()) {
+    c.registry = loadTagRegistry(y.resolvePath(c.tag_registry_file));
+  }
   validateIn(t, path);
 
   std::set<int> ids;

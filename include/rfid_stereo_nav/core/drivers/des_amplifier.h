@@ -3,6 +3,7 @@
 // sequences (docs/des_protocol.md).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -203,6 +204,10 @@ class DesAmplifier
   ByteStream& stream_;
   DesAmplifierConfig config_;
   DesCounters counters_;
+  /// Bytes read from the stream but not yet used: emptied with the stale input before each
+  /// command.
+  std::array<std::uint8_t, 64> rx_{};
+  std::size_t rx_pos_ = 0, rx_len_ = 0;
 };
 
 }  // namespace rfid_stereo_nav::core

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "rfid_stereo_nav/core/drivers/tag_memory.h"
+#include "rfid_stereo_nav/core/drivers/tag_registry.h"
 #include "rfid_stereo_nav/core/rfid/detection_buffer.h"
 #include "rfid_stereo_nav/core/rfid/tag_posterior.h"
 
@@ -85,9 +86,12 @@ const char* toString(TagState state);
 struct TagEstimate
 {
   std::string tag_id;
-  /// From the tag's memory when it was read and decoded; otherwise a default (unknown kind).
+  /// From the tag's memory when it was read and decoded; else from the tag registry when the
+  /// tag is registered there (blank or unreadable memory); else a default (unknown kind).
   TagDescription description;
   bool has_description = false;
+  /// The description came from the registry, not from the tag.
+  bool description_from_registry = false;
   /// Status of the last memory read of this tag (kWrongSize when never read).
   TagMemoryStatus memory_status = TagMemoryStatus::kWrongSize;
   double x_m = 0.0, y_m = 0.0;  ///< reported position (argmax or mean) [m]
@@ -134,6 +138,9 @@ class TagTracker
   /// cached: only tags updated since the last call cost a pass over their grid.
   std::vector<TagEstimate> estimates(double now_s);
 
+  /// Descriptions for tags whose memory is blank or unreadable (maps/tag_registry.yaml).
+  void setRegistry(TagRegistry registry) { registry_ = std::move(registry); }
+
   /// The posterior of @p tag_id, or null when it is not tracked.
   const TagPosterior* posterior(const std::string& tag_id) const;
   std::size_t trackedCount() const { return tags_.size(); }
@@ -162,6 +169,7 @@ class TagTracker
   TrackerParams params_;
   std::map<int, SensorModelPtr> models_;
   std::map<std::string, Track> tags_;
+  TagRegistry registry_;
   std::deque<PastCycle> recent_;
   InputCounters counters_;
   double last_stamp_s_ = -std::numeric_limits<double>::infinity();

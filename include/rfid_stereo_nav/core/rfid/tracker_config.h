@@ -31,6 +31,10 @@ struct TagLocalizerConfig
   /// How long to wait for the antenna transforms of a cycle [s].
   double tf_timeout_s = 0.2;
 
+  /// Tags whose memory is blank or unreadable, described by id (empty file name: none).
+  std::string tag_registry_file;
+  TagRegistry registry;
+
   /// Antenna id -> model, as TagTracker wants it.
   std::map<int, SensorModelPtr> models() const;
 };
