@@ -103,7 +103,8 @@ rsn_strict(rfid_stereo_nav_core_sim)
 # ---------------------------------------------------------------- ros tier
 add_library(rfid_stereo_nav_ros
   src/ros/conversions.cpp
-  src/ros/inventory_conversions.cpp)
+  src/ros/inventory_conversions.cpp
+  src/ros/nodelet_startup.cpp)
 target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid rfid_stereo_nav_core_base
   ${catkin_LIBRARIES})
 add_dependencies(rfid_stereo_nav_ros ${PROJECT_NAME}_generate_messages_cpp)

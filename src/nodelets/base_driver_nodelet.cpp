@@ -14,8 +14,10 @@
 #include "rfid_stereo_nav/core/base/base_controller.h"
 #include "rfid_stereo_nav/core/base/base_driver_config.h"
 #include "rfid_stereo_nav/core/base/des_motor_amplifier.h"
+#include "rfid_stereo_nav/core/common/clock.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/ros/conversions.h"
+#include "rfid_stereo_nav/ros/nodelet_startup.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/Twist.h>
@@ -50,15 +52,18 @@ class BaseDriverNodelet : public nodelet::Nodelet
   {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    std::string config_file;
-    if (!pnh.getParam("config_file", config_file)) {
-      fail("parameter " + pnh.resolveName("config_file") +
-           " is not set: give the path of a base_driver.yaml");
-    }
+    const std::string config_file =
+        requireStringParam(pnh, getName(), "config_file", "give the path of a base_driver.yaml");
+    config_.left.serial.device =
+        requireStringParam(pnh, getName(), "left_port", "the left amplifier's serial device");
+    config_.right.serial.device =
+        requireStringParam(pnh, getName(), "right_port", "the right amplifier's serial device");
     try {
+      const std::string left_port = config_.left.serial.device;
+      const std::string right_port = config_.right.serial.device;
       config_ = core::loadBaseDriverConfig(config_file);
-      config_.left.serial.device = requireString(pnh, "left_port");
-      config_.right.serial.device = requireString(pnh, "right_port");
+      config_.left.serial.device = left_port;
+      config_.right.serial.device = right_port;
       int baud = config_.left.serial.baud;
       pnh.param("baud", baud, baud);
       config_.left.serial.baud = config_.right.serial.baud = baud;
@@ -73,7 +78,7 @@ class BaseDriverNodelet : public nodelet::Nodelet
       right_ = std::make_unique<core::DesMotorAmplifier>(config_.right);
       controller_ = std::make_unique<core::BaseController>(config_.controller, *left_, *right_);
     } catch (const core::ConfigError& e) {
-      fail(e.what());
+      failStartup(getName(), e.what());
     }
 
     odom_pub_ = nh.advertise<nav_msgs::Odometry>("odom", 50);
@@ -94,31 +99,10 @@ class BaseDriverNodelet : public nodelet::Nodelet
     loop_ = std::thread([this] { controlLoop(); });
   }
 
-  std::string requireString(ros::NodeHandle& pnh, const std::string& name)
-  {
-    std::string value;
-    if (!pnh.getParam(name, value) || value.empty()) {
-      throw core::ConfigError("parameter " + pnh.resolveName(name) + " (serial device) is not set");
-    }
-    return value;
-  }
-
-  [[noreturn]] void fail(const std::string& why)
-  {
-    NODELET_FATAL("%s", why.c_str());
-    throw core::ConfigError(why);
-  }
-
-  static double wallNow()
-  {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-  }
-
   void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg)
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    controller_->command(core::BodyTwist{msg->linear.x, msg->angular.z}, wallNow());
+    controller_->command(core::BodyTwist{msg->linear.x, msg->angular.z}, core::steadyNowSeconds());
   }
 
   bool onEmergencyStop(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res)
@@ -140,7 +124,7 @@ class BaseDriverNodelet : public nodelet::Nodelet
       {
         std::lock_guard<std::mutex> lock(mutex_);
         const core::BaseMode before = controller_->mode();
-        controller_->step(wallNow());
+        controller_->step(core::steadyNowSeconds());
         if (controller_->mode() != before) {
           NODELET_INFO("base: %s", core::toString(controller_->mode()));
         }

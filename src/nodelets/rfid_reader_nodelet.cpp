@@ -11,12 +11,14 @@
 // partial cycle would turn lost reports into false misses) but counted and logged.
 
 #include "rfid_stereo_nav/core/common/backoff.h"
+#include "rfid_stereo_nav/core/common/clock.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/drivers/rfid_reader.h"
 #include "rfid_stereo_nav/core/drivers/rfid_reader_config.h"
 #include "rfid_stereo_nav/core/drivers/serial_port.h"
 #include "rfid_stereo_nav/core/drivers/tag_memory_cache.h"
 #include "rfid_stereo_nav/ros/inventory_conversions.h"
+#include "rfid_stereo_nav/ros/nodelet_startup.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nodelet/nodelet.h>
@@ -46,14 +48,10 @@ class RfidReaderNodelet : public nodelet::Nodelet
   void onInit() override
   {
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    std::string config_file, port;
-    if (!pnh.getParam("config_file", config_file)) {
-      fail("parameter " + pnh.resolveName("config_file") +
-           " is not set: give the path of an rfid_reader.yaml");
-    }
-    if (!pnh.getParam("port", port) || port.empty()) {
-      fail("parameter " + pnh.resolveName("port") + " (serial device) is not set");
-    }
+    const std::string config_file =
+        requireStringParam(pnh, getName(), "config_file", "give the path of an rfid_reader.yaml");
+    const std::string port =
+        requireStringParam(pnh, getName(), "port", "the reader's serial device");
     try {
       config_ = core::loadRfidReaderConfig(config_file);
       pnh.param("baud", config_.baud, config_.baud);
@@ -61,7 +59,7 @@ class RfidReaderNodelet : public nodelet::Nodelet
         throw core::ConfigError("~baud " + std::to_string(config_.baud) + " is not supported");
       }
     } catch (const core::ConfigError& e) {
-      fail(e.what());
+      failStartup(getName(), e.what());
     }
     port_ = std::make_unique<core::SerialPort>(core::SerialConfig{port, config_.baud});
     backoff_ =
@@ -73,18 +71,6 @@ class RfidReaderNodelet : public nodelet::Nodelet
         ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.update(); });
     running_ = true;
     loop_ = std::thread([this] { cycleLoop(); });
-  }
-
-  [[noreturn]] void fail(const std::string& why)
-  {
-    NODELET_FATAL("%s", why.c_str());
-    throw core::ConfigError(why);
-  }
-
-  static double wallNow()
-  {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
   }
 
   void cycleLoop()
@@ -104,10 +90,10 @@ class RfidReaderNodelet : public nodelet::Nodelet
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!reader_) {
-      if (!backoff_->due(wallNow())) return;
+      if (!backoff_->due(core::steadyNowSeconds())) return;
       std::string error;
       if (!port_->open(&error)) {
-        backoff_->failed(wallNow());
+        backoff_->failed(core::steadyNowSeconds());
         problem_ = error;
         NODELET_WARN_THROTTLE(10.0, "rfid reader: %s (retrying)", error.c_str());
         return;
@@ -119,7 +105,7 @@ class RfidReaderNodelet : public nodelet::Nodelet
     if (r.ok()) {
       consecutive_failures_ = 0;
       backoff_->succeeded();
-      memory_cache_.apply(r.cycle, wallNow());
+      memory_cache_.apply(r.cycle, core::steadyNowSeconds());
       inventory_pub_.publish(toMsg(r.cycle, config_.frame_id, ros::Time::now()));
       return;
     }
@@ -131,7 +117,7 @@ class RfidReaderNodelet : public nodelet::Nodelet
       reader_.reset();
       port_->close();
       consecutive_failures_ = 0;
-      backoff_->failed(wallNow());
+      backoff_->failed(core::steadyNowSeconds());
     }
   }
 

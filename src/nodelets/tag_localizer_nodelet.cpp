@@ -11,6 +11,7 @@
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/inventory_conversions.h"
+#include "rfid_stereo_nav/ros/nodelet_startup.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -47,15 +48,12 @@ class TagLocalizerNodelet : public nodelet::Nodelet
   {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    std::string config_file;
-    if (!pnh.getParam("config_file", config_file)) {
-      fail("parameter " + pnh.resolveName("config_file") +
-           " is not set: give the path of a tag_localizer.yaml");
-    }
+    const std::string config_file =
+        requireStringParam(pnh, getName(), "config_file", "give the path of a tag_localizer.yaml");
     try {
       config_ = core::loadTagLocalizerConfig(config_file);
     } catch (const core::ConfigError& e) {
-      fail(e.what());
+      failStartup(getName(), e.what());
     }
     tracker_ = std::make_unique<core::TagTracker>(config_.tracker, config_.models());
     tracker_->setRegistry(config_.registry);
@@ -75,12 +73,6 @@ class TagLocalizerNodelet : public nodelet::Nodelet
 
     diagnostics_.setHardwareID("rfid_tag_localizer");
     diagnostics_.add("tag localizer input", this, &TagLocalizerNodelet::diagnose);
-  }
-
-  [[noreturn]] void fail(const std::string& why)
-  {
-    NODELET_FATAL("%s", why.c_str());
-    throw core::ConfigError(why);
   }
 
   void onInventory(const RfidInventory::ConstPtr& msg)

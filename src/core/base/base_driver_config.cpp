@@ -9,16 +9,6 @@ namespace rfid_stereo_nav::core
 namespace
 {
 
-template <class Params>
-void validateIn(const Params& p, const std::string& file)
-{
-  try {
-    p.validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(file + ": " + e.what());
-  }
-}
-
 /// Reads an unsigned 16-bit value, refusing what does not fit.
 void getU16(const YamlParams& y, const std::string& key, std::uint16_t& value)
 {

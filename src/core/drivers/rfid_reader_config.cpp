@@ -26,11 +26,7 @@ RfidReaderDriverConfig loadRfidReaderConfig(const std::string& path)
   y.get("reconnect_initial_s", c.reconnect_initial_s);
   y.get("reconnect_max_s", c.reconnect_max_s);
   y.get("max_consecutive_failures", c.max_consecutive_failures);
-  try {
-    r.validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(path + ": " + e.what());
-  }
+  validateIn(r, path);
   if (!(c.cycle_rate_hz > 0.0 && c.cycle_rate_hz <= 100.0)) {
     y.fail("cycle_rate_hz", "must be in (0, 100]");
   }

@@ -25,11 +25,7 @@ SimplifiedSensorModelParams SimplifiedSensorModel::paramsFromYaml(const YamlPara
   yaml.get("width_m", p.width_m);
   yaml.get("p_inside", p.p_inside);
   yaml.get("p_outside", p.p_outside);
-  try {
-    p.validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(yaml.file() + ": " + e.what());
-  }
+  validateIn(p, yaml.file());
   return p;
 }
 

@@ -9,17 +9,6 @@ namespace rfid_stereo_nav::core
 namespace
 {
 
-/// Runs a struct's validate() and reports its complaint against @p file.
-template <class Params>
-void validateIn(const Params& p, const std::string& file)
-{
-  try {
-    p.validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(file + ": " + e.what());
-  }
-}
-
 PosteriorParams loadPosterior(const YamlParams& y)
 {
   PosteriorParams p;

@@ -73,6 +73,17 @@ class YamlParams
   std::shared_ptr<std::set<std::string>> used_;
 };
 
+/// Runs @p params.validate() and reports its complaint (a ConfigError) against @p file.
+template <class Params>
+void validateIn(const Params& params, const std::string& file)
+{
+  try {
+    params.validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(file + ": " + e.what());
+  }
+}
+
 template <class T>
 bool YamlParams::get(const std::string& key, T& value) const
 {
