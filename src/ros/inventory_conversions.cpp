@@ -8,6 +8,23 @@
 
 namespace rfid_stereo_nav
 {
+namespace
+{
+
+/// One reading of the message from a tracker read or a reader driver read (same fields).
+template <class Read>
+RfidReading readingOf(const Read& r)
+{
+  RfidReading reading;
+  reading.tag_id = r.tag_id;
+  reading.antenna = static_cast<std::uint8_t>(r.antenna);
+  reading.rssi_valid = r.rssi_valid;
+  reading.rssi_dbm = static_cast<float>(r.rssi_dbm);
+  reading.memory = r.memory;
+  return reading;
+}
+
+}  // namespace
 
 AntennaLookup lookupAntennas(const tf2::BufferCore& tf, const core::TagLocalizerConfig& config,
                              const RfidInventory& msg)
@@ -61,15 +78,7 @@ RfidInventory toMsg(const core::InventoryCycle& cycle, const std::string& frame_
   for (const core::CycleAntenna& a : cycle.antennas) {
     m.antennas.push_back(static_cast<std::uint8_t>(a.antenna));
   }
-  for (const core::TagRead& r : cycle.reads) {
-    RfidReading reading;
-    reading.tag_id = r.tag_id;
-    reading.antenna = static_cast<std::uint8_t>(r.antenna);
-    reading.rssi_valid = r.rssi_valid;
-    reading.rssi_dbm = static_cast<float>(r.rssi_dbm);
-    reading.memory = r.memory;
-    m.readings.push_back(std::move(reading));
-  }
+  for (const core::TagRead& r : cycle.reads) m.readings.push_back(readingOf(r));
   return m;
 }
 
@@ -81,15 +90,7 @@ RfidInventory toMsg(const core::RfidCycle& cycle, const std::string& frame_id,
   m.header.frame_id = frame_id;
   m.cycle_duration_s = static_cast<float>(cycle.duration_s);
   for (const int a : cycle.antennas) m.antennas.push_back(static_cast<std::uint8_t>(a));
-  for (const core::RfidTagRead& r : cycle.reads) {
-    RfidReading reading;
-    reading.tag_id = r.tag_id;
-    reading.antenna = static_cast<std::uint8_t>(r.antenna);
-    reading.rssi_valid = r.rssi_valid;
-    reading.rssi_dbm = static_cast<float>(r.rssi_dbm);
-    reading.memory = r.memory;
-    m.readings.push_back(std::move(reading));
-  }
+  for (const core::RfidTagRead& r : cycle.reads) m.readings.push_back(readingOf(r));
   return m;
 }
 
