@@ -96,6 +96,7 @@ add_library(rfid_stereo_nav_core_sim
   src/core/sim/rfid_pass.cpp
   src/core/sim/rfid_reader_simulator.cpp
   src/core/sim/rfid_truth_model.cpp
+  src/core/sim/world.cpp
   src/core/sim/rfid_experiment.cpp)
 target_link_libraries(rfid_stereo_nav_core_sim PUBLIC rfid_stereo_nav_core_rfid)
 rsn_strict(rfid_stereo_nav_core_sim)
@@ -153,7 +154,7 @@ if(CATKIN_ENABLE_TESTING)
     rfid_protocol rfid_reader tag_registry tag_memory_cache diff_drive odometry base_controller base_end_to_end
     detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
-    rfid_truth_model config_files rfid_localization)
+    rfid_truth_model config_files rfid_localization world)
   foreach(t ${RSN_UNIT_TESTS})
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,94 @@
+// A simulated world (maps/*.world.yaml): walls, landmark nodes with their four wall tags,
+// tagged obstacles and people. Loaded with errors that name the file and the entry.
+#pragma once
+
+#include "rfid_stereo_nav/core/drivers/tag_memory.h"
+
+#include <string>
+#include <vector>
+
+namespace rfid_stereo_nav::core
+{
+
+struct Point2
+{
+  double x_m = 0.0, y_m = 0.0;
+};
+
+/// A vertical wall between two floor points (map frame) [m].
+struct WorldWall
+{
+  Point2 from, to;
+  double height_m = 2.5;
+  std::string texture = "plaster";  ///< plaster | brick | wood | tiles | glass
+};
+
+/// A landmark tag on a wall: its position is written in its memory (the paper's method).
+struct WorldLandmarkTag
+{
+  std::string tag_id;  ///< hex, as the reader reports it
+  double x_m = 0.0, y_m = 0.0, z_m = 1.2;
+  std::string node;         ///< id of the node it belongs to
+  int index = 1;            ///< 1-4 within the node (the paper's tags 1-2 and 3-4)
+  double facing_rad = 0.0;  ///< normal of its wall, towards the free space (derived on load)
+};
+
+/// A landmark node: four wall tags; its position is the centre of the four (the paper's).
+struct WorldNode
+{
+  std::string id;               ///< e.g. "A"
+  int number = 0;               ///< 0-99, the number used in the topological edge code
+  double x_m = 0.0, y_m = 0.0;  ///< centre of its tags (derived on load)
+};
+
+/// A tagged object standing on the floor.
+struct WorldObstacle
+{
+  std::string id;
+  std::string tag_id;
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
+  /// Class, colour, footprint, radius r and height; written to the tag's memory.
+  TagDescription description;
+};
+
+/// A tagged person, standing (one path point) or walking along a path, back and forth.
+struct WorldPerson
+{
+  std::string id;
+  std::string tag_id;
+  std::vector<Point2> path;
+  double speed_mps = 0.0;
+  double height_m = 1.7;
+  std::uint8_t shirt_hue = 110;  ///< OpenCV hue 0-179 of the clothes
+  TagDescription description;    ///< kind person, class person
+};
+
+struct World
+{
+  std::string name;
+  std::string file;  ///< where it was loaded from
+  std::vector<WorldWall> walls;
+  std::string floor_texture = "tiles";
+  /// Where the robot starts (map frame) [m, rad].
+  double start_x_m = 0.0, start_y_m = 0.0, start_yaw_rad = 0.0;
+  std::vector<WorldNode> nodes;
+  std::vector<WorldLandmarkTag> landmarks;
+  std::vector<WorldObstacle> obstacles;
+  std::vector<WorldPerson> people;
+
+  /// The node with @p id, or null.
+  const WorldNode* node(const std::string& id) const;
+  /// The 72 memory bytes every tag of the world carries (landmarks: their position).
+  std::vector<std::pair<std::string, std::array<std::uint8_t, kTagMemoryBytes>>> tagMemories()
+      const;
+};
+
+/**
+ * Loads and validates @p path. Errors (ConfigError) name the file and the entry, e.g.
+ * "corridor.world.yaml: key 'landmarks[3].node' 'G' is not a node". Checked: every key known,
+ * ids unique (tags across landmarks, obstacles and people), each node with exactly the
+ * indices 1-4, landmark tags within 5 cm of a wall, obstacles and people not inside walls.
+ */
+World loadWorld(const std::string& path);
+
+}  // namespace rfid_stereo_nav::core

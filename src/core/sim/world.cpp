@@ -1,0 +1,248 @@
+#include "rfid_stereo_nav/core/sim/world.h"
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/drivers/rfid_protocol.h"
+#include "rfid_stereo_nav/core/drivers/tag_registry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace rfid_stereo_nav::core
+{
+namespace
+{
+
+Point2 point(const YamlParams& y, const std::string& key)
+{
+  const std::vector<double> v = y.requireNumbers(key);
+  if (v.size() != 2) y.fail(key, "must be [x, y] in metres");
+  return Point2{v[0], v[1]};
+}
+
+double distanceToSegment(const Point2& p, const WorldWall& w)
+{
+  const double dx = w.to.x_m - w.from.x_m, dy = w.to.y_m - w.from.y_m;
+  const double len2 = dx * dx + dy * dy;
+  const double t =
+      len2 > 0.0
+          ? std::clamp(((p.x_m - w.from.x_m) * dx + (p.y_m - w.from.y_m) * dy) / len2, 0.0, 1.0)
+          : 0.0;
+  return std::hypot(p.x_m - (w.from.x_m + t * dx), p.y_m - (w.from.y_m + t * dy));
+}
+
+double nearestWall(const Point2& p, const std::vector<WorldWall>& walls, const WorldWall** which)
+{
+  double best = 1e18;
+  for (const WorldWall& w : walls) {
+    const double d = distanceToSegment(p, w);
+    if (d < best) {
+      best = d;
+      if (which) *which = &w;
+    }
+  }
+  return best;
+}
+
+const std::set<std::string> kTextures{"plaster", "brick", "wood", "tiles", "glass"};
+
+}  // namespace
+
+const WorldNode* World::node(const std::string& id) const
+{
+  for (const WorldNode& n : nodes) {
+    if (n.id == id) return &n;
+  }
+  return nullptr;
+}
+
+std::vector<std::pair<std::string, std::array<std::uint8_t, kTagMemoryBytes>>> World::tagMemories()
+    const
+{
+  std::vector<std::pair<std::string, std::array<std::uint8_t, kTagMemoryBytes>>> out;
+  for (const WorldLandmarkTag& l : landmarks) {
+    TagDescription d;
+    d.kind = TagKind::kLandmark;
+    d.object_class = ObjectClass::kWallLandmark;
+    d.world_x_m = l.x_m;
+    d.world_y_m = l.y_m;
+    d.world_z_m = l.z_m;
+    d.node_id = static_cast<std::uint8_t>(node(l.node)->number);
+    d.node_index = static_cast<std::uint8_t>(l.index);
+    d.label = "node " + l.node + " tag " + std::to_string(l.index);
+    out.emplace_back(l.tag_id, encodeTagMemory(d));
+  }
+  for (const WorldObstacle& o : obstacles)
+    out.emplace_back(o.tag_id, encodeTagMemory(o.description));
+  for (const WorldPerson& p : people) out.emplace_back(p.tag_id, encodeTagMemory(p.description));
+  return out;
+}
+
+World loadWorld(const std::string& path)
+{
+  const YamlParams y = YamlParams::loadFile(path);
+  World w;
+  w.file = path;
+  y.require("name", w.name);
+  y.get("floor_texture", w.floor_texture);
+  if (!kTextures.count(w.floor_texture)) y.fail("floor_texture", "is not a known texture");
+  if (y.has("start")) {
+    const YamlParams s = y.child("start");
+    s.require("x_m", w.start_x_m);
+    s.require("y_m", w.start_y_m);
+    s.get("yaw_rad", w.start_yaw_rad);
+    s.finish();
+  }
+
+  for (const YamlParams& e : y.childList("walls")) {
+    WorldWall wall;
+    wall.from = point(e, "from");
+    wall.to = point(e, "to");
+    e.get("height_m", wall.height_m);
+    e.get("texture", wall.texture);
+    e.finish();
+    if (std::hypot(wall.to.x_m - wall.from.x_m, wall.to.y_m - wall.from.y_m) < 0.01) {
+      e.fail("to", "must be at least 1 cm from 'from'");
+    }
+    if (!(wall.height_m > 0.0 && wall.height_m < 10.0)) e.fail("height_m", "must be in (0, 10) m");
+    if (!kTextures.count(wall.texture)) e.fail("texture", "'" + wall.texture + "' is not known");
+    w.walls.push_back(wall);
+  }
+  if (w.walls.empty()) y.fail("walls", "must list at least one wall");
+
+  std::set<std::string> tag_ids, names;
+  auto uniqueTag = [&](const YamlParams& e, const std::string& id) {
+    std::vector<std::uint8_t> bytes;
+    if (!tagIdFromHex(id, bytes)) e.fail("tag_id", "'" + id + "' is not a hex tag id");
+    if (!tag_ids.insert(tagIdToHex(bytes.data(), bytes.size())).second) {
+      e.fail("tag_id", "'" + id + "' is used twice");
+    }
+  };
+  auto uniqueName = [&](const YamlParams& e, const std::string& key, const std::string& id) {
+    if (id.empty()) e.fail(key, "must not be empty");
+    if (!names.insert(id).second) e.fail(key, "'" + id + "' is used twice");
+  };
+
+  if (y.has("nodes")) {
+    std::set<int> numbers;
+    for (const YamlParams& e : y.childList("nodes")) {
+      WorldNode n;
+      e.require("id", n.id);
+      e.require("number", n.number);
+      e.finish();
+      uniqueName(e, "id", n.id);
+      if (n.number < 0 || n.number > 99) e.fail("number", "must be in [0, 99]");
+      if (!numbers.insert(n.number).second) e.fail("number", "is used by two nodes");
+      w.nodes.push_back(n);
+    }
+  }
+  std::map<std::string, std::set<int>> indices;
+  if (y.has("landmarks")) {
+    for (const YamlParams& e : y.childList("landmarks")) {
+      WorldLandmarkTag l;
+      e.require("tag_id", l.tag_id);
+      e.require("x_m", l.x_m);
+      e.require("y_m", l.y_m);
+      e.get("z_m", l.z_m);
+      e.require("node", l.node);
+      e.require("index", l.index);
+      e.finish();
+      uniqueTag(e, l.tag_id);
+      if (!w.node(l.node)) e.fail("node", "'" + l.node + "' is not a node");
+      if (l.index < 1 || l.index > 4) e.fail("index", "must be 1-4");
+      if (!indices[l.node].insert(l.index).second) e.fail("index", "is used twice in its node");
+      const WorldWall* wall = nullptr;
+      if (nearestWall(Point2{l.x_m, l.y_m}, w.walls, &wall) > 0.05) {
+        e.fail("x_m", "the tag is not on a wall (more than 5 cm from every wall)");
+      }
+      w.landmarks.push_back(l);
+    }
+  }
+  for (WorldNode& n : w.nodes) {
+    if (indices[n.id] != std::set<int>{1, 2, 3, 4}) {
+      y.fail("nodes", "node '" + n.id + "' needs exactly the landmark tags 1, 2, 3 and 4");
+    }
+    double sx = 0.0, sy = 0.0;
+    for (const WorldLandmarkTag& l : w.landmarks) {
+      if (l.node != n.id) continue;
+      sx += 0.25 * l.x_m;
+      sy += 0.25 * l.y_m;
+    }
+    n.x_m = sx;
+    n.y_m = sy;
+  }
+  // A tag faces away from its wall, towards its node's centre (the free space between).
+  for (WorldLandmarkTag& l : w.landmarks) {
+    const WorldWall* wall = nullptr;
+    nearestWall(Point2{l.x_m, l.y_m}, w.walls, &wall);
+    const double dx = wall->to.x_m - wall->from.x_m, dy = wall->to.y_m - wall->from.y_m;
+    double nx = -dy, ny = dx;
+    const WorldNode* n = w.node(l.node);
+    if (nx * (n->x_m - l.x_m) + ny * (n->y_m - l.y_m) < 0.0) {
+      nx = -nx;
+      ny = -ny;
+    }
+    l.facing_rad = std::atan2(ny, nx);
+  }
+
+  if (y.has("obstacles")) {
+    for (const YamlParams& e : y.childList("obstacles")) {
+      WorldObstacle o;
+      e.require("id", o.id);
+      e.require("tag_id", o.tag_id);
+      e.require("x_m", o.x_m);
+      e.require("y_m", o.y_m);
+      e.get("yaw_rad", o.yaw_rad);
+      o.description = readTagDescription(e.child("description"));
+      e.finish();
+      uniqueName(e, "id", o.id);
+      uniqueTag(e, o.tag_id);
+      if (o.description.kind != TagKind::kObstacle) e.fail("description", "kind must be obstacle");
+      if (!(o.description.radius_m > 0.0)) e.fail("description", "radius_m must be > 0");
+      if (nearestWall(Point2{o.x_m, o.y_m}, w.walls, nullptr) < 0.1) {
+        e.fail("x_m", "the obstacle stands in a wall (its centre within 10 cm of one)");
+      }
+      w.obstacles.push_back(o);
+    }
+  }
+  if (y.has("people")) {
+    for (const YamlParams& e : y.childList("people")) {
+      WorldPerson p;
+      e.require("id", p.id);
+      e.require("tag_id", p.tag_id);
+      const std::vector<double> flat = e.requireNumbers("path");
+      if (flat.empty() || flat.size() % 2 != 0)
+        e.fail("path", "must be [x0, y0, x1, y1, ...] in metres");
+      for (std::size_t i = 0; i < flat.size(); i += 2)
+        p.path.push_back(Point2{flat[i], flat[i + 1]});
+      e.get("speed_mps", p.speed_mps);
+      e.get("height_m", p.height_m);
+      int hue = p.shirt_hue;
+      e.get("shirt_hue", hue);
+      p.description.kind = TagKind::kPerson;
+      p.description.object_class = ObjectClass::kPerson;
+      p.description.radius_m = 0.3;
+      p.description.height_m = p.height_m;
+      p.description.label = p.id;
+      if (e.has("description")) p.description = readTagDescription(e.child("description"));
+      e.finish();
+      uniqueName(e, "id", p.id);
+      uniqueTag(e, p.tag_id);
+      if (hue < 0 || hue > 179) e.fail("shirt_hue", "must be an OpenCV hue, 0-179");
+      p.shirt_hue = static_cast<std::uint8_t>(hue);
+      if (!(p.speed_mps >= 0.0 && p.speed_mps <= 2.5)) e.fail("speed_mps", "must be in [0, 2.5]");
+      if (p.path.size() > 1 && !(p.speed_mps > 0.0))
+        e.fail("speed_mps", "a walking person needs a speed");
+      if (!(p.height_m > 0.5 && p.height_m < 2.3)) e.fail("height_m", "must be in (0.5, 2.3) m");
+      for (const Point2& q : p.path) {
+        if (nearestWall(q, w.walls, nullptr) < 0.2) e.fail("path", "passes within 20 cm of a wall");
+      }
+      w.people.push_back(p);
+    }
+  }
+  y.finish();
+  return w;
+}
+
+}  // namespace rfid_stereo_nav::core
