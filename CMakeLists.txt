@@ -23,6 +23,7 @@ find_package(mrpt-math REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(benchmark QUIET)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 
 add_message_files(FILES
   RfidReading.msg
@@ -101,6 +102,14 @@ add_library(rfid_stereo_nav_core_sim
 target_link_libraries(rfid_stereo_nav_core_sim PUBLIC rfid_stereo_nav_core_rfid)
 rsn_strict(rfid_stereo_nav_core_sim)
 
+# The stereo renderer: the only part of the simulator that needs OpenCV.
+add_library(rfid_stereo_nav_core_render
+  src/core/sim/scene.cpp
+  src/core/sim/stereo_renderer.cpp)
+target_include_directories(rfid_stereo_nav_core_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(rfid_stereo_nav_core_render PUBLIC rfid_stereo_nav_core_sim ${OpenCV_LIBS})
+rsn_strict(rfid_stereo_nav_core_render)
+
 # ---------------------------------------------------------------- ros tier
 add_library(rfid_stereo_nav_ros
   src/ros/conversions.cpp
@@ -132,6 +141,7 @@ rsn_tool(eval_rfid rfid_stereo_nav_core_sim)
 rsn_tool(make_rfid_bag rfid_stereo_nav_core_sim rfid_stereo_nav_ros)
 rsn_tool(tag_memory rfid_stereo_nav_core_drivers)
 rsn_tool(sim_devices rfid_stereo_nav_core_sim)
+rsn_tool(render_view rfid_stereo_nav_core_render)
 
 # ---------------------------------------------------------------- benchmarks
 if(benchmark_FOUND)
@@ -143,6 +153,10 @@ if(benchmark_FOUND)
     benchmark::benchmark)
   target_compile_definitions(drivers_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rsn_strict(drivers_bench)
+  add_executable(sim_bench bench/sim_bench.cpp)
+  target_link_libraries(sim_bench rfid_stereo_nav_core_render benchmark::benchmark)
+  target_compile_definitions(sim_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  rsn_strict(sim_bench)
   rsn_strict(rfid_bench)
 endif()
 
@@ -174,6 +188,10 @@ if(CATKIN_ENABLE_TESTING)
     add_dependencies(tests ${checker})
     rsn_strict(${checker})
   endforeach()
+
+  catkin_add_gtest(stereo_renderer_test test/unit/stereo_renderer_test.cpp)
+  target_link_libraries(stereo_renderer_test rfid_stereo_nav_core_render ${GTEST_MAIN_LIBRARIES})
+  rsn_strict(stereo_renderer_test)
 
   catkin_add_gtest(ros_conversions_test test/unit/ros_conversions_test.cpp)
   target_link_libraries(ros_conversions_test rfid_stereo_nav_ros ${GTEST_MAIN_LIBRARIES})

@@ -76,8 +76,20 @@ def rfid(m):
     print(json.dumps(figures))
 
 
+def sim(path):
+    m = medians(path)
+    render_ms = m["BM_RenderStereoPair"] / 1e3
+    print("\n%-42s %12s" % ("benchmark (median, one core)", "time"))
+    print("%-42s %9.2f ms" % ("stereo pair 640 x 480, corridor", render_ms))
+    print("%-42s %9.2f us" % ("corridor scene at a time", m["BM_BuildScene"]))
+    print(json.dumps({"render_ms": round(render_ms, 2),
+                      "build_scene_us": round(m["BM_BuildScene"], 1)}))
+
+
 if __name__ == "__main__":
     if sys.argv[1] == "drivers":
         drivers(sys.argv[2])
+    elif sys.argv[1] == "sim":
+        sim(sys.argv[2])
     else:
         {"rfid": rfid}[sys.argv[1]](medians(sys.argv[2]))

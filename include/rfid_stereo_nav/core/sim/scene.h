@@ -1,0 +1,70 @@
+// The world as triangles to render, at a given time (people walk): walls, floor, ceiling,
+// chairs and tables from boxes, people from boxes and a low-poly head, landmark tags as small
+// patterned squares on the walls.
+#pragma once
+
+#include "rfid_stereo_nav/core/sim/world.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace rfid_stereo_nav::core
+{
+
+/// How a surface looks: a procedural texture, or a plain colour with fine noise.
+enum class Material : std::uint8_t
+{
+  kPlaster,
+  kBrick,
+  kWood,
+  kTiles,
+  kGlass,
+  kCeiling,
+  kFabric,  ///< objects and clothes: colour + noise
+  kSkin,
+  kTag,  ///< a landmark tag's binary pattern
+};
+
+struct Triangle
+{
+  Eigen::Vector3f a, b, c;  ///< map frame [m]
+  Eigen::Vector3f normal;   ///< unit, map frame
+  Material material = Material::kPlaster;
+  /// kFabric / kSkin: base colour (BGR, 0-255). kTag: the 16-bit pattern in r (as an int).
+  Eigen::Vector3f colour{200, 200, 200};
+  /// kTag: the square's corner and its two unit edge directions (pattern coordinates).
+  Eigen::Vector3f origin{0, 0, 0}, u_axis{1, 0, 0}, v_axis{0, 0, 1};
+  float size_m = 0.0f;
+  /// Which object it belongs to (index into Scene::objects; -1 for the building).
+  int object = -1;
+};
+
+/// What an object is, for ground truth and pictures.
+struct SceneObject
+{
+  std::string id;
+  std::string tag_id;
+  ObjectClass object_class = ObjectClass::kUnknown;
+};
+
+struct Scene
+{
+  std::vector<Triangle> triangles;
+  std::vector<SceneObject> objects;
+};
+
+/// Where @p person stands at @p time_s [s]: along its path and back, at its speed.
+Point2 personPosition(const WorldPerson& person, double time_s);
+/// Heading of @p person at @p time_s (along its motion; standing: facing +x) [rad].
+double personHeading(const WorldPerson& person, double time_s);
+
+/// The triangles of @p world at @p time_s [s] (ceiling at the highest wall's top).
+Scene buildScene(const World& world, double time_s);
+
+/// Side of a landmark tag's printed square [m], and its 4 x 4 pattern from the tag id.
+constexpr float kTagSquareM = 0.15f;
+std::uint16_t tagPattern(const std::string& tag_id);
+
+}  // namespace rfid_stereo_nav::core
