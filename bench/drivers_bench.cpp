@@ -11,6 +11,7 @@
 #include "rfid_stereo_nav/core/base/base_controller.h"
 #include "rfid_stereo_nav/core/base/base_driver_config.h"
 #include "rfid_stereo_nav/core/base/des_motor_amplifier.h"
+#include "rfid_stereo_nav/core/common/clock.h"
 #include "rfid_stereo_nav/core/drivers/des_protocol.h"
 #include "rfid_stereo_nav/core/drivers/rfid_protocol.h"
 #include "rfid_stereo_nav/core/drivers/tag_memory.h"
@@ -132,10 +133,7 @@ void BM_ControlLoopCpu(benchmark::State& state)
   config.right.serial.device = right_server.path();
   DesMotorAmplifier left(config.left), right(config.right);
   BaseController base(config.controller, left, right);
-  auto now = [] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-  };
+  const auto now = [] { return steadyNowSeconds(); };
   double cpu_fraction = 0.0;
   for (auto _ : state) {
     // Connect first (start-up sequence), then measure the steady loop.

@@ -4,6 +4,7 @@
 #include "rfid_stereo_nav/core/base/base_controller.h"
 #include "rfid_stereo_nav/core/base/base_driver_config.h"
 #include "rfid_stereo_nav/core/base/des_motor_amplifier.h"
+#include "rfid_stereo_nav/core/common/clock.h"
 #include "rfid_stereo_nav/core/sim/device_server.h"
 
 #include <gtest/gtest.h>
@@ -34,11 +35,7 @@ class BaseEndToEnd : public testing::Test
     base_ = std::make_unique<BaseController>(config_.controller, *left_, *right_);
   }
 
-  static double now()
-  {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-        .count();
-  }
+  static double now() { return steadyNowSeconds(); }
 
   /// Runs the 50 Hz loop for @p seconds of wall time; commands @p cmd each period if @p fresh.
   void run(double seconds, const BodyTwist& cmd, bool fresh = true)

@@ -4,6 +4,8 @@
 #include "rfid_stereo_nav/core/drivers/rfid_reader_config.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <dirent.h>
@@ -31,21 +33,11 @@ std::vector<std::string> yamlFiles(const std::string& dir)
   return out;
 }
 
-std::string writeTemp(const std::string& name, const std::string& text)
-{
-  const std::string path = testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using rfid_stereo_nav::test::writeTemp;
 
 std::string loadError(const std::string& path)
 {
-  try {
-    loadTagLocalizerConfig(path);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return rfid_stereo_nav::test::configErrorOf([&] { loadTagLocalizerConfig(path); });
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "rfid_stereo_nav/core/base/odometry.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,16 +12,6 @@ using namespace rfid_stereo_nav::core;
 namespace
 {
 
-DiffDriveParams simple()
-{
-  DiffDriveParams p;
-  p.wheel_radius_m = 0.1;
-  p.wheel_separation_m = 0.5;
-  p.gear_ratio = 10.0;
-  p.encoder_counts_per_rev = 1000;
-  return p;
-}
-
 // Counts per metre of wheel travel: 10 * 1000 / (0.2 pi).
 constexpr double kCountsPerM = 10000.0 / (0.2 * M_PI);
 
@@ -27,7 +19,7 @@ constexpr double kCountsPerM = 10000.0 / (0.2 * M_PI);
 
 TEST(Odometry, StraightLine)
 {
-  const DiffDrive d(simple());
+  const DiffDrive d(rfid_stereo_nav::test::roundDrive());
   Odometry o(d, OdometryParams{});
   o.update(0, 0, 0.0);
   const auto c = static_cast<std::int32_t>(std::lround(kCountsPerM));
@@ -42,7 +34,7 @@ TEST(Odometry, QuarterCircleIsExactWhateverTheStepCount)
 {
   // Left wheel on radius 0.75 m, right on 1.25 m around a centre 1 m to the left: a quarter
   // circle ends at (1, 1) heading +90 deg.
-  const DiffDrive d(simple());
+  const DiffDrive d(rfid_stereo_nav::test::roundDrive());
   for (const int steps : {1, 7, 100}) {
     Odometry o(d, OdometryParams{});
     o.update(0, 0, 0.0);
@@ -60,7 +52,7 @@ TEST(Odometry, QuarterCircleIsExactWhateverTheStepCount)
 
 TEST(Odometry, CountersWrapAroundAt32Bits)
 {
-  const DiffDrive d(simple());
+  const DiffDrive d(rfid_stereo_nav::test::roundDrive());
   Odometry o(d, OdometryParams{});
   const std::int32_t near_max = std::numeric_limits<std::int32_t>::max() - 100;
   const std::int32_t near_min = std::numeric_limits<std::int32_t>::min() + 100;
@@ -74,7 +66,7 @@ TEST(Odometry, CountersWrapAroundAt32Bits)
 
 TEST(Odometry, StaleStampsChangeNothing)
 {
-  const DiffDrive d(simple());
+  const DiffDrive d(rfid_stereo_nav::test::roundDrive());
   Odometry o(d, OdometryParams{});
   o.update(0, 0, 1.0);
   EXPECT_FALSE(o.update(5000, -5000, 1.0));
@@ -83,7 +75,7 @@ TEST(Odometry, StaleStampsChangeNothing)
 
 TEST(Odometry, CovarianceGrowsWithTheDistanceDriven)
 {
-  const DiffDrive d(simple());
+  const DiffDrive d(rfid_stereo_nav::test::roundDrive());
   Odometry o(d, OdometryParams{0.02});
   o.update(0, 0, 0.0);
   const auto c = static_cast<std::int32_t>(std::lround(kCountsPerM));
@@ -102,7 +94,7 @@ TEST(Odometry, CovarianceGrowsWithTheDistanceDriven)
 
 TEST(Odometry, ResetCountersKeepsThePose)
 {
-  const DiffDrive d(simple());
+  const DiffDrive d(rfid_stereo_nav::test::roundDrive());
   Odometry o(d, OdometryParams{});
   o.update(0, 0, 0.0);
   const auto c = static_cast<std::int32_t>(std::lround(kCountsPerM));

@@ -2,6 +2,8 @@
 // YAML form of a description reads back to the same description.
 #include "rfid_stereo_nav/core/drivers/tag_registry.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -13,21 +15,11 @@ using namespace rfid_stereo_nav::core;
 namespace
 {
 
-std::string writeTemp(const std::string& name, const std::string& text)
-{
-  const std::string path = testing::TempDir() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
+using rfid_stereo_nav::test::writeTemp;
 
 std::string loadError(const std::string& path)
 {
-  try {
-    loadTagRegistry(path);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return rfid_stereo_nav::test::configErrorOf([&] { loadTagRegistry(path); });
 }
 
 // A registry file with one entry "0A1B" made of @p body (indented description lines).

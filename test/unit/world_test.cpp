@@ -3,6 +3,8 @@
 #include "rfid_stereo_nav/core/sim/world.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -17,14 +19,8 @@ const std::string kMaps = std::string(RSN_SOURCE_DIR) + "/maps/";
 
 std::string errorOf(const std::string& text)
 {
-  const std::string path = testing::TempDir() + "/broken.world.yaml";
-  std::ofstream(path) << text;
-  try {
-    loadWorld(path);
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  const std::string path = rfid_stereo_nav::test::writeTemp("broken.world.yaml", text);
+  return rfid_stereo_nav::test::configErrorOf([&] { loadWorld(path); });
 }
 
 /// A valid small world, to break one entry at a time.

@@ -1,5 +1,7 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 
+#include "test_helpers.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -17,12 +19,7 @@ YamlParams fromText(const std::string& text)
 
 std::string errorOf(const std::function<void()>& f)
 {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return rfid_stereo_nav::test::configErrorOf(f);
 }
 
 }  // namespace

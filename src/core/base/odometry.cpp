@@ -88,12 +88,4 @@ void Odometry::resetCounters()
   have_reference_ = false;
 }
 
-void Odometry::setPose(double x_m, double y_m, double yaw_rad)
-{
-  pose_ = OdometryPose{};
-  pose_.x_m = x_m;
-  pose_.y_m = y_m;
-  pose_.yaw_rad = yaw_rad;
-}
-
 }  // namespace rfid_stereo_nav::core

@@ -285,19 +285,6 @@ std::vector<float> TagPosterior::probabilities() const
   return p;
 }
 
-double TagPosterior::massWithin(double x_m, double y_m, double radius_m) const
-{
-  const std::vector<float> p = probabilities();
-  const int size_x = static_cast<int>(grid_.getSizeX());
-  double mass = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double dx = grid_.idx2x(static_cast<int>(i) % size_x) - x_m;
-    const double dy = grid_.idx2y(static_cast<int>(i) / size_x) - y_m;
-    if (dx * dx + dy * dy <= radius_m * radius_m) mass += p[i];
-  }
-  return mass;
-}
-
 void TagPosterior::maybeGrow()
 {
   if (!history_complete_) return;

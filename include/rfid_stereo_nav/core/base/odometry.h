@@ -38,8 +38,6 @@ class Odometry
   bool update(std::int32_t left_counts, std::int32_t right_counts, double stamp_s);
   /// Forgets the counter reference (e.g. after an amplifier reset); the pose is kept.
   void resetCounters();
-  /// Puts the robot at a pose with zero covariance (and keeps the counter reference).
-  void setPose(double x_m, double y_m, double yaw_rad);
 
   const OdometryPose& pose() const { return pose_; }
   /// Body twist over the last update's period [m/s, rad/s].

@@ -103,15 +103,11 @@ class TagPosterior
   std::vector<std::uint8_t> credibleMask(const PosteriorSummary& summary) const;
   /// Normalised probabilities per cell, grid layout, summing to 1.
   std::vector<float> probabilities() const;
-  /// Probability mass of the cells whose centre lies within @p radius_m of (x_m, y_m).
-  double massWithin(double x_m, double y_m, double radius_m) const;
 
   const LogGrid& grid() const { return grid_; }
   /// Observations that changed the grid (the first detection included).
   std::size_t updates() const { return updates_; }
   std::size_t growths() const { return growths_; }
-  /// False once more observations arrived than max_history: the grid stops growing.
-  bool historyComplete() const { return history_complete_; }
   const PosteriorParams& params() const { return params_; }
 
  private:
