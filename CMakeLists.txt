@@ -16,7 +16,7 @@ endif()
 set(RSN_CATKIN_COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs visualization_msgs
   diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs rosbag std_srvs
-  message_generation)
+  sensor_msgs rosgraph_msgs cv_bridge image_geometry message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RSN_CATKIN_COMPONENTS})
 find_package(mrpt-containers REQUIRED)
 find_package(mrpt-math REQUIRED)
@@ -29,14 +29,16 @@ add_message_files(FILES
   RfidReading.msg
   RfidInventory.msg
   TagEstimate.msg
-  TagEstimateArray.msg)
+  TagEstimateArray.msg
+  GroundTruthObject.msg
+  GroundTruthObjectArray.msg)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_stereo_nav_core_rfid rfid_stereo_nav_ros
   CATKIN_DEPENDS message_runtime roscpp nodelet std_msgs geometry_msgs nav_msgs
-                 visualization_msgs diagnostic_msgs tf2_ros)
+                 visualization_msgs diagnostic_msgs tf2_ros sensor_msgs)
 
 include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -98,24 +100,43 @@ add_library(rfid_stereo_nav_core_sim
   src/core/sim/rfid_reader_simulator.cpp
   src/core/sim/rfid_truth_model.cpp
   src/core/sim/world.cpp
-  src/core/sim/rfid_experiment.cpp)
-target_link_libraries(rfid_stereo_nav_core_sim PUBLIC rfid_stereo_nav_core_rfid)
+  src/core/sim/rfid_experiment.cpp
+  src/core/sim/rfid_scene.cpp
+  src/core/sim/robot_simulator.cpp
+  src/core/sim/sim_base.cpp)
+target_link_libraries(rfid_stereo_nav_core_sim PUBLIC rfid_stereo_nav_core_rfid
+  rfid_stereo_nav_core_base)
 rsn_strict(rfid_stereo_nav_core_sim)
 
 # The stereo renderer: the only part of the simulator that needs OpenCV.
 add_library(rfid_stereo_nav_core_render
   src/core/sim/scene.cpp
+  src/core/sim/simulator_config.cpp
   src/core/sim/stereo_renderer.cpp)
 target_include_directories(rfid_stereo_nav_core_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rfid_stereo_nav_core_render PUBLIC rfid_stereo_nav_core_sim ${OpenCV_LIBS})
 rsn_strict(rfid_stereo_nav_core_render)
 
+# The evaluator's metrics: ground truth against the stack's estimates (metrics.json).
+add_library(rfid_stereo_nav_core_eval
+  src/core/eval/clearance.cpp
+  src/core/eval/run_metrics.cpp)
+target_link_libraries(rfid_stereo_nav_core_eval PUBLIC rfid_stereo_nav_core_sim)
+rsn_strict(rfid_stereo_nav_core_eval)
+
+add_library(rfid_stereo_nav_core_nav
+  src/core/nav/waypoint_tracker.cpp)
+target_link_libraries(rfid_stereo_nav_core_nav PUBLIC rfid_stereo_nav_core_base mrpt::math)
+rsn_strict(rfid_stereo_nav_core_nav)
+
 # ---------------------------------------------------------------- ros tier
 add_library(rfid_stereo_nav_ros
   src/ros/conversions.cpp
   src/ros/inventory_conversions.cpp
-  src/ros/nodelet_startup.cpp)
+  src/ros/nodelet_startup.cpp
+  src/ros/sim_conversions.cpp)
 target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid rfid_stereo_nav_core_base
+  rfid_stereo_nav_core_render
   ${catkin_LIBRARIES})
 add_dependencies(rfid_stereo_nav_ros ${PROJECT_NAME}_generate_messages_cpp)
 rsn_strict(rfid_stereo_nav_ros)
@@ -124,8 +145,11 @@ rsn_strict(rfid_stereo_nav_ros)
 add_library(rfid_stereo_nav_nodelets
   src/nodelets/base_driver_nodelet.cpp
   src/nodelets/rfid_reader_nodelet.cpp
-  src/nodelets/tag_localizer_nodelet.cpp)
-target_link_libraries(rfid_stereo_nav_nodelets PUBLIC rfid_stereo_nav_ros ${catkin_LIBRARIES})
+  src/nodelets/simulator_nodelet.cpp
+  src/nodelets/tag_localizer_nodelet.cpp
+  src/nodelets/waypoint_follower_nodelet.cpp)
+target_link_libraries(rfid_stereo_nav_nodelets PUBLIC rfid_stereo_nav_ros rfid_stereo_nav_core_nav
+  ${catkin_LIBRARIES})
 rsn_strict(rfid_stereo_nav_nodelets)
 
 # ---------------------------------------------------------------- tools
@@ -142,6 +166,8 @@ rsn_tool(make_rfid_bag rfid_stereo_nav_core_sim rfid_stereo_nav_ros)
 rsn_tool(tag_memory rfid_stereo_nav_core_drivers)
 rsn_tool(sim_devices rfid_stereo_nav_core_sim)
 rsn_tool(render_view rfid_stereo_nav_core_render)
+rsn_tool(evaluator rfid_stereo_nav_core_eval rfid_stereo_nav_ros)
+add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---------------------------------------------------------------- benchmarks
 if(benchmark_FOUND)
@@ -168,11 +194,13 @@ if(CATKIN_ENABLE_TESTING)
     rfid_protocol rfid_reader tag_registry tag_memory_cache diff_drive odometry base_controller base_end_to_end
     detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
-    rfid_truth_model config_files rfid_localization world)
+    rfid_truth_model config_files rfid_localization world run_metrics
+    sim_base rfid_scene robot_simulator waypoint_tracker)
   foreach(t ${RSN_UNIT_TESTS})
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_sim rfid_stereo_nav_core_base
+      rfid_stereo_nav_core_eval rfid_stereo_nav_core_render rfid_stereo_nav_core_nav
       ${GTEST_MAIN_LIBRARIES})
     target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rsn_strict(${t}_test)
@@ -182,7 +210,7 @@ if(CATKIN_ENABLE_TESTING)
   add_custom_target(core_unit_tests DEPENDS ${RSN_CORE_TEST_TARGETS})
 
   # Generic rostest checkers (gtest executables, not tests of their own).
-  foreach(checker tag_estimate_checker rosout_checker driver_checker)
+  foreach(checker tag_estimate_checker rosout_checker driver_checker sim_checker)
     catkin_add_executable_with_gtest(${checker} src/tools/${checker}.cpp EXCLUDE_FROM_ALL)
     target_link_libraries(${checker} rfid_stereo_nav_ros ${catkin_LIBRARIES})
     add_dependencies(tests ${checker})
@@ -200,4 +228,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/tag_localizer_bag.test)
   add_rostest(test/ros/drivers_sim_devices.test)
   add_rostest(test/ros/tag_localizer_bad_config.test)
+  add_rostest(test/ros/sim_short_drive.test)
 endif()

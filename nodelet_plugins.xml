@@ -20,4 +20,18 @@
       rfid/inventory, tag memories read on first sight, diagnostics, reconnection.
     </description>
   </class>
+  <class name="rfid_stereo_nav/simulator" type="rfid_stereo_nav::SimulatorNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      The robot and its world in simulation: DES amplifiers and RFID reader on
+      pseudo-terminals for the real drivers, the simulated clock, the stereo camera, and
+      ground truth under ground_truth/.
+    </description>
+  </class>
+  <class name="rfid_stereo_nav/waypoint_follower" type="rfid_stereo_nav::WaypointFollowerNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      Drives along a fixed list of waypoints (pure pursuit) for scripted runs and tests.
+    </description>
+  </class>
 </library>

@@ -30,6 +30,10 @@
   <depend>tf2_geometry_msgs</depend>
   <depend>rosbag</depend>
   <depend>std_srvs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>cv_bridge</depend>
+  <depend>image_geometry</depend>
   <depend>mrpt2</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

@@ -141,6 +141,10 @@ class BaseDriverNodelet : public nodelet::Nodelet
     const core::BodyTwist& v = controller_->odometry().twist();
     nav_msgs::Odometry odom;
     odom.header.stamp = ros::Time::now();
+    // The loop runs on the wall clock: under a simulated clock that has not moved since the
+    // last period there is nothing new to say (and TF rejects a repeated stamp).
+    if (odom.header.stamp <= last_stamp_) return;
+    last_stamp_ = odom.header.stamp;
     odom.header.frame_id = config_.odom_frame;
     odom.child_frame_id = config_.base_frame;
     odom.pose.pose = toPoseMsg(p.x_m, p.y_m, p.yaw_rad);
@@ -217,6 +221,7 @@ class BaseDriverNodelet : public nodelet::Nodelet
   tf2_ros::TransformBroadcaster tf_;
   diagnostic_updater::Updater diagnostics_;
   ros::WallTimer diagnostics_timer_;
+  ros::Time last_stamp_;
   std::thread loop_;
   std::atomic<bool> running_{false};
   std::mutex mutex_;

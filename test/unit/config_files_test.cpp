@@ -3,6 +3,7 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/drivers/rfid_reader_config.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
+#include "rfid_stereo_nav/core/sim/simulator_config.h"
 
 #include "test_helpers.h"
 
@@ -61,6 +62,16 @@ TEST(ConfigFiles, EveryShippedConfigLoads)
       EXPECT_EQ(c.controller.drive.encoder_counts_per_rev, 2000) << "500 lines x 4 edges";
     } else if (name == "rfid_reader.yaml") {
       EXPECT_NO_THROW(loadRfidReaderConfig(f)) << f;
+    } else if (name == "simulator.yaml") {
+      SimulatorConfig c;
+      ASSERT_NO_THROW(c = loadSimulatorConfig(f)) << f;
+      EXPECT_NO_THROW(loadWorld(c.world_file)) << c.world_file;
+      // The simulated amplifiers speak what the driver expects, of the wheels it believes in.
+      const BaseDriverConfig driver = loadBaseDriverConfig(c.base_driver_config_file);
+      EXPECT_EQ(c.robot.amplifier.protocol.encoder_counter_param,
+                driver.left.amplifier.protocol.encoder_counter_param);
+      EXPECT_EQ(c.robot.base.nominal.gear_ratio, driver.controller.drive.gear_ratio);
+      EXPECT_EQ(c.robot.reader.fitted_antennas.size(), c.antennas.size());
     } else {
       ADD_FAILURE() << f << ": no loader test knows this file; add one here";
     }
@@ -124,5 +135,28 @@ TEST(ConfigFiles, BadValuesAndReferencesAreNamed)
                           "  - {id: 0, frame: b, sensor_model_file: m.yaml}\n"));
   EXPECT_NE(twice.find("'antennas[1].id'"), std::string::npos) << twice;
   EXPECT_NE(loadError(writeTemp("c6.yaml", "map_frame: map\n")).find("'antennas'"),
+            std::string::npos);
+}
+
+TEST(ConfigFiles, SimulatorErrorsNameTheFileAndTheKey)
+{
+  const std::string dir = std::string(RSN_SOURCE_DIR) + "/launch/config/";
+  const std::string head = "world_file: " + dir + "../../maps/corridor.world.yaml\n" +
+                           "base_driver_config_file: " + dir + "base_driver.yaml\n" +
+                           "antennas: [{id: 0, frame: a}]\n";
+  auto error = [](const std::string& path) {
+    return rfid_stereo_nav::test::configErrorOf([&] { loadSimulatorConfig(path); });
+  };
+  EXPECT_EQ(error(writeTemp("s0.yaml", head)), "");
+  const std::string typo = error(writeTemp("s1.yaml", head + "camera: {rate_hz: 10, widht: 3}\n"));
+  EXPECT_NE(typo.find("s1.yaml"), std::string::npos) << typo;
+  EXPECT_NE(typo.find("widht"), std::string::npos) << typo;
+  EXPECT_NE(error(writeTemp("s2.yaml", head + "real_time_factor: -1\n")).find("'real_time_factor'"),
+            std::string::npos);
+  EXPECT_NE(error(writeTemp("s3.yaml", head + "base: {slip_correlation_s: 0}\n"))
+                .find("slip_correlation_s"),
+            std::string::npos);
+  EXPECT_NE(error(writeTemp("s4.yaml", "base_driver_config_file: x\nantennas: []\n"))
+                .find("'world_file'"),
             std::string::npos);
 }

@@ -49,10 +49,15 @@ void DesSimulatorConfig::validate() const
   if (!std::isfinite(inter_byte_timeout_s) || inter_byte_timeout_s <= 0.0) {
     throw ConfigError("DES simulator: inter_byte_timeout_s must be a positive number of seconds");
   }
+  if (!std::isfinite(encoder_noise_counts) || encoder_noise_counts < 0.0) {
+    throw ConfigError("DES simulator: encoder_noise_counts must be >= 0");
+  }
 }
 
 DesSimulator::DesSimulator(DesSimulatorConfig config)
-    : config_(std::move(config)), start_(std::chrono::steady_clock::now())
+    : config_(std::move(config)),
+      start_(std::chrono::steady_clock::now()),
+      noise_rng_(config_.noise_seed)
 {
   config_.validate();
   eeprom_ = defaultParams();
@@ -232,7 +237,11 @@ void DesSimulator::handleRequestByte(std::uint8_t byte, std::vector<std::uint8_t
 
 std::uint32_t DesSimulator::counterLocked() const
 {
-  const std::int64_t total = counter_base_ + std::llround(travelled_counts_);
+  double jitter = 0.0;
+  if (config_.encoder_noise_counts > 0.0) {
+    jitter = std::normal_distribution<double>(0.0, config_.encoder_noise_counts)(noise_rng_);
+  }
+  const std::int64_t total = counter_base_ + std::llround(travelled_counts_ + jitter);
   return static_cast<std::uint32_t>(static_cast<std::uint64_t>(total) & 0xFFFFFFFFu);
 }
 

@@ -5,8 +5,8 @@
 namespace rfid_stereo_nav::core
 {
 
-DesDeviceServer::DesDeviceServer(DesSimulatorConfig config)
-    : sim_(std::move(config)), thread_([this] { run(); })
+DesDeviceServer::DesDeviceServer(DesSimulatorConfig config, DesPhysicsClock physics)
+    : sim_(std::move(config)), physics_(physics), thread_([this] { run(); })
 {}
 
 DesDeviceServer::~DesDeviceServer()
@@ -23,7 +23,9 @@ void DesDeviceServer::run()
     // Short waits: the physics advances at least every 2 ms whether or not bytes come.
     sim_.serve(pty_.device(), 0.002);
     const auto now = Clock::now();
-    sim_.step(std::chrono::duration<double>(now - last).count());
+    if (physics_ == DesPhysicsClock::kWall) {
+      sim_.step(std::chrono::duration<double>(now - last).count());
+    }
     last = now;
   }
 }

@@ -141,32 +141,6 @@ std::uint16_t tagPattern(const std::string& tag_id)
   return crc == 0 || crc == 0xFFFF ? 0x5A5A : crc;
 }
 
-Point2 personPosition(const WorldPerson& p, double time_s)
-{
-  if (p.path.size() < 2 || p.speed_mps <= 0.0) return p.path.front();
-  std::vector<double> cumulative{0.0};
-  for (std::size_t i = 1; i < p.path.size(); ++i) {
-    cumulative.push_back(cumulative.back() + std::hypot(p.path[i].x_m - p.path[i - 1].x_m,
-                                                        p.path[i].y_m - p.path[i - 1].y_m));
-  }
-  const double length = cumulative.back();
-  // Back and forth: a period of twice the path's length.
-  double s = std::fmod(p.speed_mps * std::max(0.0, time_s), 2.0 * length);
-  if (s > length) s = 2.0 * length - s;
-  std::size_t i = 1;
-  while (i + 1 < cumulative.size() && cumulative[i] < s) ++i;
-  const double f = (s - cumulative[i - 1]) / std::max(1e-9, cumulative[i] - cumulative[i - 1]);
-  return Point2{p.path[i - 1].x_m + f * (p.path[i].x_m - p.path[i - 1].x_m),
-                p.path[i - 1].y_m + f * (p.path[i].y_m - p.path[i - 1].y_m)};
-}
-
-double personHeading(const WorldPerson& p, double time_s)
-{
-  if (p.path.size() < 2 || p.speed_mps <= 0.0) return 0.0;
-  const Point2 a = personPosition(p, time_s), b = personPosition(p, time_s + 0.05);
-  return std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
-}
-
 Scene buildScene(const World& world, double time_s)
 {
   Scene scene;

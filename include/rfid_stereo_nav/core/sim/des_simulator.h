@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
+#include <random>
 #include <vector>
 
 #include "rfid_stereo_nav/core/drivers/des_protocol.h"
@@ -27,6 +28,11 @@ struct DesSimulatorConfig
   double inter_byte_timeout_s = 0.04;
   /// What ReadVersion answers.
   DesVersion version{0x2010, 0x6010, 0x0001, 0x0100};
+  /// Encoder noise: each read of the counter is off by a Gaussian jitter of this standard
+  /// deviation [counts], not accumulated (edge jitter, a rotor that rocks at rest); 0 = exact.
+  double encoder_noise_counts = 0.0;
+  /// Seed of the encoder noise.
+  std::uint64_t noise_seed = 1;
 
   /// Throws ConfigError on bad protocol options or a non-positive, non-finite timeout.
   void validate() const;
@@ -173,6 +179,7 @@ class DesSimulator
   double setpoint_rpm_ = 0.0;
   std::int16_t setpoint_current_ma_ = 0;
   std::int64_t counter_base_ = 0;
+  mutable std::mt19937_64 noise_rng_;
   double travelled_counts_ = 0.0;
   double travelled_turns_ = 0.0;
   bool index_found_ = false;

@@ -13,12 +13,20 @@
 namespace rfid_stereo_nav::core
 {
 
-/// A DES amplifier simulator on a pseudo-terminal: a thread answers the line and advances the
-/// motor's physics on the wall clock.
+/// Who advances a simulated motor's physics.
+enum class DesPhysicsClock
+{
+  kWall,      ///< the server's thread, on the wall clock
+  kExternal,  ///< the owner, by calling simulator().step() (a simulated clock)
+};
+
+/// A DES amplifier simulator on a pseudo-terminal: a thread answers the line and, with
+/// DesPhysicsClock::kWall, advances the motor's physics on the wall clock.
 class DesDeviceServer
 {
  public:
-  explicit DesDeviceServer(DesSimulatorConfig config = {});
+  explicit DesDeviceServer(DesSimulatorConfig config = {},
+                           DesPhysicsClock physics = DesPhysicsClock::kWall);
   ~DesDeviceServer();
   DesDeviceServer(const DesDeviceServer&) = delete;
   DesDeviceServer& operator=(const DesDeviceServer&) = delete;
@@ -33,6 +41,7 @@ class DesDeviceServer
 
   PseudoTerminal pty_;
   DesSimulator sim_;
+  DesPhysicsClock physics_;
   std::atomic<bool> running_{true};
   std::thread thread_;
 };

@@ -55,11 +55,6 @@ struct Scene
   std::vector<SceneObject> objects;
 };
 
-/// Where @p person stands at @p time_s [s]: along its path and back, at its speed.
-Point2 personPosition(const WorldPerson& person, double time_s);
-/// Heading of @p person at @p time_s (along its motion; standing: facing +x) [rad].
-double personHeading(const WorldPerson& person, double time_s);
-
 /// The triangles of @p world at @p time_s [s] (ceiling at the highest wall's top).
 Scene buildScene(const World& world, double time_s);
 

@@ -83,6 +83,11 @@ struct World
       const;
 };
 
+/// Where @p person stands at @p time_s [s]: along its path and back, at its speed.
+Point2 personPosition(const WorldPerson& person, double time_s);
+/// Heading of @p person at @p time_s (along its motion; standing: facing +x) [rad].
+double personHeading(const WorldPerson& person, double time_s);
+
 /**
  * Loads and validates @p path. Errors (ConfigError) name the file and the entry, e.g.
  * "corridor.world.yaml: key 'landmarks[3].node' 'G' is not a node". Checked: every key known,

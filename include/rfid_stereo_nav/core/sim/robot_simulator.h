@@ -1,0 +1,69 @@
+// The simulated robot's hardware: the two DES amplifiers and the RFID reader on
+// pseudo-terminals (so the real drivers run), the base's true motion with slip, and the
+// reader's view of the world. Time is simulated: step() advances it. ROS-free, thread-safe.
+#pragma once
+
+#include "rfid_stereo_nav/core/sim/device_server.h"
+#include "rfid_stereo_nav/core/sim/rfid_scene.h"
+#include "rfid_stereo_nav/core/sim/sim_base.h"
+#include "rfid_stereo_nav/core/sim/world.h"
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace rfid_stereo_nav::core
+{
+
+struct RobotSimulatorParams
+{
+  /// Protocol options of both amplifiers (must match the driver's), and the encoder noise.
+  DesSimulatorConfig amplifier;
+  SimBaseParams base;
+  RfidSceneParams rfid;
+  RfidReaderSimulatorParams reader;
+  std::vector<AntennaMount> antennas;
+  std::uint64_t seed = 1;
+};
+
+class RobotSimulator
+{
+ public:
+  /// Opens the devices and places the robot at the world's start. @p world must outlive this.
+  /// Throws ConfigError for bad parameters.
+  RobotSimulator(const World& world, const RobotSimulatorParams& params);
+  ~RobotSimulator();
+  RobotSimulator(const RobotSimulator&) = delete;
+  RobotSimulator& operator=(const RobotSimulator&) = delete;
+
+  /// Pseudo-terminals the drivers open.
+  const std::string& leftAmplifierPath() const { return left_->path(); }
+  const std::string& rightAmplifierPath() const { return right_->path(); }
+  const std::string& readerPath() const { return reader_->path(); }
+
+  /// Advances simulated time by @p dt_s [s]: motors, then the base's true motion.
+  void step(double dt_s);
+
+  /// Simulated time since construction [s].
+  double timeS() const;
+  /// The base's true state.
+  SimBaseState baseState() const;
+  /// The devices, for fault injection and inspection.
+  DesSimulator& leftAmplifier() { return left_->simulator(); }
+  DesSimulator& rightAmplifier() { return right_->simulator(); }
+  RfidReaderSimulator& reader() { return reader_->simulator(); }
+
+ private:
+  std::vector<RfidSighting> sight(int antenna);
+
+  const World& world_;
+  mutable std::mutex mutex_;  // guards base_, scene_ and time_s_
+  SimBase base_;
+  RfidScene scene_;
+  double time_s_ = 0.0;
+  std::unique_ptr<DesDeviceServer> left_, right_;
+  std::unique_ptr<RfidReaderDeviceServer> reader_;
+};
+
+}  // namespace rfid_stereo_nav::core

@@ -1,0 +1,72 @@
+#include "rfid_stereo_nav/core/sim/robot_simulator.h"
+
+namespace rfid_stereo_nav::core
+{
+
+namespace
+{
+
+DesSimulatorConfig withSeed(DesSimulatorConfig config, std::uint64_t seed)
+{
+  config.noise_seed = seed;
+  return config;
+}
+
+}  // namespace
+
+RobotSimulator::RobotSimulator(const World& world, const RobotSimulatorParams& params)
+    : world_(world),
+      base_(params.base, mrpt::math::TPose2D(world.start_x_m, world.start_y_m, world.start_yaw_rad),
+            params.seed),
+      // Each random process gets its own stream, so changing one leaves the others alone.
+      scene_(world, params.rfid, params.antennas, params.seed * 4 + 1),
+      left_(std::make_unique<DesDeviceServer>(withSeed(params.amplifier, params.seed * 4 + 2),
+                                              DesPhysicsClock::kExternal)),
+      right_(std::make_unique<DesDeviceServer>(withSeed(params.amplifier, params.seed * 4 + 3),
+                                               DesPhysicsClock::kExternal)),
+      reader_(std::make_unique<RfidReaderDeviceServer>(params.reader))
+{
+  for (const auto& [id, memory] : world_.tagMemories())
+    reader_->simulator().setTagMemory(id, memory);
+  reader_->simulator().setScene([this](int antenna) { return sight(antenna); });
+}
+
+RobotSimulator::~RobotSimulator()
+{
+  // The reader's thread calls sight(): stop it before the scene goes.
+  reader_.reset();
+}
+
+std::vector<RfidSighting> RobotSimulator::sight(int antenna)
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return scene_.sight(antenna, base_.state().pose, time_s_);
+}
+
+void RobotSimulator::step(double dt_s)
+{
+  // Speeds averaged over the step: the motors ramp within it.
+  const double left_before = left_->simulator().actualRpm();
+  const double right_before = right_->simulator().actualRpm();
+  left_->simulator().step(dt_s);
+  right_->simulator().step(dt_s);
+  const double left_rpm = 0.5 * (left_before + left_->simulator().actualRpm());
+  const double right_rpm = 0.5 * (right_before + right_->simulator().actualRpm());
+  std::lock_guard<std::mutex> lock(mutex_);
+  base_.step(dt_s, left_rpm, right_rpm);
+  time_s_ += dt_s;
+}
+
+double RobotSimulator::timeS() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return time_s_;
+}
+
+SimBaseState RobotSimulator::baseState() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return base_.state();
+}
+
+}  // namespace rfid_stereo_nav::core

@@ -1,0 +1,423 @@
+// simulator: the robot and its world, standing in for the hardware. The real drivers run
+// against its devices on pseudo-terminals; it publishes the simulated clock, the stereo
+// camera, and ground truth under ground_truth/ (that no estimator subscribes to).
+//
+// Publishes:  /clock (rosgraph_msgs/Clock; run everything with /use_sim_time true)
+//             stereo/{left,right}/image_raw (bgr8), stereo/{left,right}/camera_info
+//             ground_truth/stereo/depth (32FC1, metres along the left optical axis; NaN: none)
+//             ground_truth/stereo/labels (16SC1, index into ground_truth/objects; -1 building)
+//             ground_truth/odom (nav_msgs/Odometry, map -> ground_truth/base_link)
+//             ground_truth/objects (GroundTruthObjectArray)
+//             ground_truth/world_markers (MarkerArray: walls, furniture, people, tags, robot)
+//             TF: map -> ground_truth/base_link, map -> ground_truth/<tag>, and map -> odom at
+//             the start pose (publish_map_to_odom)
+// Reads TF:   base_link -> the antennas' and the left camera's frames (fixed mounts)
+// Parameters: ~config_file (launch/config/simulator.yaml), and overrides ~world_file, ~seed,
+//             ~real_time_factor, ~device_dir.
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/sim/robot_simulator.h"
+#include "rfid_stereo_nav/core/sim/scene.h"
+#include "rfid_stereo_nav/core/sim/simulator_config.h"
+#include "rfid_stereo_nav/ros/conversions.h"
+#include "rfid_stereo_nav/ros/nodelet_startup.h"
+#include "rfid_stereo_nav/ros/sim_conversions.h"
+
+#include <cv_bridge/cv_bridge.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/Image.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+namespace rfid_stereo_nav
+{
+
+namespace
+{
+
+/// ROS time of simulated time 0: ROS treats time 0 as "not set".
+constexpr double kEpochS = 1.0;
+
+ros::Time rosTime(double sim_s)
+{
+  return ros::Time(kEpochS + sim_s);
+}
+
+/// Links @p target at @p link, replacing what an earlier run left there.
+void makeLink(const std::string& target, const std::string& link)
+{
+  ::unlink(link.c_str());
+  if (::symlink(target.c_str(), link.c_str()) != 0) {
+    throw core::ConfigError("cannot create the device link " + link);
+  }
+}
+
+/// Something due every @p period_s of simulated time.
+struct Due
+{
+  double period_s = 0.0;
+  double next_s = 0.0;
+  bool at(double t_s)
+  {
+    if (period_s <= 0.0 || t_s + 1e-9 < next_s) return false;
+    next_s += period_s;
+    if (next_s < t_s) next_s = t_s + period_s;  // never a burst after a stall
+    return true;
+  }
+};
+
+}  // namespace
+
+class SimulatorNodelet : public nodelet::Nodelet
+{
+ public:
+  ~SimulatorNodelet() override
+  {
+    {
+      // Under the lock, so that a thread about to wait cannot miss the news.
+      std::lock_guard<std::mutex> lock(render_mutex_);
+      running_ = false;
+    }
+    render_cv_.notify_all();
+    if (physics_.joinable()) physics_.join();
+    if (renderer_thread_.joinable()) renderer_thread_.join();
+    for (const std::string& l : links_) ::unlink(l.c_str());
+  }
+
+ private:
+  void onInit() override
+  {
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    const std::string config_file =
+        requireStringParam(pnh, getName(), "config_file", "give the path of a simulator.yaml");
+    try {
+      config_ = core::loadSimulatorConfig(config_file);
+      pnh.param("world_file", config_.world_file, config_.world_file);
+      int seed = static_cast<int>(config_.seed);
+      pnh.param("seed", seed, seed);
+      if (seed < 0) throw core::ConfigError("~seed must be >= 0");
+      config_.seed = config_.robot.seed = static_cast<std::uint64_t>(seed);
+      config_.camera.render.seed = static_cast<std::uint32_t>(seed);
+      pnh.param("real_time_factor", config_.real_time_factor, config_.real_time_factor);
+      if (!(config_.real_time_factor >= 0.0))
+        throw core::ConfigError("~real_time_factor must be >= 0 (0: as fast as possible)");
+      pnh.param("device_dir", config_.device_dir, config_.device_dir);
+      world_ = core::loadWorld(config_.world_file);
+    } catch (const core::ConfigError& e) {
+      failStartup(getName(), e.what());
+    }
+    bool use_sim_time = false;
+    if (!ros::param::get("/use_sim_time", use_sim_time) || !use_sim_time) {
+      NODELET_WARN(
+          "/use_sim_time is not true: the other nodes will not follow the simulated clock");
+    }
+
+    ros::NodeHandle& nh = getNodeHandle();
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    gt_odom_pub_ = nh.advertise<nav_msgs::Odometry>("ground_truth/odom", 50);
+    gt_objects_pub_ = nh.advertise<GroundTruthObjectArray>("ground_truth/objects", 10, true);
+    gt_markers_pub_ =
+        nh.advertise<visualization_msgs::MarkerArray>("ground_truth/world_markers", 2, true);
+    if (config_.camera.rate_hz > 0.0) {
+      left_pub_ = nh.advertise<sensor_msgs::Image>("stereo/left/image_raw", 2);
+      right_pub_ = nh.advertise<sensor_msgs::Image>("stereo/right/image_raw", 2);
+      left_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("stereo/left/camera_info", 2);
+      right_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("stereo/right/camera_info", 2);
+      depth_pub_ = nh.advertise<sensor_msgs::Image>("ground_truth/stereo/depth", 2);
+      labels_pub_ = nh.advertise<sensor_msgs::Image>("ground_truth/stereo/labels", 2);
+      left_info_ = toCameraInfo(config_.camera.model, config_.camera.left_frame, false);
+      right_info_ = toCameraInfo(config_.camera.model, config_.camera.right_frame, true);
+    }
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
+
+    diagnostics_.setHardwareID("simulator (" + world_.name + ")");
+    diagnostics_.add("simulator", this, &SimulatorNodelet::diagnose);
+    diagnostics_timer_ = nh.createWallTimer(
+        ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { diagnostics_.update(); });
+    running_ = true;
+    physics_ = std::thread([this] { run(); });
+  }
+
+  /// A fixed mount on the robot, from TF (waits up to 10 s of wall time: static transforms
+  /// come when their publishers start).
+  bool lookupMount(const std::string& frame, geometry_msgs::Transform& mount)
+  {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (running_ && std::chrono::steady_clock::now() < deadline) {
+      try {
+        mount = tf_buffer_.lookupTransform(config_.base_frame, frame, ros::Time(0)).transform;
+        return true;
+      } catch (const tf2::TransformException&) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    }
+    NODELET_FATAL("no transform %s -> %s in TF after 10 s: is robot_frames.launch running?",
+                  config_.base_frame.c_str(), frame.c_str());
+    return false;
+  }
+
+  void run()
+  {
+    // The clock stands at 0 while the mounts are looked up, so that nodes waiting for time
+    // start.
+    publishClock(0.0);
+    std::vector<core::AntennaMount> mounts;
+    for (const core::SimAntennaFrame& a : config_.antennas) {
+      geometry_msgs::Transform t;
+      if (!lookupMount(a.frame, t)) return;
+      mounts.push_back(core::AntennaMount{a.id, toPose2D(t)});
+    }
+    if (config_.camera.rate_hz > 0.0) {
+      geometry_msgs::Transform t;
+      if (!lookupMount(config_.camera.left_frame, t)) return;
+      camera_in_base_ = toIsometry(t);
+    }
+    core::RobotSimulatorParams params = config_.robot;
+    params.antennas = mounts;
+    try {
+      auto robot = std::make_unique<core::RobotSimulator>(world_, params);
+      ::mkdir(config_.device_dir.c_str(), 0755);
+      for (const auto& [path, name] : {std::pair{robot->leftAmplifierPath(), "left_amplifier"},
+                                       std::pair{robot->rightAmplifierPath(), "right_amplifier"},
+                                       std::pair{robot->readerPath(), "rfid_reader"}}) {
+        links_.push_back(config_.device_dir + "/" + name);
+        makeLink(path, links_.back());
+      }
+      std::lock_guard<std::mutex> lock(stats_mutex_);
+      robot_ = std::move(robot);
+    } catch (const core::ConfigError& e) {
+      NODELET_FATAL("%s", e.what());
+      return;
+    }
+    NODELET_INFO("simulating %s (seed %lu) at %.2fx real time; devices in %s", world_.file.c_str(),
+                 static_cast<unsigned long>(config_.seed), config_.real_time_factor,
+                 config_.device_dir.c_str());
+    if (config_.publish_map_to_odom) {
+      static_tf_.sendTransform(toTransform(world_.start_x_m, world_.start_y_m, 0.0,
+                                           world_.start_yaw_rad, config_.map_frame,
+                                           config_.odom_frame, rosTime(0.0)));
+    }
+    if (config_.camera.rate_hz > 0.0) renderer_thread_ = std::thread([this] { renderLoop(); });
+
+    const double dt = 1.0 / config_.physics_rate_hz;
+    Due ground_truth{1.0 / config_.ground_truth_rate_hz, 0.0};
+    Due objects{1.0 / config_.objects_rate_hz, 0.0};
+    Due camera{config_.camera.rate_hz > 0.0 ? 1.0 / config_.camera.rate_hz : 0.0, 0.0};
+    const auto wall_start = std::chrono::steady_clock::now();
+    std::uint64_t steps = 0;
+    while (running_ && ros::ok()) {
+      const double t = static_cast<double>(steps) * dt;
+      if (config_.real_time_factor > 0.0) {
+        std::this_thread::sleep_until(
+            wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(t / config_.real_time_factor)));
+      }
+      if (camera.at(t)) requestFrame(t);
+      if (ground_truth.at(t)) publishGroundTruth(t);
+      if (objects.at(t)) publishObjects(t);
+      robot_->step(dt);
+      ++steps;
+      publishClock(static_cast<double>(steps) * dt);
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      std::lock_guard<std::mutex> lock(stats_mutex_);
+      sim_time_s_ = static_cast<double>(steps) * dt;
+      wall_time_s_ = wall;
+    }
+  }
+
+  void publishClock(double t_s)
+  {
+    rosgraph_msgs::Clock c;
+    c.clock = rosTime(t_s);
+    clock_pub_.publish(c);
+  }
+
+  void publishGroundTruth(double t_s)
+  {
+    const core::SimBaseState s = robot_->baseState();
+    gt_odom_pub_.publish(toGroundTruthOdometry(s, config_.map_frame,
+                                               "ground_truth/" + config_.base_frame, rosTime(t_s)));
+    tf_.sendTransform(toTransform(s.pose.x, s.pose.y, 0.0, s.pose.phi, config_.map_frame,
+                                  "ground_truth/" + config_.base_frame, rosTime(t_s)));
+  }
+
+  void publishObjects(double t_s)
+  {
+    const GroundTruthObjectArray a =
+        toGroundTruthObjects(world_, t_s, config_.map_frame, rosTime(t_s));
+    gt_objects_pub_.publish(a);
+    if (gt_markers_pub_.getNumSubscribers() > 0) {
+      gt_markers_pub_.publish(toWorldMarkers(world_, t_s, robot_->baseState(),
+                                             config_.robot_radius_m, config_.map_frame,
+                                             rosTime(t_s)));
+    }
+    std::vector<geometry_msgs::TransformStamped> frames;
+    for (const GroundTruthObject& o : a.objects) {
+      geometry_msgs::TransformStamped f;
+      f.header = a.header;
+      f.child_frame_id = "ground_truth/" + rosNameForTag(o.tag_id);
+      f.transform.translation.x = o.pose.position.x;
+      f.transform.translation.y = o.pose.position.y;
+      f.transform.translation.z = o.pose.position.z;
+      f.transform.rotation = o.pose.orientation;
+      frames.push_back(f);
+    }
+    tf_.sendTransform(frames);
+  }
+
+  bool cameraWanted() const
+  {
+    return left_pub_.getNumSubscribers() + right_pub_.getNumSubscribers() +
+               depth_pub_.getNumSubscribers() + labels_pub_.getNumSubscribers() >
+           0;
+  }
+
+  /// Hands the frame at @p t_s to the renderer. The clock waits while the previous frame is
+  /// still being drawn, so the camera's rate holds in simulated time however slow the
+  /// machine; only the real-time factor suffers.
+  void requestFrame(double t_s)
+  {
+    if (!cameraWanted()) {
+      ++frames_unwanted_;
+      return;
+    }
+    std::unique_lock<std::mutex> lock(render_mutex_);
+    if (job_pending_) ++frames_waited_;
+    render_cv_.wait(lock, [this] { return !job_pending_ || !running_; });
+    job_pending_ = true;
+    job_time_s_ = t_s;
+    job_pose_ = robot_->baseState().pose;
+    render_cv_.notify_all();
+  }
+
+  void renderLoop()
+  {
+    core::StereoRenderer renderer(config_.camera.model, config_.camera.render);
+    core::StereoFrame frame;
+    for (;;) {
+      double t = 0.0;
+      mrpt::math::TPose2D pose;
+      {
+        std::unique_lock<std::mutex> lock(render_mutex_);
+        render_cv_.wait(lock, [this] { return job_pending_ || !running_; });
+        if (!running_) return;
+        t = job_time_s_;
+        pose = job_pose_;
+      }
+      const auto start = std::chrono::steady_clock::now();
+      Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+      base.translation() = Eigen::Vector3d(pose.x, pose.y, 0.0);
+      base.linear() = Eigen::AngleAxisd(pose.phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      renderer.render(core::buildScene(world_, t), base * camera_in_base_, frame);
+      publishFrame(frame, rosTime(t));
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      {
+        std::lock_guard<std::mutex> lock(stats_mutex_);
+        ++frames_rendered_;
+        render_ms_sum_ += ms;
+      }
+      std::lock_guard<std::mutex> lock(render_mutex_);
+      job_pending_ = false;
+      render_cv_.notify_all();
+    }
+  }
+
+  void publishFrame(const core::StereoFrame& frame, const ros::Time& stamp)
+  {
+    std_msgs::Header left_header, right_header;
+    left_header.stamp = right_header.stamp = stamp;
+    left_header.frame_id = config_.camera.left_frame;
+    right_header.frame_id = config_.camera.right_frame;
+    left_pub_.publish(cv_bridge::CvImage(left_header, "bgr8", frame.left).toImageMsg());
+    right_pub_.publish(cv_bridge::CvImage(right_header, "bgr8", frame.right).toImageMsg());
+    sensor_msgs::CameraInfo left_info = left_info_, right_info = right_info_;
+    left_info.header = left_header;
+    right_info.header = right_header;
+    left_info_pub_.publish(left_info);
+    right_info_pub_.publish(right_info);
+    if (depth_pub_.getNumSubscribers() > 0) {
+      depth_pub_.publish(cv_bridge::CvImage(left_header, "32FC1", frame.depth).toImageMsg());
+    }
+    if (labels_pub_.getNumSubscribers() > 0) {
+      labels_pub_.publish(cv_bridge::CvImage(left_header, "16SC1", frame.labels).toImageMsg());
+    }
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s)
+  {
+    std::lock_guard<std::mutex> lock(stats_mutex_);
+    if (!robot_) {
+      s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "not running (see the log)");
+      return;
+    }
+    const double rtf = wall_time_s_ > 0.0 ? sim_time_s_ / wall_time_s_ : 0.0;
+    if (config_.real_time_factor > 0.0 && rtf < 0.9 * config_.real_time_factor) {
+      s.summary(diagnostic_msgs::DiagnosticStatus::WARN, "slower than the requested rate");
+    } else {
+      s.summary(diagnostic_msgs::DiagnosticStatus::OK, "running");
+    }
+    s.add("simulated time [s]", sim_time_s_);
+    s.add("real-time factor (requested)", config_.real_time_factor);
+    s.add("real-time factor (achieved)", rtf);
+    s.add("frames rendered", frames_rendered_);
+    s.add("frames not rendered (no subscriber)", frames_unwanted_.load());
+    s.add("frames the clock waited for", frames_waited_.load());
+    s.add("mean render time [ms]",
+          frames_rendered_ > 0 ? render_ms_sum_ / static_cast<double>(frames_rendered_) : 0.0);
+    s.add("left amplifier", robot_->leftAmplifierPath());
+    s.add("right amplifier", robot_->rightAmplifierPath());
+    s.add("rfid reader", robot_->readerPath());
+  }
+
+  core::SimulatorConfig config_;
+  core::World world_;
+  std::unique_ptr<core::RobotSimulator> robot_;
+  std::vector<std::string> links_;
+  Eigen::Isometry3d camera_in_base_ = Eigen::Isometry3d::Identity();
+
+  ros::Publisher clock_pub_, gt_odom_pub_, gt_objects_pub_, gt_markers_pub_;
+  ros::Publisher left_pub_, right_pub_, left_info_pub_, right_info_pub_, depth_pub_, labels_pub_;
+  sensor_msgs::CameraInfo left_info_, right_info_;
+  tf2_ros::Buffer tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  tf2_ros::TransformBroadcaster tf_;
+  tf2_ros::StaticTransformBroadcaster static_tf_;
+  diagnostic_updater::Updater diagnostics_;
+  ros::WallTimer diagnostics_timer_;
+
+  std::atomic<bool> running_{false};
+  std::thread physics_, renderer_thread_;
+
+  std::mutex render_mutex_;  // guards the job below
+  std::condition_variable render_cv_;
+  bool job_pending_ = false;
+  double job_time_s_ = 0.0;
+  mrpt::math::TPose2D job_pose_;
+
+  std::mutex stats_mutex_;  // guards the statistics below
+  double sim_time_s_ = 0.0, wall_time_s_ = 0.0, render_ms_sum_ = 0.0;
+  std::uint64_t frames_rendered_ = 0;
+  std::atomic<std::uint64_t> frames_unwanted_{0}, frames_waited_{0};
+};
+
+}  // namespace rfid_stereo_nav
+
+PLUGINLIB_EXPORT_CLASS(rfid_stereo_nav::SimulatorNodelet, nodelet::Nodelet)
