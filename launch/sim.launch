@@ -14,6 +14,8 @@
   <arg name="metrics" default="" doc="run the evaluator and write its metrics.json here (empty: no evaluator)"/>
   <arg name="duration" default="0" doc="evaluator: end the run after this many simulated seconds (0: never)"/>
   <arg name="bag" default="" doc="record the run (no images: they would be 9 MB/s) to this bag (empty: none)"/>
+  <arg name="bag_topics" default="/tf /tf_static /odom /ground_truth/odom /ground_truth/objects /rfid/inventory /rfid/tag_estimates /waypoint_follower/path /diagnostics -e /rfid/posterior/.*"
+       doc="what the bag records"/>
   <arg name="frames_dir" default="" doc="save annotated left-camera frames here (scripts/grab_frames.py; empty: none)"/>
   <arg name="device_dir" default="/tmp/rsn_sim" doc="where the simulated devices' links are made"/>
   <arg name="manager" default="sim_manager"/>
@@ -58,9 +60,7 @@
     <param name="goal_tolerance_m" value="0.30"/>
   </node>
   <node if="$(eval bag != '')" pkg="rosbag" type="record" name="recorder"
-        args="-O $(arg bag) /tf /tf_static /odom /ground_truth/odom /ground_truth/objects
-              /rfid/inventory /rfid/tag_estimates /waypoint_follower/path /diagnostics
-              -e /rfid/posterior/.*"/>
+        args="-O $(arg bag) $(arg bag_topics)"/>
   <node if="$(eval frames_dir != '')" pkg="rfid_stereo_nav" type="grab_frames.py"
         name="grab_frames">
     <param name="out_dir" value="$(arg frames_dir)"/>

@@ -37,7 +37,7 @@ base:                        # how the true wheels differ from the driver's nomi
   right_radius_error: -0.0005
   separation_error: 0.01     # true separation / nominal - 1
   slip_mean: 0.005           # mean slip of each wheel [-]
-  slip_sigma: 0.01           # its standard deviation (Ornstein-Uhlenbeck) [-]
+  slip_sigma: 0.004          # its standard deviation (Ornstein-Uhlenbeck) [-]
   slip_correlation_s: 0.5    # its correlation time [s]
   accel_slip_per_mps2: 0.02  # extra slip per m/s^2 of wheel acceleration [-]
 encoder_noise_counts: 1.0    # jitter of each encoder read [counts], not accumulated

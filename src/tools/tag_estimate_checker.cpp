@@ -4,6 +4,9 @@
 //
 // Parameters (private):
 //   ~truth_topic         ground truth (TagEstimateArray), default /ground_truth/tags
+//   ~truth_objects_topic when set, the ground truth is the simulator's GroundTruthObjectArray
+//                        on this topic instead
+//   ~tags                when set, only these tags (comma-separated ids) are checked
 //   ~estimates_topic     default /rfid/tag_estimates
 //   ~duration_s          how long to collect after the first estimate [s, ROS time]
 //   ~max_error_m         largest allowed distance estimate - truth [m]
@@ -14,11 +17,14 @@
 
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <rfid_stereo_nav/GroundTruthObjectArray.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
 #include <ros/ros.h>
 
 #include <cmath>
 #include <map>
+#include <set>
+#include <sstream>
 
 namespace
 {
@@ -32,6 +38,20 @@ ros::Time g_first_estimate;
 void onTruth(const rfid_stereo_nav::TagEstimateArray::ConstPtr& m)
 {
   g_truth = *m;
+  g_have_truth = true;
+}
+
+/// The simulator's ground truth, as the TagEstimateArray the checks read.
+void onTruthObjects(const rfid_stereo_nav::GroundTruthObjectArray::ConstPtr& m)
+{
+  g_truth.header = m->header;
+  g_truth.estimates.clear();
+  for (const auto& o : m->objects) {
+    rfid_stereo_nav::TagEstimate t;
+    t.tag_id = o.tag_id;
+    t.pose.pose = o.pose;
+    g_truth.estimates.push_back(t);
+  }
   g_have_truth = true;
 }
 
@@ -60,7 +80,14 @@ TEST(TagEstimateChecker, EstimatesMatchTheRecordedTruth)
   const std::string expect_label = pnh.param<std::string>("expect_label", "");
   const std::string grid_topic = pnh.param<std::string>("grid_topic", "");
 
-  ros::Subscriber truth_sub = nh.subscribe(truth_topic, 10, onTruth);
+  const std::string truth_objects_topic = pnh.param<std::string>("truth_objects_topic", "");
+  std::set<std::string> only;
+  std::stringstream tags(pnh.param<std::string>("tags", ""));
+  for (std::string t; std::getline(tags, t, ',');) only.insert(t);
+
+  ros::Subscriber truth_sub = truth_objects_topic.empty()
+                                  ? nh.subscribe(truth_topic, 10, onTruth)
+                                  : nh.subscribe(truth_objects_topic, 10, onTruthObjects);
   ros::Subscriber est_sub = nh.subscribe(estimates_topic, 10, onEstimates);
   ros::Subscriber grid_sub;
   if (!grid_topic.empty()) grid_sub = nh.subscribe(grid_topic, 10, onGrid);
@@ -74,7 +101,10 @@ TEST(TagEstimateChecker, EstimatesMatchTheRecordedTruth)
   ASSERT_TRUE(g_have_truth) << "no ground truth on " << truth_topic;
   ASSERT_GT(g_estimates, 0) << "no estimates on " << estimates_topic;
   ASSERT_FALSE(g_truth.estimates.empty());
+  std::size_t checked = 0;
   for (const auto& truth : g_truth.estimates) {
+    if (!only.empty() && !only.count(truth.tag_id)) continue;
+    ++checked;
     const rfid_stereo_nav::TagEstimate* found = nullptr;
     for (const auto& e : g_last.estimates) {
       if (e.tag_id == truth.tag_id) found = &e;
@@ -92,6 +122,8 @@ TEST(TagEstimateChecker, EstimatesMatchTheRecordedTruth)
       EXPECT_EQ(found->label, expect_label);
     }
   }
+  EXPECT_EQ(checked, only.empty() ? g_truth.estimates.size() : only.size())
+      << "a tag of ~tags is not in the ground truth";
   if (!grid_topic.empty()) {
     EXPECT_GT(g_grids, 0) << "no posterior grid on " << grid_topic;
   }

@@ -26,7 +26,7 @@ struct SimBaseParams
   /// Ornstein-Uhlenbeck process with this mean [-], stationary standard deviation [-] and
   /// correlation time [s]. Slip grows with the wheel's acceleration by accel_slip_per_mps2.
   double slip_mean = 0.005;
-  double slip_sigma = 0.01;
+  double slip_sigma = 0.004;
   double slip_correlation_s = 0.5;
   double accel_slip_per_mps2 = 0.02;
 
