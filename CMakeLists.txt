@@ -124,6 +124,15 @@ add_library(rfid_stereo_nav_core_eval
 target_link_libraries(rfid_stereo_nav_core_eval PUBLIC rfid_stereo_nav_core_sim)
 rsn_strict(rfid_stereo_nav_core_eval)
 
+# Stereo perception (issue 5): disparity and its scoring.
+add_library(rfid_stereo_nav_core_perception
+  src/core/perception/disparity_io.cpp
+  src/core/perception/stereo_matcher.cpp)
+target_include_directories(rfid_stereo_nav_core_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(rfid_stereo_nav_core_perception PUBLIC rfid_stereo_nav_core_common
+  ${OpenCV_LIBS})
+rsn_strict(rfid_stereo_nav_core_perception)
+
 add_library(rfid_stereo_nav_core_nav
   src/core/nav/waypoint_tracker.cpp)
 target_link_libraries(rfid_stereo_nav_core_nav PUBLIC rfid_stereo_nav_core_base mrpt::math)
@@ -166,6 +175,7 @@ rsn_tool(make_rfid_bag rfid_stereo_nav_core_sim rfid_stereo_nav_ros)
 rsn_tool(tag_memory rfid_stereo_nav_core_drivers)
 rsn_tool(sim_devices rfid_stereo_nav_core_sim)
 rsn_tool(render_view rfid_stereo_nav_core_render)
+rsn_tool(stereo_depth rfid_stereo_nav_core_perception)
 rsn_tool(evaluator rfid_stereo_nav_core_eval rfid_stereo_nav_ros)
 add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -220,6 +230,19 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(stereo_renderer_test test/unit/stereo_renderer_test.cpp)
   target_link_libraries(stereo_renderer_test rfid_stereo_nav_core_render ${GTEST_MAIN_LIBRARIES})
   rsn_strict(stereo_renderer_test)
+
+  catkin_add_gtest(stereo_matcher_test test/unit/stereo_matcher_test.cpp)
+  target_link_libraries(stereo_matcher_test rfid_stereo_nav_core_perception
+    rfid_stereo_nav_core_render ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(stereo_matcher_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  rsn_strict(stereo_matcher_test)
+
+  # Real data, fetched into the build folder by scripts/fetch_middlebury.
+  catkin_add_gtest(middlebury_test test/unit/middlebury_test.cpp)
+  target_link_libraries(middlebury_test rfid_stereo_nav_core_perception ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(middlebury_test PRIVATE
+    RSN_MIDDLEBURY_DIR="${CMAKE_BINARY_DIR}/data/middlebury")
+  rsn_strict(middlebury_test)
 
   catkin_add_gtest(ros_conversions_test test/unit/ros_conversions_test.cpp)
   target_link_libraries(ros_conversions_test rfid_stereo_nav_ros ${GTEST_MAIN_LIBRARIES})
