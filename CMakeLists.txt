@@ -126,10 +126,13 @@ rsn_strict(rfid_stereo_nav_core_eval)
 
 # Stereo perception (issue 5): disparity and its scoring.
 add_library(rfid_stereo_nav_core_perception
+  src/core/perception/colour_blobs.cpp
   src/core/perception/disparity_io.cpp
+  src/core/perception/obstacle_pose.cpp
+  src/core/perception/region_of_interest.cpp
   src/core/perception/stereo_matcher.cpp)
 target_include_directories(rfid_stereo_nav_core_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(rfid_stereo_nav_core_perception PUBLIC rfid_stereo_nav_core_common
+target_link_libraries(rfid_stereo_nav_core_perception PUBLIC rfid_stereo_nav_core_drivers
   ${OpenCV_LIBS})
 rsn_strict(rfid_stereo_nav_core_perception)
 
@@ -176,6 +179,7 @@ rsn_tool(tag_memory rfid_stereo_nav_core_drivers)
 rsn_tool(sim_devices rfid_stereo_nav_core_sim)
 rsn_tool(render_view rfid_stereo_nav_core_render)
 rsn_tool(stereo_depth rfid_stereo_nav_core_perception)
+rsn_tool(eval_perception rfid_stereo_nav_core_perception rfid_stereo_nav_core_render)
 rsn_tool(evaluator rfid_stereo_nav_core_eval rfid_stereo_nav_ros)
 add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -193,6 +197,11 @@ if(benchmark_FOUND)
   target_link_libraries(sim_bench rfid_stereo_nav_core_render benchmark::benchmark)
   target_compile_definitions(sim_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rsn_strict(sim_bench)
+  add_executable(perception_bench bench/perception_bench.cpp)
+  target_link_libraries(perception_bench rfid_stereo_nav_core_perception rfid_stereo_nav_core_render
+    benchmark::benchmark)
+  target_compile_definitions(perception_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  rsn_strict(perception_bench)
   rsn_strict(rfid_bench)
 endif()
 
@@ -231,11 +240,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(stereo_renderer_test rfid_stereo_nav_core_render ${GTEST_MAIN_LIBRARIES})
   rsn_strict(stereo_renderer_test)
 
-  catkin_add_gtest(stereo_matcher_test test/unit/stereo_matcher_test.cpp)
-  target_link_libraries(stereo_matcher_test rfid_stereo_nav_core_perception
-    rfid_stereo_nav_core_render ${GTEST_MAIN_LIBRARIES})
-  target_compile_definitions(stereo_matcher_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  rsn_strict(stereo_matcher_test)
+  foreach(t stereo_matcher obstacle_detection)
+    catkin_add_gtest(${t}_test test/unit/${t}_test.cpp)
+    target_link_libraries(${t}_test rfid_stereo_nav_core_perception rfid_stereo_nav_core_render
+      ${GTEST_MAIN_LIBRARIES})
+    target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    rsn_strict(${t}_test)
+  endforeach()
 
   # Real data, fetched into the build folder by scripts/fetch_middlebury.
   catkin_add_gtest(middlebury_test test/unit/middlebury_test.cpp)

@@ -86,10 +86,26 @@ def sim(path):
                       "build_scene_us": round(m["BM_BuildScene"], 1)}))
 
 
+def perception(path):
+    m = medians(path)
+    full, roi2, roi3 = m["BM_ColourBlobs/0"], m["BM_ColourBlobs/2"], m["BM_ColourBlobs/3"]
+    step2, step3 = m["BM_PerceptionStep/2"] / 1e3, m["BM_PerceptionStep/3"] / 1e3
+    print("\n%-52s %12s" % ("benchmark (median, one core)", "time"))
+    print("%-52s %9.1f us" % ("HSV + morphology + labelling, full 640 x 480", full))
+    print("%-52s %9.1f us" % ("the same on the chair's ROI, chair 2 m ahead", roi2))
+    print("%-52s %9.1f us" % ("the same on the chair's ROI, chair 3 m ahead", roi3))
+    print("%-52s %9.1f ms" % ("perception step, one obstacle 2 m ahead", step2))
+    print("%-52s %9.1f ms" % ("perception step, one obstacle 3 m ahead", step3))
+    print(json.dumps({"roi_speedup": round(full / roi2, 2), "roi_speedup_3m": round(full / roi3, 2),
+                      "frame_ms": round(step2, 2), "frame_ms_3m": round(step3, 2)}))
+
+
 if __name__ == "__main__":
     if sys.argv[1] == "drivers":
         drivers(sys.argv[2])
     elif sys.argv[1] == "sim":
         sim(sys.argv[2])
+    elif sys.argv[1] == "perception":
+        perception(sys.argv[2])
     else:
         {"rfid": rfid}[sys.argv[1]](medians(sys.argv[2]))

@@ -141,15 +141,7 @@ int main(int argc, char** argv)
                 p.min_disparity, p.min_disparity + p.num_disparities - 1, ms);
     writePfm(out, disparity);
     if (focal > 0.0) {
-      cv::Mat depth(disparity.size(), CV_32FC1);
-      for (int y = 0; y < depth.rows; ++y) {
-        for (int x = 0; x < depth.cols; ++x) {
-          const float d = disparity.at<float>(y, x);
-          depth.at<float>(y, x) = std::isfinite(d) && d + doffs > 0.0
-                                      ? static_cast<float>(focal * baseline / (d + doffs))
-                                      : std::numeric_limits<float>::quiet_NaN();
-        }
-      }
+      const cv::Mat depth = depthFromDisparity(disparity, focal, baseline, doffs);
       if (depth_out.empty()) {
         const auto dot = out.rfind('.');
         depth_out = (dot == std::string::npos ? out : out.substr(0, dot)) + "_depth.pfm";

@@ -184,3 +184,19 @@ TEST(StereoMatcher, RejectsBadInput)
   EXPECT_THROW(StereoMatcher{p}, ConfigError);
   EXPECT_THROW(stereoAlgorithmFromString("sad"), ConfigError);
 }
+
+TEST(StereoMatcher, DepthFromDisparityIsFocalTimesBaselineOverDisparity)
+{
+  cv::Mat d(1, 4, CV_32FC1);
+  d.at<float>(0, 0) = 10.0f;
+  d.at<float>(0, 1) = 20.0f;
+  d.at<float>(0, 2) = std::numeric_limits<float>::quiet_NaN();
+  d.at<float>(0, 3) = 0.0f;
+  const cv::Mat z = depthFromDisparity(d, 500.0, 0.1);
+  EXPECT_FLOAT_EQ(z.at<float>(0, 0), 5.0f);
+  EXPECT_FLOAT_EQ(z.at<float>(0, 1), 2.5f);
+  EXPECT_TRUE(std::isnan(z.at<float>(0, 2)));
+  EXPECT_TRUE(std::isnan(z.at<float>(0, 3)));
+  // Middlebury's doffs: Z = f B / (d + doffs).
+  EXPECT_FLOAT_EQ(depthFromDisparity(d, 500.0, 0.1, 10.0).at<float>(0, 0), 2.5f);
+}

@@ -50,6 +50,23 @@ StereoMatcherParams::Algorithm stereoAlgorithmFromString(const std::string& name
   throw ConfigError("stereo matcher: algorithm '" + name + "' is not sgbm or bm");
 }
 
+cv::Mat depthFromDisparity(const cv::Mat& disparity, double focal_px, double baseline_m,
+                           double doffs_px)
+{
+  cv::Mat depth(disparity.size(), CV_32FC1);
+  for (int y = 0; y < depth.rows; ++y) {
+    const auto* d = disparity.ptr<float>(y);
+    auto* z = depth.ptr<float>(y);
+    for (int x = 0; x < depth.cols; ++x) {
+      const double shifted = static_cast<double>(d[x]) + doffs_px;
+      z[x] = std::isfinite(d[x]) && shifted > 0.0
+                 ? static_cast<float>(focal_px * baseline_m / shifted)
+                 : kNoDisparity;
+    }
+  }
+  return depth;
+}
+
 StereoMatcher::StereoMatcher(const StereoMatcherParams& params) : params_(params)
 {
   params_.validate();

@@ -83,6 +83,11 @@ class StereoMatcher
   StereoMatcherParams params_;
 };
 
+/// Depth along the optical axis [m] of a disparity map [px]: focal_px * baseline_m /
+/// (d + doffs_px); NaN where the disparity is NaN or d + doffs_px <= 0.
+cv::Mat depthFromDisparity(const cv::Mat& disparity, double focal_px, double baseline_m,
+                           double doffs_px = 0.0);
+
 /// Parses "sgbm" or "bm"; throws ConfigError otherwise.
 StereoMatcherParams::Algorithm stereoAlgorithmFromString(const std::string& name);
 
