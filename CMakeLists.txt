@@ -101,6 +101,7 @@ add_library(rfid_stereo_nav_core_sim
   src/core/sim/rfid_truth_model.cpp
   src/core/sim/world.cpp
   src/core/sim/rfid_experiment.cpp
+  src/core/sim/frame_worker.cpp
   src/core/sim/rfid_scene.cpp
   src/core/sim/robot_simulator.cpp
   src/core/sim/sim_base.cpp)
@@ -214,7 +215,7 @@ if(CATKIN_ENABLE_TESTING)
     detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
     rfid_truth_model config_files rfid_localization world run_metrics
-    sim_base rfid_scene robot_simulator waypoint_tracker)
+    sim_base rfid_scene robot_simulator waypoint_tracker frame_worker)
   foreach(t ${RSN_UNIT_TESTS})
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -16,6 +16,7 @@
 //             ~real_time_factor, ~device_dir.
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/sim/frame_worker.h"
 #include "rfid_stereo_nav/core/sim/robot_simulator.h"
 #include "rfid_stereo_nav/core/sim/scene.h"
 #include "rfid_stereo_nav/core/sim/simulator_config.h"
@@ -39,7 +40,6 @@
 
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -67,20 +67,6 @@ void makeLink(const std::string& target, const std::string& link)
   }
 }
 
-/// Something due every @p period_s of simulated time.
-struct Due
-{
-  double period_s = 0.0;
-  double next_s = 0.0;
-  bool at(double t_s)
-  {
-    if (period_s <= 0.0 || t_s + 1e-9 < next_s) return false;
-    next_s += period_s;
-    if (next_s < t_s) next_s = t_s + period_s;  // never a burst after a stall
-    return true;
-  }
-};
-
 }  // namespace
 
 class SimulatorNodelet : public nodelet::Nodelet
@@ -88,14 +74,9 @@ class SimulatorNodelet : public nodelet::Nodelet
  public:
   ~SimulatorNodelet() override
   {
-    {
-      // Under the lock, so that a thread about to wait cannot miss the news.
-      std::lock_guard<std::mutex> lock(render_mutex_);
-      running_ = false;
-    }
-    render_cv_.notify_all();
+    running_ = false;
     if (physics_.joinable()) physics_.join();
-    if (renderer_thread_.joinable()) renderer_thread_.join();
+    frames_.reset();
     for (const std::string& l : links_) ::unlink(l.c_str());
   }
 
@@ -212,12 +193,17 @@ class SimulatorNodelet : public nodelet::Nodelet
                                            world_.start_yaw_rad, config_.map_frame,
                                            config_.odom_frame, rosTime(0.0)));
     }
-    if (config_.camera.rate_hz > 0.0) renderer_thread_ = std::thread([this] { renderLoop(); });
+    if (config_.camera.rate_hz > 0.0) {
+      renderer_ =
+          std::make_unique<core::StereoRenderer>(config_.camera.model, config_.camera.render);
+      frames_ = std::make_unique<core::FrameWorker>([this](const core::FrameJob& j) { draw(j); });
+    }
 
     const double dt = 1.0 / config_.physics_rate_hz;
-    Due ground_truth{1.0 / config_.ground_truth_rate_hz, 0.0};
-    Due objects{1.0 / config_.objects_rate_hz, 0.0};
-    Due camera{config_.camera.rate_hz > 0.0 ? 1.0 / config_.camera.rate_hz : 0.0, 0.0};
+    core::PeriodicDue ground_truth{1.0 / config_.ground_truth_rate_hz, 0.0};
+    core::PeriodicDue objects{1.0 / config_.objects_rate_hz, 0.0};
+    core::PeriodicDue camera{config_.camera.rate_hz > 0.0 ? 1.0 / config_.camera.rate_hz : 0.0,
+                             0.0};
     const auto wall_start = std::chrono::steady_clock::now();
     std::uint64_t steps = 0;
     while (running_ && ros::ok()) {
@@ -267,18 +253,7 @@ class SimulatorNodelet : public nodelet::Nodelet
                                              config_.robot_radius_m, config_.map_frame,
                                              rosTime(t_s)));
     }
-    std::vector<geometry_msgs::TransformStamped> frames;
-    for (const GroundTruthObject& o : a.objects) {
-      geometry_msgs::TransformStamped f;
-      f.header = a.header;
-      f.child_frame_id = "ground_truth/" + rosNameForTag(o.tag_id);
-      f.transform.translation.x = o.pose.position.x;
-      f.transform.translation.y = o.pose.position.y;
-      f.transform.translation.z = o.pose.position.z;
-      f.transform.rotation = o.pose.orientation;
-      frames.push_back(f);
-    }
-    tf_.sendTransform(frames);
+    tf_.sendTransform(toGroundTruthTransforms(a));
   }
 
   bool cameraWanted() const
@@ -288,56 +263,24 @@ class SimulatorNodelet : public nodelet::Nodelet
            0;
   }
 
-  /// Hands the frame at @p t_s to the renderer. The clock waits while the previous frame is
-  /// still being drawn, so the camera's rate holds in simulated time however slow the
-  /// machine; only the real-time factor suffers.
+  /// Hands the frame at @p t_s to the frame worker (which makes the clock wait while the last
+  /// one is still being drawn), unless nobody looks.
   void requestFrame(double t_s)
   {
     if (!cameraWanted()) {
       ++frames_unwanted_;
       return;
     }
-    std::unique_lock<std::mutex> lock(render_mutex_);
-    if (job_pending_) ++frames_waited_;
-    render_cv_.wait(lock, [this] { return !job_pending_ || !running_; });
-    job_pending_ = true;
-    job_time_s_ = t_s;
-    job_pose_ = robot_->baseState().pose;
-    render_cv_.notify_all();
+    if (frames_->submit(core::FrameJob{t_s, robot_->baseState().pose})) ++frames_waited_;
   }
 
-  void renderLoop()
+  void draw(const core::FrameJob& job)
   {
-    core::StereoRenderer renderer(config_.camera.model, config_.camera.render);
-    core::StereoFrame frame;
-    for (;;) {
-      double t = 0.0;
-      mrpt::math::TPose2D pose;
-      {
-        std::unique_lock<std::mutex> lock(render_mutex_);
-        render_cv_.wait(lock, [this] { return job_pending_ || !running_; });
-        if (!running_) return;
-        t = job_time_s_;
-        pose = job_pose_;
-      }
-      const auto start = std::chrono::steady_clock::now();
-      Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-      base.translation() = Eigen::Vector3d(pose.x, pose.y, 0.0);
-      base.linear() = Eigen::AngleAxisd(pose.phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-      renderer.render(core::buildScene(world_, t), base * camera_in_base_, frame);
-      publishFrame(frame, rosTime(t));
-      const double ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
-      {
-        std::lock_guard<std::mutex> lock(stats_mutex_);
-        ++frames_rendered_;
-        render_ms_sum_ += ms;
-      }
-      std::lock_guard<std::mutex> lock(render_mutex_);
-      job_pending_ = false;
-      render_cv_.notify_all();
-    }
+    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+    base.translation() = Eigen::Vector3d(job.pose.x, job.pose.y, 0.0);
+    base.linear() = Eigen::AngleAxisd(job.pose.phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    renderer_->render(core::buildScene(world_, job.time_s), base * camera_in_base_, frame_);
+    publishFrame(frame_, rosTime(job.time_s));
   }
 
   void publishFrame(const core::StereoFrame& frame, const ros::Time& stamp)
@@ -377,11 +320,10 @@ class SimulatorNodelet : public nodelet::Nodelet
     s.add("simulated time [s]", sim_time_s_);
     s.add("real-time factor (requested)", config_.real_time_factor);
     s.add("real-time factor (achieved)", rtf);
-    s.add("frames rendered", frames_rendered_);
+    s.add("frames rendered", frames_ ? frames_->framesDrawn() : 0);
     s.add("frames not rendered (no subscriber)", frames_unwanted_.load());
     s.add("frames the clock waited for", frames_waited_.load());
-    s.add("mean render time [ms]",
-          frames_rendered_ > 0 ? render_ms_sum_ / static_cast<double>(frames_rendered_) : 0.0);
+    s.add("mean render time [ms]", frames_ ? frames_->meanDrawMs() : 0.0);
     s.add("left amplifier", robot_->leftAmplifierPath());
     s.add("right amplifier", robot_->rightAmplifierPath());
     s.add("rfid reader", robot_->readerPath());
@@ -404,17 +346,13 @@ class SimulatorNodelet : public nodelet::Nodelet
   ros::WallTimer diagnostics_timer_;
 
   std::atomic<bool> running_{false};
-  std::thread physics_, renderer_thread_;
-
-  std::mutex render_mutex_;  // guards the job below
-  std::condition_variable render_cv_;
-  bool job_pending_ = false;
-  double job_time_s_ = 0.0;
-  mrpt::math::TPose2D job_pose_;
+  std::thread physics_;
+  std::unique_ptr<core::StereoRenderer> renderer_;
+  core::StereoFrame frame_;  // drawn in the frame worker's thread only
+  std::unique_ptr<core::FrameWorker> frames_;
 
   std::mutex stats_mutex_;  // guards the statistics below
-  double sim_time_s_ = 0.0, wall_time_s_ = 0.0, render_ms_sum_ = 0.0;
-  std::uint64_t frames_rendered_ = 0;
+  double sim_time_s_ = 0.0, wall_time_s_ = 0.0;
   std::atomic<std::uint64_t> frames_unwanted_{0}, frames_waited_{0};
 };
 

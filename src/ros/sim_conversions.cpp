@@ -143,6 +143,23 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
   return a;
 }
 
+std::vector<geometry_msgs::TransformStamped> toGroundTruthTransforms(
+    const GroundTruthObjectArray& objects)
+{
+  std::vector<geometry_msgs::TransformStamped> frames;
+  for (const GroundTruthObject& o : objects.objects) {
+    geometry_msgs::TransformStamped f;
+    f.header = objects.header;
+    f.child_frame_id = "ground_truth/" + rosNameForTag(o.tag_id);
+    f.transform.translation.x = o.pose.position.x;
+    f.transform.translation.y = o.pose.position.y;
+    f.transform.translation.z = o.pose.position.z;
+    f.transform.rotation = o.pose.orientation;
+    frames.push_back(f);
+  }
+  return frames;
+}
+
 nav_msgs::Odometry toGroundTruthOdometry(const core::SimBaseState& state,
                                          const std::string& map_frame,
                                          const std::string& child_frame, const ros::Time& stamp)

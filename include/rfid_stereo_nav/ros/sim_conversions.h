@@ -14,6 +14,7 @@
 #include <Eigen/Geometry>
 
 #include <string>
+#include <vector>
 
 namespace rfid_stereo_nav
 {
@@ -29,6 +30,10 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
                                                const core::SimBaseState& robot,
                                                double robot_radius_m, const std::string& map_frame,
                                                const ros::Time& stamp);
+
+/// One TF frame per object of @p objects, map -> ground_truth/<ros name of its tag>.
+std::vector<geometry_msgs::TransformStamped> toGroundTruthTransforms(
+    const GroundTruthObjectArray& objects);
 
 /// The base's true state as odometry: pose in @p map_frame, twist in @p child_frame.
 nav_msgs::Odometry toGroundTruthOdometry(const core::SimBaseState& state,
