@@ -35,9 +35,6 @@
 #include <tf2_ros/transform_listener.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -58,15 +55,6 @@ ros::Time rosTime(double sim_s)
   return ros::Time(kEpochS + sim_s);
 }
 
-/// Links @p target at @p link, replacing what an earlier run left there.
-void makeLink(const std::string& target, const std::string& link)
-{
-  ::unlink(link.c_str());
-  if (::symlink(target.c_str(), link.c_str()) != 0) {
-    throw core::ConfigError("cannot create the device link " + link);
-  }
-}
-
 }  // namespace
 
 class SimulatorNodelet : public nodelet::Nodelet
@@ -77,7 +65,6 @@ class SimulatorNodelet : public nodelet::Nodelet
     running_ = false;
     if (physics_.joinable()) physics_.join();
     frames_.reset();
-    for (const std::string& l : links_) ::unlink(l.c_str());
   }
 
  private:
@@ -172,13 +159,7 @@ class SimulatorNodelet : public nodelet::Nodelet
     params.antennas = mounts;
     try {
       auto robot = std::make_unique<core::RobotSimulator>(world_, params);
-      ::mkdir(config_.device_dir.c_str(), 0755);
-      for (const auto& [path, name] : {std::pair{robot->leftAmplifierPath(), "left_amplifier"},
-                                       std::pair{robot->rightAmplifierPath(), "right_amplifier"},
-                                       std::pair{robot->readerPath(), "rfid_reader"}}) {
-        links_.push_back(config_.device_dir + "/" + name);
-        makeLink(path, links_.back());
-      }
+      robot->linkDevices(config_.device_dir);
       std::lock_guard<std::mutex> lock(stats_mutex_);
       robot_ = std::move(robot);
     } catch (const core::ConfigError& e) {
@@ -332,7 +313,6 @@ class SimulatorNodelet : public nodelet::Nodelet
   core::SimulatorConfig config_;
   core::World world_;
   std::unique_ptr<core::RobotSimulator> robot_;
-  std::vector<std::string> links_;
   Eigen::Isometry3d camera_in_base_ = Eigen::Isometry3d::Identity();
 
   ros::Publisher clock_pub_, gt_odom_pub_, gt_objects_pub_, gt_markers_pub_;

@@ -11,6 +11,7 @@
 #include "rfid_stereo_nav/core/drivers/tag_memory.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -126,4 +127,18 @@ TEST_F(RobotSimulatorTest, TheReaderReportsTheWorldsTagsNearTheRobotWithTheirMem
   ASSERT_EQ(decodeTagMemory(m.memory, d), TagMemoryStatus::kOk);
   EXPECT_EQ(d.kind, TagKind::kLandmark);
   EXPECT_NEAR(d.world_x_m, 0.415, 0.01);
+}
+
+TEST_F(RobotSimulatorTest, LinksItsDevicesAndRemovesTheLinksWhenGone)
+{
+  const std::string dir = testing::TempDir() + "/rsn_links";
+  sim_->linkDevices(dir);
+  char target[256] = {};
+  ASSERT_GT(::readlink((dir + "/rfid_reader").c_str(), target, sizeof(target) - 1), 0);
+  EXPECT_EQ(std::string(target), sim_->readerPath());
+  left_.reset();
+  right_.reset();
+  base_.reset();
+  sim_.reset();
+  EXPECT_NE(::access((dir + "/left_amplifier").c_str(), F_OK), 0);
 }

@@ -1,5 +1,10 @@
 #include "rfid_stereo_nav/core/sim/robot_simulator.h"
 
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
 namespace rfid_stereo_nav::core
 {
 
@@ -33,8 +38,23 @@ RobotSimulator::RobotSimulator(const World& world, const RobotSimulatorParams& p
 
 RobotSimulator::~RobotSimulator()
 {
+  for (const std::string& l : links_) ::unlink(l.c_str());
   // The reader's thread calls sight(): stop it before the scene goes.
   reader_.reset();
+}
+
+void RobotSimulator::linkDevices(const std::string& dir)
+{
+  ::mkdir(dir.c_str(), 0755);
+  for (const auto& [target, name] : {std::pair{leftAmplifierPath(), "left_amplifier"},
+                                     std::pair{rightAmplifierPath(), "right_amplifier"},
+                                     std::pair{readerPath(), "rfid_reader"}}) {
+    const std::string link = dir + "/" + name;
+    ::unlink(link.c_str());
+    if (::symlink(target.c_str(), link.c_str()) != 0)
+      throw ConfigError("cannot create the device link " + link);
+    links_.push_back(link);
+  }
 }
 
 std::vector<RfidSighting> RobotSimulator::sight(int antenna)

@@ -42,6 +42,12 @@ class RobotSimulator
   const std::string& rightAmplifierPath() const { return right_->path(); }
   const std::string& readerPath() const { return reader_->path(); }
 
+  /// Links the three devices as @p dir/left_amplifier, right_amplifier and rfid_reader
+  /// (replacing what an earlier run left there; @p dir is made if missing), for drivers
+  /// configured with fixed paths. The links go with this object. Throws ConfigError when a
+  /// link cannot be made.
+  void linkDevices(const std::string& dir);
+
   /// Advances simulated time by @p dt_s [s]: motors, then the base's true motion.
   void step(double dt_s);
 
@@ -64,6 +70,7 @@ class RobotSimulator
   double time_s_ = 0.0;
   std::unique_ptr<DesDeviceServer> left_, right_;
   std::unique_ptr<RfidReaderDeviceServer> reader_;
+  std::vector<std::string> links_;
 };
 
 }  // namespace rfid_stereo_nav::core
