@@ -23,7 +23,7 @@ find_package(mrpt-math REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(benchmark QUIET)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect)
 
 add_message_files(FILES
   RfidReading.msg
@@ -111,6 +111,7 @@ rsn_strict(rfid_stereo_nav_core_sim)
 
 # The stereo renderer: the only part of the simulator that needs OpenCV.
 add_library(rfid_stereo_nav_core_render
+  src/core/sim/perception_scenes.cpp
   src/core/sim/scene.cpp
   src/core/sim/simulator_config.cpp
   src/core/sim/stereo_renderer.cpp)
@@ -130,7 +131,9 @@ add_library(rfid_stereo_nav_core_perception
   src/core/perception/colour_blobs.cpp
   src/core/perception/disparity_io.cpp
   src/core/perception/obstacle_pose.cpp
+  src/core/perception/person_detector.cpp
   src/core/perception/region_of_interest.cpp
+  src/core/perception/roi_depth.cpp
   src/core/perception/stereo_matcher.cpp)
 target_include_directories(rfid_stereo_nav_core_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rfid_stereo_nav_core_perception PUBLIC rfid_stereo_nav_core_drivers
@@ -181,6 +184,7 @@ rsn_tool(sim_devices rfid_stereo_nav_core_sim)
 rsn_tool(render_view rfid_stereo_nav_core_render)
 rsn_tool(stereo_depth rfid_stereo_nav_core_perception)
 rsn_tool(eval_perception rfid_stereo_nav_core_perception rfid_stereo_nav_core_render)
+rsn_tool(train_person_model rfid_stereo_nav_core_perception rfid_stereo_nav_core_render)
 rsn_tool(evaluator rfid_stereo_nav_core_eval rfid_stereo_nav_ros)
 add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -221,7 +225,7 @@ if(CATKIN_ENABLE_TESTING)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_sim rfid_stereo_nav_core_base
       rfid_stereo_nav_core_eval rfid_stereo_nav_core_render rfid_stereo_nav_core_nav
-      ${GTEST_MAIN_LIBRARIES})
+      rfid_stereo_nav_core_perception ${GTEST_MAIN_LIBRARIES})
     target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rsn_strict(${t}_test)
     list(APPEND RSN_CORE_TEST_TARGETS ${t}_test)
@@ -241,7 +245,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(stereo_renderer_test rfid_stereo_nav_core_render ${GTEST_MAIN_LIBRARIES})
   rsn_strict(stereo_renderer_test)
 
-  foreach(t stereo_matcher obstacle_detection)
+  foreach(t stereo_matcher obstacle_detection person_detector)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp)
     target_link_libraries(${t}_test rfid_stereo_nav_core_perception rfid_stereo_nav_core_render
       ${GTEST_MAIN_LIBRARIES})

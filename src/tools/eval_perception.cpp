@@ -1,21 +1,33 @@
-// eval_perception: chairs located by the stereo camera inside a region of interest, on
-// rendered frames of the corridor (the renderer is the truth model: its own geometry, textures,
-// shading and noise; the estimator sees only the two images and the tag's description).
+// eval_perception: the stereo perception on rendered frames of the corridor, against the
+// renderer's truth (its own geometry, textures, shading and noise; the detectors see only the
+// two images and the tag's description). Scenes: core/sim/perception_scenes.h.
 //
-//   eval_perception --world maps/corridor.world.yaml [--seeds N]
+//   eval_perception --world maps/corridor.world.yaml --person-model config/person_model.yaml
+//                   [--seeds N] [--frames-dir D] [--verbose 1: why a person was missed]
 //
-// Per seed: one of the world's chairs at a random yaw, the robot 1.4-2.6 m from it at a random
-// bearing, looking at it with a pointing error; the region of interest is the chair's
-// footprint and height from its tag, around a position off by the posterior's typical error
-// (0.15 m), projected into the left image. Then stereo in the ROI, the colour blobs, the pose.
-// Prints a line per seed and, last, a JSON object with chair_median_error_m,
-// chair_median_theta_deg, chair_detected and frame_ms (median).
+// Chairs, one frame per seed: the region of interest from a posterior 0.15 m off, stereo in it,
+// colour blobs, the pose; error against the true pose.
+// People, five frames per seed: a person alone (twice), a person with a decoy beside them
+// (twice: coat rack, boxes or a poster), a decoy alone where a person's posterior points. Ours:
+// stereo in the person's region at half resolution, depth segments, head-shoulder, Hu
+// moments. The baseline: OpenCV's HOG people detector (getDefaultPeopleDetector) on the full
+// frame. A detection counts when its box's centre lies in the person's true (labelled) box
+// and they overlap by at least 0.3 (intersection over union); every other detection is false.
+// Prints a line per frame and, last, one JSON object of figures. --frames-dir writes the
+// annotated left image of every people frame there, and its depth.
 
 #include "rfid_stereo_nav/core/perception/colour_blobs.h"
 #include "rfid_stereo_nav/core/perception/obstacle_pose.h"
+#include "rfid_stereo_nav/core/perception/person_detector.h"
 #include "rfid_stereo_nav/core/perception/region_of_interest.h"
+#include "rfid_stereo_nav/core/perception/roi_depth.h"
 #include "rfid_stereo_nav/core/perception/stereo_matcher.h"
+#include "rfid_stereo_nav/core/sim/perception_scenes.h"
 #include "rfid_stereo_nav/core/sim/stereo_renderer.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -23,7 +35,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -39,123 +50,261 @@ double median(std::vector<double> v)
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
-/// The left optical frame in the map for a robot at (x, y, yaw): the mount of
-/// launch/include/robot_frames.launch (0.20 m ahead, 1.0 m up, 8 deg down, 6 cm left).
-Eigen::Isometry3d leftOpticalInMap(double x, double y, double yaw)
+double msSince(std::chrono::steady_clock::time_point start)
 {
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translation() = Eigen::Vector3d(x, y, 0.0);
-  base.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
-  camera.translation() = Eigen::Vector3d(0.20, 0.0, 1.0);
-  camera.linear() = Eigen::AngleAxisd(0.139626, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  Eigen::Isometry3d optical = Eigen::Isometry3d::Identity();
-  optical.translation() = Eigen::Vector3d(0.0, 0.06, 0.0);
-  optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  return base * camera * optical;
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+const StereoCameraModel kCamera;
+const PinholeCamera kPinhole{kCamera.fx(), kCamera.fy(), kCamera.cx(), kCamera.cy()};
+
+StereoFrame render(const PerceptionSample& s, std::uint32_t seed, Scene* scene_out = nullptr)
+{
+  const Scene scene = buildScene(s.world, 0.0);
+  StereoRenderer renderer(kCamera, RenderOptions{2.0, 0.05, seed});
+  StereoFrame frame;
+  renderer.render(scene, s.optical, frame);
+  if (scene_out) *scene_out = scene;
+  return frame;
+}
+
+struct ChairFigures
+{
+  std::vector<double> errors, thetas, times;
+  int detected = 0;
+};
+
+void evaluateChair(const World& corridor, int seed, ChairFigures& out)
+{
+  const PerceptionSample s = makeChairSample(corridor, static_cast<std::uint64_t>(seed));
+  const StereoFrame frame = render(s, static_cast<std::uint32_t>(seed));
+  const auto start = std::chrono::steady_clock::now();
+  const TagDescription& d = s.description;
+  const double top = d.height_m + 0.1;
+  const cv::Rect roi = regionOfInterest(s.region, d.radius_m, top, s.optical, kPinhole,
+                                        cv::Size(kCamera.width, kCamera.height), 10);
+  // Search only the disparities the object can have.
+  const DisparityRange range = disparityRangeFor(s.region, d.radius_m, top, s.optical, kCamera.fx(),
+                                                 kCamera.baseline_m, 4, 128);
+  const RoiDepth depth = depthInRoi(frame.left, frame.right, roi, kPinhole, kCamera.baseline_m,
+                                    range, StereoMatcherParams{}, 1);
+  const auto blobs = findColourBlobs(frame.left, roi, d);
+  std::optional<ObstaclePose> pose;
+  const auto pick = pickBlobBySize(blobs, depth.depth_m, kPinhole, d);
+  if (pick) pose = estimateObstaclePose(blobs[*pick], depth.depth_m, kPinhole, s.optical, d);
+  out.times.push_back(msSince(start));
+  if (!pose) {
+    std::printf("chair  seed %2d %-10s not found (roi %dx%d, %zu blobs)\n", seed,
+                s.subject_id.c_str(), roi.width, roi.height, blobs.size());
+    return;
+  }
+  ++out.detected;
+  const double err = std::hypot(pose->x_m - s.true_x_m, pose->y_m - s.true_y_m);
+  const double dtheta =
+      std::abs(std::remainder(pose->theta_rad - s.true_yaw_rad, 2.0 * M_PI)) * 180.0 / M_PI;
+  out.errors.push_back(err);
+  out.thetas.push_back(dtheta);
+  std::printf("chair  seed %2d %-10s range %.2f m: error %.3f m, theta error %.1f deg, %.1f ms\n",
+              seed, s.subject_id.c_str(), pose->range_m, err, dtheta, out.times.back());
+}
+
+struct DetectorFigures
+{
+  int persons = 0, found = 0, false_detections = 0, frames = 0;
+  std::vector<double> times, position_errors;
+};
+
+/// Scores @p boxes (full-image pixels) against the person's true box @p truth (empty: no
+/// person); returns whether the person was found.
+bool score(const std::vector<cv::Rect>& boxes, const cv::Rect& truth, DetectorFigures& f)
+{
+  ++f.frames;
+  bool found = false;
+  for (const cv::Rect& b : boxes) {
+    if (!found && matchesTruth(b, truth)) {
+      found = true;
+    } else {
+      ++f.false_detections;
+    }
+  }
+  if (!truth.empty()) {
+    ++f.persons;
+    f.found += found;
+  }
+  return found;
+}
+
+const char* kindName(PeopleSampleKind k)
+{
+  switch (k) {
+    case PeopleSampleKind::kPersonAlone:
+      return "person";
+    case PeopleSampleKind::kPersonWithDecoy:
+      return "person+decoy";
+    case PeopleSampleKind::kDecoyAlone:
+      return "decoy";
+  }
+  return "?";
+}
+
+void evaluatePeopleFrame(const World& corridor, std::uint64_t seed, PeopleSampleKind kind,
+                         const PersonModel& model, const cv::HOGDescriptor& hog,
+                         const std::string& frames_dir, bool verbose, DetectorFigures& ours,
+                         DetectorFigures& baseline)
+{
+  const PerceptionSample s = makePeopleSample(corridor, seed, kind);
+  Scene scene;
+  const StereoFrame frame = render(s, static_cast<std::uint32_t>(seed), &scene);
+  const int person = sceneObjectIndex(scene, s.subject_id);
+  const cv::Rect truth = person >= 0 ? labelBox(frame.labels, person) : cv::Rect();
+
+  // Ours: the region of the person's tag, stereo inside it at the detector's resolution.
+  const PersonDetectorParams params;
+  auto start = std::chrono::steady_clock::now();
+  const double top = s.description.height_m + 0.15;
+  const cv::Rect roi = regionOfInterest(s.region, s.description.radius_m, top, s.optical, kPinhole,
+                                        cv::Size(kCamera.width, kCamera.height), 10);
+  const DisparityRange range = disparityRangeFor(s.region, s.description.radius_m, top, s.optical,
+                                                 kCamera.fx(), kCamera.baseline_m, 4, 128);
+  const RoiDepth depth = depthInRoi(frame.left, frame.right, roi, kPinhole, kCamera.baseline_m,
+                                    range, params.stereo, params.downscale);
+  const std::vector<PersonDetection> people =
+      detectPeople(depth.depth_m, depth.roi, depth.camera, s.optical, model, params);
+  ours.times.push_back(msSince(start));
+  std::vector<cv::Rect> our_boxes;
+  for (const PersonDetection& p : people) {
+    const int k = depth.downscale;
+    our_boxes.emplace_back(p.bbox.x * k, p.bbox.y * k, p.bbox.width * k, p.bbox.height * k);
+  }
+  const bool ours_found = score(our_boxes, truth, ours);
+  if (ours_found) {
+    for (const PersonDetection& p : people) {
+      ours.position_errors.push_back(std::hypot(p.x_m - s.true_x_m, p.y_m - s.true_y_m));
+      break;  // the first is the nearest to the model; the matched one in these scenes
+    }
+  }
+
+  // The baseline on the full frame.
+  start = std::chrono::steady_clock::now();
+  std::vector<cv::Rect> hog_boxes;
+  std::vector<double> weights;
+  hog.detectMultiScale(frame.left, hog_boxes, weights, 0.0, cv::Size(8, 8), cv::Size(16, 16), 1.05,
+                       2.0);
+  baseline.times.push_back(msSince(start));
+  const bool hog_found = score(hog_boxes, truth, baseline);
+
+  const double range_m = std::hypot(s.true_x_m - s.robot_x_m, s.true_y_m - s.robot_y_m);
+  std::printf(
+      "people seed %3lu %-12s %-9s %.2f m: ours %s (%zu boxes, %.1f ms), hog %s (%zu "
+      "boxes, %.0f ms)\n",
+      static_cast<unsigned long>(seed), kindName(kind),
+      s.decoy_id.empty() ? "" : toString(s.world.decoys.front().kind), range_m,
+      ours_found ? "found" : (truth.empty() ? "-" : "MISSED"), our_boxes.size(), ours.times.back(),
+      hog_found ? "found" : (truth.empty() ? "-" : "missed"), hog_boxes.size(),
+      baseline.times.back());
+  if (!ours_found && !truth.empty() && verbose) {
+    // Why: every segment, what it shows and the test it failed.
+    const auto segments = depthSegments(depth.depth_m, depth.roi, depth.camera, s.optical, params);
+    std::printf(
+        "    %zu segments in the region %dx%d (at the detector's resolution), %d pixels "
+        "with depth\n",
+        segments.size(), depth.roi.width, depth.roi.height,
+        cv::countNonZero(depth.depth_m == depth.depth_m));
+    for (const DepthSegment& seg : segments) {
+      const int label = majorityLabel(frame.labels, seg.mask, seg.bbox, depth.downscale);
+      std::string why = seg.reject_reason;
+      if (why.empty()) {
+        const HeadShoulder hs =
+            analyseHeadShoulder(seg.mask, seg.bbox, seg.depth_m, depth.camera, params);
+        why =
+            hs.valid ? "Hu distance " + std::to_string(huDistance(hs.hu, model)) : hs.reject_reason;
+      }
+      std::printf("    segment of %s at %.2f m (%d x %d px): %s\n",
+                  label == person ? "the person"
+                  : label >= 0    ? "another object"
+                                  : "the building",
+                  seg.depth_m, seg.bbox.width, seg.bbox.height, why.c_str());
+    }
+  }
+  if (!frames_dir.empty()) {
+    cv::Mat view = frame.left.clone();
+    cv::rectangle(view, roi, cv::Scalar(0, 255, 255), 1);
+    if (!truth.empty()) cv::rectangle(view, truth, cv::Scalar(255, 255, 255), 1);
+    for (const cv::Rect& b : hog_boxes) cv::rectangle(view, b, cv::Scalar(255, 0, 0), 2);
+    for (const cv::Rect& b : our_boxes) cv::rectangle(view, b, cv::Scalar(0, 255, 0), 2);
+    cv::Mat depth_view;
+    cv::resize(falseColourDepth(depth.depth_m, 6.0), depth_view, view.size(), 0, 0,
+               cv::INTER_NEAREST);
+    cv::hconcat(view, depth_view, view);
+    cv::imwrite(frames_dir + "/people_" + std::to_string(seed) + ".png", view);
+  }
+}
+
+double rate(int n, int d)
+{
+  return d > 0 ? static_cast<double>(n) / d : std::nan("");
+}
+
+int usage()
+{
+  std::cerr << "usage: eval_perception --world W --person-model M [--seeds N] [--frames-dir D] "
+               "[--verbose 1]\n";
+  return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv)
 {
-  std::string world_path;
+  std::string world_path, model_path, frames_dir;
   int seeds = 20;
+  bool verbose = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--world")
       world_path = v;
+    else if (a == "--person-model")
+      model_path = v;
     else if (a == "--seeds")
       seeds = std::atoi(v.c_str());
-    else {
-      std::cerr << "usage: eval_perception --world W [--seeds N]\n";
-      return 2;
-    }
+    else if (a == "--frames-dir")
+      frames_dir = v;
+    else if (a == "--verbose")
+      verbose = v == "1";
+    else
+      return usage();
   }
-  if (world_path.empty() || seeds < 1) {
-    std::cerr << "usage: eval_perception --world W [--seeds N]\n";
-    return 2;
-  }
-  World world = loadWorld(world_path);
-  std::vector<std::size_t> chairs;
-  for (std::size_t i = 0; i < world.obstacles.size(); ++i) {
-    if (world.obstacles[i].description.object_class == ObjectClass::kChair) chairs.push_back(i);
-  }
-  if (chairs.empty()) {
-    std::cerr << "eval_perception: " << world_path << " has no chair\n";
-    return 2;
-  }
-  world.people.clear();  // people are issue 5's other half; here nothing walks in front
-  const StereoCameraModel cam;
-  const PinholeCamera pinhole{cam.fx(), cam.fy(), cam.cx(), cam.cy()};
-  const StereoMatcherParams base_params;
-  std::vector<double> errors, thetas, times;
-  int detected = 0;
-  for (int seed = 1; seed <= seeds; ++seed) {
-    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
-    std::uniform_real_distribution<double> uni(0.0, 1.0);
-    std::normal_distribution<double> gauss(0.0, 1.0);
-    WorldObstacle& chair = world.obstacles[chairs[static_cast<std::size_t>(seed) % chairs.size()]];
-    chair.yaw_rad = (2.0 * uni(rng) - 1.0) * M_PI;
-    // The robot in the corridor, 1.4-2.6 m from the chair, looking at it within 5 deg.
-    double rx = 0, ry = 0;
-    for (int tries = 0; tries < 100; ++tries) {
-      const double range = 1.4 + 1.2 * uni(rng),
-                   bearing = (uni(rng) < 0.5 ? 0.0 : M_PI) + (2.0 * uni(rng) - 1.0) * 0.6;
-      rx = chair.x_m - range * std::cos(bearing);
-      ry = chair.y_m - range * std::sin(bearing);
-      if (std::abs(ry) < 0.8) break;
-    }
-    const double yaw = std::atan2(chair.y_m - ry, chair.x_m - rx) + 0.087 * gauss(rng);
-    const Eigen::Isometry3d optical = leftOpticalInMap(rx, ry, yaw);
-    StereoRenderer renderer(cam, RenderOptions{2.0, 0.05, static_cast<std::uint32_t>(seed)});
-    StereoFrame frame;
-    renderer.render(buildScene(world, 0.0), optical, frame);
+  if (world_path.empty() || model_path.empty() || seeds < 1) return usage();
+  try {
+    const World corridor = loadWorld(world_path);
+    const PersonModel model = loadPersonModel(model_path);
+    ChairFigures chairs;
+    for (int seed = 1; seed <= seeds; ++seed) evaluateChair(corridor, seed, chairs);
 
-    const auto start = std::chrono::steady_clock::now();
-    const TagDescription& d = chair.description;
-    const double off_x = 0.15 * gauss(rng), off_y = 0.15 * gauss(rng);
-    // The posterior's 90% region: a square of 0.6 m around its estimate (corners).
-    const Eigen::Vector2d centre(chair.x_m + off_x, chair.y_m + off_y);
-    std::vector<Eigen::Vector2d> region;
-    for (const double sx : {-0.3, 0.3}) {
-      for (const double sy : {-0.3, 0.3}) region.push_back(centre + Eigen::Vector2d(sx, sy));
+    cv::HOGDescriptor hog;
+    hog.setSVMDetector(cv::HOGDescriptor::getDefaultPeopleDetector());
+    DetectorFigures ours, baseline;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      for (int k = 0; k < 5; ++k) {
+        evaluatePeopleFrame(corridor, static_cast<std::uint64_t>(seed * 10 + k),
+                            peopleSampleKind(k), model, hog, frames_dir, verbose, ours, baseline);
+      }
     }
-    const cv::Rect roi = regionOfInterest(region, d.radius_m, d.height_m + 0.1, optical, pinhole,
-                                          cv::Size(cam.width, cam.height), 10);
-    // Search only the disparities the object can have.
-    const DisparityRange range = disparityRangeFor(region, d.radius_m, d.height_m + 0.1, optical,
-                                                   cam.fx(), cam.baseline_m, 4, 128);
-    StereoMatcherParams sp = base_params;
-    sp.min_disparity = range.min_disparity;
-    sp.num_disparities = range.num_disparities;
-    const cv::Mat disparity = StereoMatcher(sp).computeInRoi(frame.left, frame.right, roi);
-    const cv::Mat depth = depthFromDisparity(disparity, cam.fx(), cam.baseline_m);
-    const auto blobs = findColourBlobs(frame.left, roi, d);
-    std::optional<ObstaclePose> pose;
-    const auto pick = pickBlobBySize(blobs, depth, pinhole, d);
-    if (pick) pose = estimateObstaclePose(blobs[*pick], depth, pinhole, optical, d);
-    times.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count());
-    if (!pose) {
-      std::printf("seed %2d %-10s not found (roi %dx%d, %zu blobs)\n", seed, chair.id.c_str(),
-                  roi.width, roi.height, blobs.size());
-      continue;
-    }
-    ++detected;
-    const double err = std::hypot(pose->x_m - chair.x_m, pose->y_m - chair.y_m);
-    const double dtheta =
-        std::abs(std::remainder(pose->theta_rad - chair.yaw_rad, 2.0 * M_PI)) * 180.0 / M_PI;
-    errors.push_back(err);
-    thetas.push_back(dtheta);
     std::printf(
-        "seed %2d %-10s range %.2f m: error %.3f m, theta error %.1f deg, %d points, %.1f ms\n",
-        seed, chair.id.c_str(), pose->range_m, err, dtheta, pose->points, times.back());
+        "{\"chairs\": %d, \"chair_detected\": %.3f, \"chair_median_error_m\": %.4f, "
+        "\"chair_median_theta_deg\": %.2f, \"chair_ms\": %.1f, \"people_frames\": %d, "
+        "\"persons\": %d, \"people_recall\": %.4f, \"people_fp_rate\": %.4f, "
+        "\"people_median_error_m\": %.3f, \"people_ms\": %.1f, \"hog_recall\": %.4f, "
+        "\"hog_fp_rate\": %.4f, \"hog_ms\": %.1f}\n",
+        seeds, rate(chairs.detected, seeds), median(chairs.errors), median(chairs.thetas),
+        median(chairs.times), ours.frames, ours.persons, rate(ours.found, ours.persons),
+        rate(ours.false_detections, ours.frames), median(ours.position_errors), median(ours.times),
+        rate(baseline.found, baseline.persons), rate(baseline.false_detections, baseline.frames),
+        median(baseline.times));
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "eval_perception: " << e.what() << "\n";
+    return 1;
   }
-  std::printf(
-      "{\"chairs\": %d, \"chair_detected\": %.3f, \"chair_median_error_m\": %.4f, "
-      "\"chair_median_theta_deg\": %.2f, \"frame_ms\": %.1f}\n",
-      seeds, static_cast<double>(detected) / seeds, median(errors), median(thetas), median(times));
-  return 0;
 }

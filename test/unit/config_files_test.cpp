@@ -2,6 +2,7 @@
 #include "rfid_stereo_nav/core/base/base_driver_config.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/drivers/rfid_reader_config.h"
+#include "rfid_stereo_nav/core/perception/person_detector.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 #include "rfid_stereo_nav/core/sim/simulator_config.h"
 
@@ -72,6 +73,10 @@ TEST(ConfigFiles, EveryShippedConfigLoads)
                 driver.left.amplifier.protocol.encoder_counter_param);
       EXPECT_EQ(c.robot.base.nominal.gear_ratio, driver.controller.drive.gear_ratio);
       EXPECT_EQ(c.robot.reader.fitted_antennas.size(), c.antennas.size());
+    } else if (name == "person_model.yaml") {
+      PersonModel m;
+      ASSERT_NO_THROW(m = loadPersonModel(f)) << f;
+      EXPECT_GE(m.samples, 100) << "trained on too few people: " << f;
     } else {
       ADD_FAILURE() << f << ": no loader test knows this file; add one here";
     }

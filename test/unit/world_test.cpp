@@ -120,9 +120,35 @@ TEST(World, BrokenFilesNameTheFileAndTheEntry)
   expectError(kBase + "people:\n  - {id: p, tag_id: \"03\", path: [1, 0, 3, 0]}\n",
               "'people[0].speed_mps'");
   expectError(kBase + "colour: red\n", "'colour'");
+  expectError(kBase + "decoys:\n  - {id: d, kind: statue, x_m: 2, y_m: 0}\n", "'decoys[0].kind'");
+  expectError(kBase + "decoys:\n  - {id: d, kind: boxes, x_m: 2, y_m: 0, height_m: 3.0}\n",
+              "'decoys[0].height_m'");
+  expectError(kBase + "people:\n  - {id: p, tag_id: \"03\", path: [1, 0], width_scale: 2}\n",
+              "'people[0].width_scale'");
   std::string no_tag4 = kBase.substr(0, kBase.rfind("  - {tag_id"));
   expectError(no_tag4, "node 'A' needs exactly");
   std::string bad_texture = kBase;
   bad_texture.replace(bad_texture.find("to: [5, 1]}"), 11, "to: [5, 1], texture: marble}");
   expectError(bad_texture, "'walls[0].texture'");
+}
+
+TEST(World, DecoysAndStandingPeopleLoad)
+{
+  const std::string path = rfid_stereo_nav::test::writeTemp(
+      "decoys.world.yaml",
+      kBase +
+          "people:\n  - {id: p, tag_id: \"03\", path: [1, 0], facing_rad: 1.5, width_scale: 0.9}\n"
+          "decoys:\n  - {id: coat, kind: coat_rack, x_m: 2, y_m: 0.2, height_m: 1.8, hue: 40}\n"
+          "  - {id: print, kind: poster, x_m: 3, y_m: 1.0, yaw_rad: -1.57}\n");
+  const World w = loadWorld(path);
+  ASSERT_EQ(w.decoys.size(), 2u);
+  EXPECT_EQ(w.decoys[0].kind, DecoyKind::kCoatRack);
+  EXPECT_DOUBLE_EQ(w.decoys[0].height_m, 1.8);
+  EXPECT_EQ(w.decoys[0].hue, 40);
+  EXPECT_EQ(w.decoys[1].kind, DecoyKind::kPoster);
+  EXPECT_STREQ(toString(w.decoys[1].kind), "poster");
+  // A standing person faces the way the file says.
+  ASSERT_EQ(w.people.size(), 1u);
+  EXPECT_DOUBLE_EQ(personHeading(w.people[0], 3.0), 1.5);
+  EXPECT_DOUBLE_EQ(w.people[0].width_scale, 0.9);
 }

@@ -228,20 +228,76 @@ Scene buildScene(const World& world, double time_s)
     const double c = std::cos(yaw), s = std::sin(yaw);
     const V3 shirt = hsvToBgr(p.shirt_hue, 170, 190);
     const V3 trousers(70, 55, 50), skin(125, 160, 205);
+    const double k = p.width_scale;
     auto side = [&](double offset) { return Point2{at.x_m - s * offset, at.y_m + c * offset}; };
-    for (const double off : {-0.09, 0.09}) {
+    for (const double off : {-0.09 * k, 0.09 * k}) {
       const Point2 q = side(off);
-      b.box(q.x_m, q.y_m, yaw, 0.14, 0.13, 0.0, 0.47 * h, Material::kFabric, trousers, id);
+      b.box(q.x_m, q.y_m, yaw, 0.14, 0.13 * k, 0.0, 0.47 * h, Material::kFabric, trousers, id);
     }
-    b.box(at.x_m, at.y_m, yaw, 0.22, 0.38, 0.47 * h, 0.81 * h, Material::kFabric, shirt, id);
-    for (const double off : {-0.24, 0.24}) {
+    b.box(at.x_m, at.y_m, yaw, 0.22, 0.38 * k, 0.47 * h, 0.81 * h, Material::kFabric, shirt, id);
+    for (const double off : {-0.24 * k, 0.24 * k}) {
       const Point2 q = side(off);
-      b.box(q.x_m, q.y_m, yaw, 0.1, 0.09, 0.45 * h, 0.80 * h, Material::kFabric, shirt * 0.9f, id);
+      b.box(q.x_m, q.y_m, yaw, 0.1, 0.09 * k, 0.45 * h, 0.80 * h, Material::kFabric, shirt * 0.9f,
+            id);
     }
     b.box(at.x_m, at.y_m, yaw, 0.1, 0.1, 0.81 * h, 0.85 * h, Material::kSkin, skin, id);
     b.sphere(V3(static_cast<float>(at.x_m), static_cast<float>(at.y_m),
                 static_cast<float>(0.85 * h + 0.1)),
              0.105f, Material::kSkin, skin, id);
+  }
+
+  for (const WorldDecoy& d : world.decoys) {
+    const int id = static_cast<int>(scene.objects.size());
+    scene.objects.push_back(SceneObject{d.id, "", ObjectClass::kUnknown});
+    const V3 colour = hsvToBgr(d.hue, 150, 170);
+    const double c = std::cos(d.yaw_rad), s = std::sin(d.yaw_rad);
+    switch (d.kind) {
+      case DecoyKind::kPoster: {
+        // A printed figure 2 mm in front of the wall: a sheet, a body and a face on it.
+        const double h = d.height_m;
+        auto at = [&](double along, double z, double out) {
+          return V3(static_cast<float>(d.x_m + c * out - s * along),
+                    static_cast<float>(d.y_m + s * out + c * along), static_cast<float>(z));
+        };
+        auto sheet = [&](double half_w, double z0, double z1, double out, Material m,
+                         const V3& col) {
+          b.quad(at(-half_w, z0, out), at(half_w, z0, out), at(half_w, z1, out),
+                 at(-half_w, z1, out), m, col, id);
+        };
+        sheet(0.35, h - 1.0, h, 0.002, Material::kFabric, V3(225, 225, 225));
+        sheet(0.2, h - 0.95, h - 0.35, 0.003, Material::kFabric, colour);
+        sheet(0.08, h - 0.32, h - 0.1, 0.003, Material::kSkin, V3(125, 160, 205));
+        break;
+      }
+      case DecoyKind::kCoatRack: {
+        // A pole on a foot, a hanger bar, a coat hanging from it (shoulders, sleeves, body).
+        b.box(d.x_m, d.y_m, d.yaw_rad, 0.4, 0.4, 0.0, 0.03, Material::kWood, V3(60, 80, 110), id);
+        b.box(d.x_m, d.y_m, d.yaw_rad, 0.04, 0.04, 0.03, d.height_m, Material::kWood,
+              V3(60, 80, 110), id);
+        const double top = d.height_m - 0.12;
+        b.box(d.x_m, d.y_m, d.yaw_rad, 0.03, 0.42, top - 0.03, top, Material::kWood,
+              V3(60, 80, 110), id);
+        b.box(d.x_m, d.y_m, d.yaw_rad, 0.16, 0.44, top - 0.85, top - 0.03, Material::kFabric,
+              colour, id);
+        for (const double off : {-0.2, 0.2}) {
+          b.box(d.x_m - s * off, d.y_m + c * off, d.yaw_rad, 0.08, 0.07, top - 0.75, top - 0.06,
+                Material::kFabric, colour * 0.85f, id);
+        }
+        break;
+      }
+      case DecoyKind::kBoxes: {
+        // Two or three cardboard boxes stacked, each a little turned.
+        const double box_h = 0.5;
+        int n = static_cast<int>(std::round(d.height_m / box_h));
+        n = std::max(1, n);
+        for (int i = 0; i < n; ++i) {
+          const double z0 = i * d.height_m / n, z1 = (i + 1) * d.height_m / n;
+          b.box(d.x_m, d.y_m, d.yaw_rad + 0.08 * (i % 2 ? 1 : -1), 0.45 - 0.04 * i, 0.55 - 0.05 * i,
+                z0, z1, Material::kFabric, V3(90, 140, 175), id);
+        }
+        break;
+      }
+    }
   }
   return scene;
 }

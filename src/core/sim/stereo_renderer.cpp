@@ -98,11 +98,18 @@ V3 surfaceColour(const Triangle& t, const V3& p)
     case Material::kCeiling:
       return V3(225, 228, 230) * (0.92f + 0.08f * noise2(p.x() * 20.0f, p.y() * 20.0f));
     case Material::kFabric: {
-      const float n = noise2((p.x() + p.z()) * 120.0f, (p.y() - p.z()) * 120.0f);
+      // Weave (about 1 cm) and folds (about 4 cm): plain cloth still has the centimetre-scale
+      // shading stereo matches on, which the weave alone loses at half resolution.
+      const float a = p.x() + p.z(), b = p.y() - p.z();
+      const float n = 0.55f * noise2(a * 120.0f, b * 120.0f) + 0.45f * noise2(a * 25.0f, b * 25.0f);
       return t.colour * (0.8f + 0.3f * n);
     }
-    case Material::kSkin:
-      return t.colour * (0.92f + 0.12f * noise2(p.x() * 80.0f + p.z() * 80.0f, p.y() * 80.0f));
+    case Material::kSkin: {
+      // Pores and, coarser, the face's features and hair (about 3 cm).
+      const float a = p.x() + p.z(), b = p.y() + 0.5f * p.z();
+      return t.colour *
+             (0.82f + 0.12f * noise2(a * 80.0f, b * 80.0f) + 0.16f * noise2(a * 30.0f, b * 30.0f));
+    }
     case Material::kTag: {
       const V3 d = p - t.origin;
       const float a = d.dot(t.u_axis) / t.size_m, b = d.dot(t.v_axis) / t.size_m;

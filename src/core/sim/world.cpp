@@ -218,6 +218,8 @@ World loadWorld(const std::string& path)
         p.path.push_back(Point2{flat[i], flat[i + 1]});
       e.get("speed_mps", p.speed_mps);
       e.get("height_m", p.height_m);
+      e.get("width_scale", p.width_scale);
+      e.get("facing_rad", p.facing_rad);
       int hue = p.shirt_hue;
       e.get("shirt_hue", hue);
       p.description.kind = TagKind::kPerson;
@@ -235,14 +237,57 @@ World loadWorld(const std::string& path)
       if (p.path.size() > 1 && !(p.speed_mps > 0.0))
         e.fail("speed_mps", "a walking person needs a speed");
       if (!(p.height_m > 0.5 && p.height_m < 2.3)) e.fail("height_m", "must be in (0.5, 2.3) m");
+      if (!(p.width_scale >= 0.7 && p.width_scale <= 1.3))
+        e.fail("width_scale", "must be in [0.7, 1.3]");
       for (const Point2& q : p.path) {
         if (nearestWall(q, w.walls, nullptr) < 0.2) e.fail("path", "passes within 20 cm of a wall");
       }
       w.people.push_back(p);
     }
   }
+  if (y.has("decoys")) {
+    for (const YamlParams& e : y.childList("decoys")) {
+      WorldDecoy d;
+      std::string kind;
+      e.require("id", d.id);
+      e.require("kind", kind);
+      e.require("x_m", d.x_m);
+      e.require("y_m", d.y_m);
+      e.get("yaw_rad", d.yaw_rad);
+      e.get("height_m", d.height_m);
+      int hue = d.hue;
+      e.get("hue", hue);
+      e.finish();
+      uniqueName(e, "id", d.id);
+      if (kind == "poster")
+        d.kind = DecoyKind::kPoster;
+      else if (kind == "coat_rack")
+        d.kind = DecoyKind::kCoatRack;
+      else if (kind == "boxes")
+        d.kind = DecoyKind::kBoxes;
+      else
+        e.fail("kind", "must be poster, coat_rack or boxes, not '" + kind + "'");
+      if (hue < 0 || hue > 179) e.fail("hue", "must be an OpenCV hue, 0-179");
+      d.hue = static_cast<std::uint8_t>(hue);
+      if (!(d.height_m > 0.3 && d.height_m < 2.5)) e.fail("height_m", "must be in (0.3, 2.5) m");
+      w.decoys.push_back(d);
+    }
+  }
   y.finish();
   return w;
+}
+
+const char* toString(DecoyKind kind)
+{
+  switch (kind) {
+    case DecoyKind::kPoster:
+      return "poster";
+    case DecoyKind::kCoatRack:
+      return "coat_rack";
+    case DecoyKind::kBoxes:
+      return "boxes";
+  }
+  return "unknown";
 }
 
 Point2 personPosition(const WorldPerson& p, double time_s)
@@ -266,7 +311,7 @@ Point2 personPosition(const WorldPerson& p, double time_s)
 
 double personHeading(const WorldPerson& p, double time_s)
 {
-  if (p.path.size() < 2 || p.speed_mps <= 0.0) return 0.0;
+  if (p.path.size() < 2 || p.speed_mps <= 0.0) return p.facing_rad;
   const Point2 a = personPosition(p, time_s), b = personPosition(p, time_s + 0.05);
   return std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
 }

@@ -60,8 +60,32 @@ struct WorldPerson
   double speed_mps = 0.0;
   double height_m = 1.7;
   std::uint8_t shirt_hue = 110;  ///< OpenCV hue 0-179 of the clothes
-  TagDescription description;    ///< kind person, class person
+  /// A standing person (one path point) faces this way [rad, map]; walkers face their way.
+  double facing_rad = 0.0;
+  /// Build: the widths of shoulders, arms and legs scaled by this (0.7-1.3).
+  double width_scale = 1.0;
+  TagDescription description;  ///< kind person, class person
 };
+
+/// Things without a tag that a people detector may mistake for a person (they are rendered
+/// and labelled, never read by the reader).
+enum class DecoyKind : std::uint8_t
+{
+  kPoster,    ///< a printed figure on a wall: flat, at the wall's depth
+  kCoatRack,  ///< a pole with a coat hanging from it, about a person's height
+  kBoxes,     ///< a stack of cardboard boxes
+};
+
+struct WorldDecoy
+{
+  std::string id;
+  DecoyKind kind = DecoyKind::kBoxes;
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;  ///< posters: the wall point and its normal
+  double height_m = 1.6;                       ///< top above the floor [m]
+  std::uint8_t hue = 20;                       ///< OpenCV hue of the coat or print
+};
+
+const char* toString(DecoyKind kind);
 
 struct World
 {
@@ -75,6 +99,7 @@ struct World
   std::vector<WorldLandmarkTag> landmarks;
   std::vector<WorldObstacle> obstacles;
   std::vector<WorldPerson> people;
+  std::vector<WorldDecoy> decoys;
 
   /// The node with @p id, or null.
   const WorldNode* node(const std::string& id) const;
