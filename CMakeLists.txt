@@ -31,8 +31,10 @@ add_message_files(FILES
   TagEstimate.msg
   TagEstimateArray.msg
   GroundTruthObject.msg
-  GroundTruthObjectArray.msg)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+  GroundTruthObjectArray.msg
+  DetectedObject.msg
+  DetectedObjectArray.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -129,7 +131,9 @@ rsn_strict(rfid_stereo_nav_core_eval)
 add_library(rfid_stereo_nav_core_perception
   src/core/perception/colour_blobs.cpp
   src/core/perception/disparity_io.cpp
+  src/core/perception/obstacle_measurement.cpp
   src/core/perception/obstacle_pose.cpp
+  src/core/perception/perception_pipeline.cpp
   src/core/perception/region_of_interest.cpp
   src/core/perception/stereo_matcher.cpp)
 target_include_directories(rfid_stereo_nav_core_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
@@ -241,7 +245,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(stereo_renderer_test rfid_stereo_nav_core_render ${GTEST_MAIN_LIBRARIES})
   rsn_strict(stereo_renderer_test)
 
-  foreach(t stereo_matcher obstacle_detection)
+  foreach(t stereo_matcher obstacle_detection obstacle_measurement perception_pipeline)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp)
     target_link_libraries(${t}_test rfid_stereo_nav_core_perception rfid_stereo_nav_core_render
       ${GTEST_MAIN_LIBRARIES})

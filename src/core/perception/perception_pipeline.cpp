@@ -1,0 +1,266 @@
+#include "rfid_stereo_nav/core/perception/perception_pipeline.h"
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace rfid_stereo_nav::core
+{
+
+void PerceptionParams::validate() const
+{
+  auto bad = [](const std::string& what) { throw ConfigError("perception: " + what); };
+  if (roi_margin_px < 0) bad("roi_margin_px must be >= 0");
+  if (!(height_margin_m >= 0.0)) bad("height_margin_m must be >= 0");
+  if (disparity_margin_px < 0) bad("disparity_margin_px must be >= 0");
+  if (max_num_disparities < 16 || max_num_disparities % 16 != 0) {
+    bad("max_num_disparities must be a positive multiple of 16");
+  }
+  if (!(credible_mass > 0.0 && credible_mass < 1.0)) bad("credible_mass must be in (0, 1)");
+  if (!(max_region_area_m2 > 0.0)) bad("max_region_area_m2 must be > 0");
+  if (!(min_depth_fraction >= 0.0 && min_depth_fraction <= 1.0)) {
+    bad("min_depth_fraction must be in [0, 1]");
+  }
+  if (!(min_texture_grey >= 0.0)) bad("min_texture_grey must be >= 0");
+  stereo.validate();
+  blobs.validate();
+  noise.validate();
+}
+
+const char* toString(TagOutcome outcome)
+{
+  switch (outcome) {
+    case TagOutcome::kDetected:
+      return "detected";
+    case TagOutcome::kNotAnObstacle:
+      return "not an obstacle";
+    case TagOutcome::kPersonNotWired:
+      return "person (not processed yet)";
+    case TagOutcome::kRegionTooLarge:
+      return "credible region too large";
+    case TagOutcome::kBadPosterior:
+      return "posterior not finite";
+    case TagOutcome::kRoiOffImage:
+      return "region of interest off the image";
+    case TagOutcome::kNoDepth:
+      return "no depth in the region";
+    case TagOutcome::kNoBlob:
+      return "no blob of the tag's colour and size";
+    case TagOutcome::kNoPose:
+      return "blob did not fit the object's shape";
+  }
+  return "?";
+}
+
+PerceptionPipeline::PerceptionPipeline(const PerceptionParams& params) : params_(params)
+{
+  params_.validate();
+}
+
+namespace
+{
+
+bool isPerson(const TagDescription& d)
+{
+  return d.kind == TagKind::kPerson || d.object_class == ObjectClass::kPerson;
+}
+
+bool isObstacle(const TagDescription& d)
+{
+  return d.kind == TagKind::kObstacle || d.object_class == ObjectClass::kChair ||
+         d.object_class == ObjectClass::kTable || d.object_class == ObjectClass::kBox;
+}
+
+double finiteFraction(const cv::Mat& image, const cv::Rect& roi)
+{
+  if (roi.area() <= 0) return 0.0;
+  const cv::Mat part = image(roi);
+  int finite = 0;
+  for (int v = 0; v < part.rows; ++v) {
+    const float* row = part.ptr<float>(v);
+    for (int u = 0; u < part.cols; ++u) finite += std::isfinite(row[u]) ? 1 : 0;
+  }
+  return static_cast<double>(finite) / roi.area();
+}
+
+void checkInput(const StereoInput& in)
+{
+  if (in.left_bgr.empty() || in.left_bgr.type() != CV_8UC3 || in.right_bgr.type() != CV_8UC3 ||
+      in.left_bgr.size() != in.right_bgr.size()) {
+    throw std::invalid_argument("perception: needs two 8-bit BGR images of the same size");
+  }
+  if (!(in.camera.fx > 0.0 && in.camera.fy > 0.0) || !std::isfinite(in.camera.cx) ||
+      !std::isfinite(in.camera.cy)) {
+    throw std::invalid_argument("perception: camera needs fx, fy > 0 and a finite centre");
+  }
+  if (!(in.baseline_m > 0.0 && std::isfinite(in.baseline_m))) {
+    throw std::invalid_argument("perception: baseline must be finite and > 0");
+  }
+  if (!in.optical_in_map.matrix().allFinite()) {
+    throw std::invalid_argument("perception: the camera pose is not finite");
+  }
+}
+
+double greyStdDev(const cv::Mat& grey, const cv::Rect& roi)
+{
+  cv::Scalar mean, sd;
+  cv::meanStdDev(grey(roi), mean, sd);
+  return sd[0];
+}
+
+struct Candidate
+{
+  std::size_t index;
+  cv::Rect roi;
+  DisparityRange range;
+};
+
+}  // namespace
+
+PerceptionResult PerceptionPipeline::process(const StereoInput& input,
+                                             const std::vector<TrackedTag>& tags) const
+{
+  checkInput(input);
+  const cv::Size size = input.left_bgr.size();
+  PerceptionResult result;
+  result.tags.resize(tags.size());
+  std::vector<Candidate> candidates;
+  for (std::size_t i = 0; i < tags.size(); ++i) {
+    const TrackedTag& tag = tags[i];
+    TagReport& report = result.tags[i];
+    report.tag_id = tag.tag_id;
+    const TagDescription& d = tag.description;
+    const bool person = isPerson(d);
+    if (!person && !isObstacle(d)) {
+      report.outcome = TagOutcome::kNotAnObstacle;
+      continue;
+    }
+    if (!tag.posterior.mean_m.allFinite() || !tag.posterior.cov_m2.allFinite()) {
+      report.outcome = TagOutcome::kBadPosterior;
+      continue;
+    }
+    const double area = tag.region_area_m2 > 0.0
+                            ? tag.region_area_m2
+                            : credibleEllipseArea(tag.posterior, params_.credible_mass);
+    if (area > params_.max_region_area_m2) {
+      report.outcome = TagOutcome::kRegionTooLarge;
+      continue;
+    }
+    std::vector<Eigen::Vector2d> region = tag.region_map;
+    if (region.empty()) region = credibleEllipse(tag.posterior, params_.credible_mass);
+    const double height = d.height_m + params_.height_margin_m;
+    report.roi = regionOfInterest(region, d.radius_m, height, input.optical_in_map, input.camera,
+                                  size, params_.roi_margin_px);
+    if (report.roi.area() <= 0) {
+      report.outcome = TagOutcome::kRoiOffImage;
+      continue;
+    }
+    if (person) {
+      // Extension point for people (issue 5, point 4): the person detector works on the depth
+      // inside this ROI (detectPeople(depth_m, roi, camera, optical_in_map, model, params)).
+      // Until it is wired in, person tags are counted and take no part in the stereo step.
+      report.outcome = TagOutcome::kPersonNotWired;
+      ++result.people_skipped;
+      continue;
+    }
+    const DisparityRange r = disparityRangeFor(
+        region, d.radius_m, height, input.optical_in_map, input.camera.fx, input.baseline_m,
+        params_.disparity_margin_px, params_.max_num_disparities);
+    candidates.push_back(Candidate{i, report.roi, r});
+  }
+  if (candidates.empty()) return result;
+  cv::Mat grey;
+  cv::cvtColor(input.left_bgr, grey, cv::COLOR_BGR2GRAY);
+  std::vector<Candidate> textured;
+  for (Candidate& c : candidates) {
+    if (greyStdDev(grey, c.roi) < params_.min_texture_grey) {
+      result.tags[c.index].outcome = TagOutcome::kNoDepth;
+    } else {
+      textured.push_back(std::move(c));
+    }
+  }
+  candidates = std::move(textured);
+  if (candidates.empty()) return result;
+  int d_lo = std::numeric_limits<int>::max(), d_hi = 0;
+  for (const Candidate& c : candidates) {
+    d_lo = std::min(d_lo, c.range.min_disparity);
+    d_hi = std::max(d_hi, c.range.min_disparity + c.range.num_disparities);
+    result.stereo_roi = result.stereo_roi.area() > 0 ? (result.stereo_roi | c.roi) : c.roi;
+  }
+
+  // One stereo run for all tags: the union of their regions, the union of their disparity
+  // ranges (the matcher's setup and the rows above the regions cost more than extra columns).
+  result.disparity_range.min_disparity = d_lo;
+  result.disparity_range.num_disparities =
+      std::clamp((d_hi - d_lo + 15) / 16 * 16, 16, params_.max_num_disparities);
+  StereoMatcherParams sp = params_.stereo;
+  sp.min_disparity = result.disparity_range.min_disparity;
+  sp.num_disparities = result.disparity_range.num_disparities;
+  result.disparity_px =
+      StereoMatcher(sp).computeInRoi(input.left_bgr, input.right_bgr, result.stereo_roi);
+  result.depth_m = depthFromDisparity(result.disparity_px, input.camera.fx, input.baseline_m);
+  result.depth_fraction = finiteFraction(result.disparity_px, result.stereo_roi);
+
+  for (const Candidate& c : candidates) {
+    TagReport& report = result.tags[c.index];
+    if (finiteFraction(result.disparity_px, c.roi) < params_.min_depth_fraction) {
+      report.outcome = TagOutcome::kNoDepth;
+      continue;
+    }
+    auto detection = detectObstacle(input, tags[c.index], c.roi, result.depth_m, report);
+    if (detection) result.obstacles.push_back(std::move(*detection));
+  }
+  return result;
+}
+
+std::optional<ObstacleDetection> PerceptionPipeline::detectObstacle(const StereoInput& input,
+                                                                    const TrackedTag& tag,
+                                                                    const cv::Rect& roi,
+                                                                    const cv::Mat& depth_m,
+                                                                    TagReport& report) const
+{
+  const TagDescription& d = tag.description;
+  const std::vector<ColourBlob> blobs = findColourBlobs(input.left_bgr, roi, d, params_.blobs);
+  const auto pick = pickBlobBySize(blobs, depth_m, input.camera, d);
+  if (!pick) {
+    report.outcome = TagOutcome::kNoBlob;
+    return std::nullopt;
+  }
+  const ColourBlob& blob = blobs[*pick];
+  report.blob_bbox = blob.bbox;
+  const auto pose = estimateObstaclePose(blob, depth_m, input.camera, input.optical_in_map, d);
+  // The object's centre at half its height stands for where its points were measured.
+  const Eigen::Vector3d centre_in_optical =
+      pose ? Eigen::Vector3d(input.optical_in_map.inverse() *
+                             Eigen::Vector3d(pose->x_m, pose->y_m, 0.5 * d.height_m))
+           : Eigen::Vector3d::Zero();
+  if (!pose || !(centre_in_optical.z() > 0.1)) {
+    report.outcome = TagOutcome::kNoPose;
+    return std::nullopt;
+  }
+  ObstacleDetection det;
+  det.tag_id = tag.tag_id;
+  det.object_class = d.object_class;
+  det.pose = *pose;
+  det.stereo = stereoPositionMeasurement(Eigen::Vector2d(pose->x_m, pose->y_m), centre_in_optical,
+                                         input.optical_in_map, input.camera.fx, input.baseline_m,
+                                         params_.noise);
+  det.fused = fuseGaussians(tag.posterior, det.stereo);
+  det.theta_sigma_rad = params_.noise.theta_sigma_rad;
+  det.radius_m = d.radius_m;
+  det.radius_err_m = radiusError(det.fused.cov_m2);
+  det.posterior_radius_err_m = radiusError(tag.posterior.cov_m2);
+  det.width_m = blob.bbox.width * pose->range_m / input.camera.fx;
+  det.height_m = blob.bbox.height * pose->range_m / input.camera.fy;
+  det.bbox = blob.bbox;
+  report.outcome = TagOutcome::kDetected;
+  return det;
+}
+
+}  // namespace rfid_stereo_nav::core

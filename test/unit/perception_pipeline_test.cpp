@@ -1,0 +1,179 @@
+// The whole per-frame perception on rendered stereo pairs of the corridor (the renderer is the
+// truth): a chair found within 0.1 m from a posterior 0.15 m off, its r_err below the
+// posterior's; person tags counted but not processed; regions behind the camera, too large
+// posteriors and views without depth give no detection and say why.
+#include "rfid_stereo_nav/core/perception/perception_pipeline.h"
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/sim/stereo_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace rfid_stereo_nav::core;
+
+namespace
+{
+
+struct View
+{
+  World world;
+  WorldObstacle chair;
+  StereoInput input;
+};
+
+/// The red chair seen from 2 m, the camera 1 m up, tilted 10 deg down, as on the robot.
+View viewRedChair(double yaw_rad)
+{
+  View v;
+  v.world = loadWorld(std::string(RSN_SOURCE_DIR) + "/maps/corridor.world.yaml");
+  v.world.people.clear();
+  for (WorldObstacle& o : v.world.obstacles) {
+    if (o.id == "red_chair") {
+      o.yaw_rad = yaw_rad;
+      v.chair = o;
+    }
+  }
+  Eigen::Isometry3d optical = Eigen::Isometry3d::Identity();
+  optical.translation() = Eigen::Vector3d(v.chair.x_m - 2.0, v.chair.y_m - 0.2, 1.0);
+  Eigen::Matrix3d look;
+  look << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  optical.linear() = Eigen::AngleAxisd(0.17, Eigen::Vector3d::UnitY()).toRotationMatrix() * look;
+  const StereoCameraModel cam;
+  StereoRenderer renderer(cam, RenderOptions{});
+  StereoFrame frame;
+  renderer.render(buildScene(v.world, 0.0), optical, frame);
+  v.input.left_bgr = frame.left;
+  v.input.right_bgr = frame.right;
+  v.input.camera = PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()};
+  v.input.baseline_m = cam.baseline_m;
+  v.input.optical_in_map = optical;
+  return v;
+}
+
+/// A tag tracked with a posterior off by (@p dx, @p dy) with a 0.2 m standard deviation.
+TrackedTag trackedTag(const std::string& id, const TagDescription& d, double x, double y)
+{
+  TrackedTag t;
+  t.tag_id = id;
+  t.description = d;
+  t.posterior.mean_m = Eigen::Vector2d(x, y);
+  t.posterior.cov_m2 = Eigen::Vector2d(0.04, 0.04).asDiagonal();
+  return t;
+}
+
+}  // namespace
+
+TEST(PerceptionPipeline, FindsTheChairAndShrinksItsUncertainty)
+{
+  const PerceptionPipeline pipeline{PerceptionParams{}};
+  for (const double yaw : {0.4, 2.2}) {
+    const View v = viewRedChair(yaw);
+    const TrackedTag tag =
+        trackedTag(v.chair.tag_id, v.chair.description, v.chair.x_m + 0.15, v.chair.y_m - 0.1);
+    const PerceptionResult r = pipeline.process(v.input, {tag});
+    ASSERT_EQ(r.tags.size(), 1u);
+    ASSERT_EQ(r.obstacles.size(), 1u) << yaw << ": " << toString(r.tags[0].outcome);
+    const ObstacleDetection& d = r.obstacles[0];
+    EXPECT_EQ(d.tag_id, v.chair.tag_id);
+    EXPECT_EQ(d.object_class, ObjectClass::kChair);
+    EXPECT_LT(std::hypot(d.pose.x_m - v.chair.x_m, d.pose.y_m - v.chair.y_m), 0.1) << yaw;
+    EXPECT_LT(std::hypot(d.fused.mean_m.x() - v.chair.x_m, d.fused.mean_m.y() - v.chair.y_m), 0.1)
+        << yaw;
+    EXPECT_LT(d.radius_err_m, d.posterior_radius_err_m) << yaw;
+    EXPECT_NEAR(d.posterior_radius_err_m, 0.4, 1e-9);
+    EXPECT_LT(d.radius_err_m, 0.15) << yaw;
+    EXPECT_DOUBLE_EQ(d.radius_m, v.chair.description.radius_m);
+    EXPECT_NEAR(d.pose.range_m, 2.0, 0.5);
+    // Stereo ran inside the region only, and the chosen blob lies in it.
+    EXPECT_GT(r.stereo_roi.area(), 0);
+    EXPECT_LT(r.stereo_roi.area(), 640 * 480);
+    EXPECT_EQ(r.tags[0].outcome, TagOutcome::kDetected);
+    EXPECT_EQ(r.tags[0].blob_bbox & r.tags[0].roi, r.tags[0].blob_bbox);
+    EXPECT_GT(r.depth_fraction, 0.5);
+  }
+}
+
+TEST(PerceptionPipeline, PeopleAreCountedNotProcessedAndLandmarksIgnored)
+{
+  const View v = viewRedChair(0.4);
+  TagDescription person;
+  person.kind = TagKind::kPerson;
+  person.object_class = ObjectClass::kPerson;
+  person.radius_m = 0.3;
+  person.height_m = 1.7;
+  TagDescription landmark;
+  landmark.kind = TagKind::kLandmark;
+  landmark.object_class = ObjectClass::kWallLandmark;
+  const PerceptionResult r =
+      PerceptionPipeline(PerceptionParams{})
+          .process(v.input, {trackedTag("p", person, v.chair.x_m + 0.5, v.chair.y_m - 0.5),
+                             trackedTag("l", landmark, v.chair.x_m, 1.2)});
+  EXPECT_EQ(r.people_skipped, 1);
+  EXPECT_EQ(r.tags[0].outcome, TagOutcome::kPersonNotWired);
+  EXPECT_GT(r.tags[0].roi.area(), 0);
+  EXPECT_EQ(r.tags[1].outcome, TagOutcome::kNotAnObstacle);
+  EXPECT_TRUE(r.obstacles.empty());
+  // No obstacle tag in view: no stereo at all.
+  EXPECT_TRUE(r.disparity_px.empty());
+  EXPECT_EQ(r.stereo_roi.area(), 0);
+}
+
+TEST(PerceptionPipeline, SaysWhyThereIsNoDetection)
+{
+  const View v = viewRedChair(0.4);
+  const PerceptionPipeline pipeline{PerceptionParams{}};
+  const TagDescription& d = v.chair.description;
+  const Eigen::Vector3d cam = v.input.optical_in_map.translation();
+  // Behind the camera.
+  TrackedTag behind = trackedTag("behind", d, cam.x() - 2.0, cam.y());
+  // A posterior still spread over the corridor.
+  TrackedTag wide = trackedTag("wide", d, v.chair.x_m, v.chair.y_m);
+  wide.posterior.cov_m2 = Eigen::Vector2d(1.0, 1.0).asDiagonal();
+  // Non-finite.
+  TrackedTag nan = trackedTag("nan", d, std::nan(""), 0.0);
+  // In view but of a colour nothing has there (blue).
+  TagDescription blue = d;
+  blue.hue_min = 100;
+  blue.hue_max = 125;
+  TrackedTag no_blob = trackedTag("blue", blue, v.chair.x_m, v.chair.y_m);
+  const PerceptionResult r = pipeline.process(v.input, {behind, wide, nan, no_blob});
+  EXPECT_EQ(r.tags[0].outcome, TagOutcome::kRoiOffImage);
+  EXPECT_TRUE(r.tags[0].roi.empty());
+  EXPECT_EQ(r.tags[1].outcome, TagOutcome::kRegionTooLarge);
+  EXPECT_EQ(r.tags[2].outcome, TagOutcome::kBadPosterior);
+  EXPECT_EQ(r.tags[3].outcome, TagOutcome::kNoBlob);
+  EXPECT_TRUE(r.obstacles.empty());
+}
+
+TEST(PerceptionPipeline, ABlackPairHasNoDepth)
+{
+  View v = viewRedChair(0.4);
+  v.input.left_bgr.setTo(cv::Scalar::all(0));
+  v.input.right_bgr.setTo(cv::Scalar::all(0));
+  const PerceptionResult r =
+      PerceptionPipeline(PerceptionParams{})
+          .process(v.input,
+                   {trackedTag(v.chair.tag_id, v.chair.description, v.chair.x_m, v.chair.y_m)});
+  EXPECT_EQ(r.tags[0].outcome, TagOutcome::kNoDepth);
+  EXPECT_LT(r.depth_fraction, 0.02);
+  EXPECT_TRUE(r.obstacles.empty());
+}
+
+TEST(PerceptionPipeline, RejectsInputItCannotUse)
+{
+  const View v = viewRedChair(0.4);
+  const PerceptionPipeline pipeline{PerceptionParams{}};
+  StereoInput bad = v.input;
+  bad.right_bgr = cv::Mat(240, 320, CV_8UC3);
+  EXPECT_THROW(pipeline.process(bad, {}), std::invalid_argument);
+  bad = v.input;
+  bad.camera.fx = 0.0;
+  EXPECT_THROW(pipeline.process(bad, {}), std::invalid_argument);
+  bad = v.input;
+  bad.baseline_m = 0.0;
+  EXPECT_THROW(pipeline.process(bad, {}), std::invalid_argument);
+  PerceptionParams p;
+  p.max_num_disparities = 100;
+  EXPECT_THROW(PerceptionPipeline{p}, ConfigError);
+}
