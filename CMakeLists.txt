@@ -16,7 +16,7 @@ endif()
 set(RSN_CATKIN_COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs visualization_msgs
   diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs rosbag std_srvs
-  sensor_msgs rosgraph_msgs cv_bridge image_geometry message_generation)
+  sensor_msgs rosgraph_msgs cv_bridge image_geometry message_filters message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RSN_CATKIN_COMPONENTS})
 find_package(mrpt-containers REQUIRED)
 find_package(mrpt-math REQUIRED)
@@ -127,12 +127,13 @@ add_library(rfid_stereo_nav_core_eval
 target_link_libraries(rfid_stereo_nav_core_eval PUBLIC rfid_stereo_nav_core_sim)
 rsn_strict(rfid_stereo_nav_core_eval)
 
-# Stereo perception (issue 5): disparity and its scoring.
+# Stereo perception (issue 5): disparity, segmentation, poses and the per-frame pipeline.
 add_library(rfid_stereo_nav_core_perception
   src/core/perception/colour_blobs.cpp
   src/core/perception/disparity_io.cpp
   src/core/perception/obstacle_measurement.cpp
   src/core/perception/obstacle_pose.cpp
+  src/core/perception/perception_config.cpp
   src/core/perception/perception_pipeline.cpp
   src/core/perception/region_of_interest.cpp
   src/core/perception/stereo_matcher.cpp)
@@ -151,9 +152,10 @@ add_library(rfid_stereo_nav_ros
   src/ros/conversions.cpp
   src/ros/inventory_conversions.cpp
   src/ros/nodelet_startup.cpp
+  src/ros/perception_conversions.cpp
   src/ros/sim_conversions.cpp)
 target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid rfid_stereo_nav_core_base
-  rfid_stereo_nav_core_render
+  rfid_stereo_nav_core_render rfid_stereo_nav_core_perception
   ${catkin_LIBRARIES})
 add_dependencies(rfid_stereo_nav_ros ${PROJECT_NAME}_generate_messages_cpp)
 rsn_strict(rfid_stereo_nav_ros)
@@ -161,6 +163,7 @@ rsn_strict(rfid_stereo_nav_ros)
 # ---------------------------------------------------------------- nodelets (one plugin library)
 add_library(rfid_stereo_nav_nodelets
   src/nodelets/base_driver_nodelet.cpp
+  src/nodelets/perception_nodelet.cpp
   src/nodelets/rfid_reader_nodelet.cpp
   src/nodelets/simulator_nodelet.cpp
   src/nodelets/tag_localizer_nodelet.cpp
@@ -225,7 +228,7 @@ if(CATKIN_ENABLE_TESTING)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_sim rfid_stereo_nav_core_base
       rfid_stereo_nav_core_eval rfid_stereo_nav_core_render rfid_stereo_nav_core_nav
-      ${GTEST_MAIN_LIBRARIES})
+      rfid_stereo_nav_core_perception ${GTEST_MAIN_LIBRARIES})
     target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rsn_strict(${t}_test)
     list(APPEND RSN_CORE_TEST_TARGETS ${t}_test)
@@ -269,4 +272,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/tag_localizer_bad_config.test)
   add_rostest(test/ros/sim_short_drive.test)
   add_rostest(test/ros/tag_localizer_sim_bag.test)
+  add_rostest(test/ros/perception_bad_input.test)
 endif()

@@ -34,4 +34,12 @@
       Drives along a fixed list of waypoints (pure pursuit) for scripted runs and tests.
     </description>
   </class>
+  <class name="rfid_stereo_nav/perception" type="rfid_stereo_nav::PerceptionNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      Stereo perception inside the regions of interest of the tracked tags' posteriors:
+      chairs, tables and boxes by colour from tag memory, with pose, r and r_err; lazy
+      subscription to the stereo pair; debug image, markers and diagnostics.
+    </description>
+  </class>
 </library>

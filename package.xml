@@ -34,6 +34,7 @@
   <depend>rosgraph_msgs</depend>
   <depend>cv_bridge</depend>
   <depend>image_geometry</depend>
+  <depend>message_filters</depend>
   <depend>mrpt2</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

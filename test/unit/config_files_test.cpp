@@ -2,6 +2,7 @@
 #include "rfid_stereo_nav/core/base/base_driver_config.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/drivers/rfid_reader_config.h"
+#include "rfid_stereo_nav/core/perception/perception_config.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 #include "rfid_stereo_nav/core/sim/simulator_config.h"
 
@@ -60,6 +61,10 @@ TEST(ConfigFiles, EveryShippedConfigLoads)
       BaseDriverConfig c;
       ASSERT_NO_THROW(c = loadBaseDriverConfig(f)) << f;
       EXPECT_EQ(c.controller.drive.encoder_counts_per_rev, 2000) << "500 lines x 4 edges";
+    } else if (name == "perception.yaml") {
+      PerceptionConfig c;
+      ASSERT_NO_THROW(c = loadPerceptionConfig(f)) << f;
+      EXPECT_EQ(c.map_frame, "map") << f;
     } else if (name == "rfid_reader.yaml") {
       EXPECT_NO_THROW(loadRfidReaderConfig(f)) << f;
     } else if (name == "simulator.yaml") {

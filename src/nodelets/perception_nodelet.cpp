@@ -1,0 +1,295 @@
+// perception: stereo only inside the regions of interest the tags' RFID posteriors give
+// (issue 5); core::PerceptionPipeline does the work, this class only feeds and publishes.
+//
+// Subscribes  rfid/tag_estimates        (rfid_stereo_nav/TagEstimateArray; always)
+//             rfid/inventory            (rfid_stereo_nav/RfidInventory: tag memory; always)
+//             stereo/{left,right}/{image_raw,camera_info}  (synchronised; lazily: only while
+//             an obstacle or person tag is tracked AND someone listens to an output)
+// Publishes   perception/obstacles      (rfid_stereo_nav/DetectedObjectArray, map frame)
+//             perception/people         (DetectedObjectArray; empty until people are wired)
+//             perception/markers        (visualization_msgs/MarkerArray)
+//             perception/debug_image    (sensor_msgs/Image bgr8; drawn only when subscribed)
+//             /diagnostics              (frames processed, skipped and why)
+// Parameter   ~config_file              (launch/config/perception.yaml's format)
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/perception/perception_config.h"
+#include "rfid_stereo_nav/ros/nodelet_startup.h"
+#include "rfid_stereo_nav/ros/perception_conversions.h"
+#include "rfid_stereo_nav/ros/sim_conversions.h"
+
+#include <cv_bridge/cv_bridge.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <message_filters/subscriber.h>
+#include <message_filters/sync_policies/approximate_time.h>
+#include <message_filters/synchronizer.h>
+#include <nodelet/nodelet.h>
+#include <rfid_stereo_nav/RfidInventory.h>
+#include <rfid_stereo_nav/TagEstimateArray.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+namespace rfid_stereo_nav
+{
+
+class PerceptionNodelet : public nodelet::Nodelet
+{
+  using Image = sensor_msgs::Image;
+  using Info = sensor_msgs::CameraInfo;
+  using Policy = message_filters::sync_policies::ApproximateTime<Image, Info, Image, Info>;
+  // The same problem is said again at most this often [s]; different problems each once.
+  static constexpr double kWarnPeriodS = 5.0;
+
+  void onInit() override
+  {
+    ros::NodeHandle& nh = getNodeHandle();
+    const std::string config_file = requireStringParam(getPrivateNodeHandle(), getName(),
+                                                       "config_file", "give a perception.yaml");
+    try {
+      config_ = core::loadPerceptionConfig(config_file);
+      pipeline_ = std::make_unique<core::PerceptionPipeline>(config_.pipeline);
+    } catch (const core::ConfigError& e) {
+      failStartup(getName(), e.what());
+    }
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(10.0));
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    const auto connect = [this](const ros::SingleSubscriberPublisher&) { updateSubscription(); };
+    obstacles_pub_ = nh.advertise<DetectedObjectArray>("perception/obstacles", 5, connect, connect);
+    people_pub_ = nh.advertise<DetectedObjectArray>("perception/people", 5, connect, connect);
+    markers_pub_ =
+        nh.advertise<visualization_msgs::MarkerArray>("perception/markers", 5, connect, connect);
+    debug_pub_ = nh.advertise<Image>("perception/debug_image", 2, connect, connect);
+    estimates_sub_ = nh.subscribe("rfid/tag_estimates", 5, &PerceptionNodelet::onEstimates, this);
+    inventory_sub_ = nh.subscribe("rfid/inventory", 50, &PerceptionNodelet::onInventory, this);
+    sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(
+        Policy(static_cast<std::uint32_t>(config_.sync_queue_size)), left_image_, left_info_,
+        right_image_, right_info_);
+    sync_->registerCallback(&PerceptionNodelet::onStereo, this);
+    timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
+      updateSubscription();
+      diagnostics_.update();
+    });
+    diagnostics_.setHardwareID("stereo_perception");
+    diagnostics_.add("perception", this, &PerceptionNodelet::diagnose);
+  }
+
+  void onInventory(const RfidInventory::ConstPtr& msg)
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    for (const RfidReading& r : msg->readings) {
+      core::TagDescription d;
+      if (!r.memory.empty() && core::decodeTagMemory(r.memory, d) == core::TagMemoryStatus::kOk) {
+        descriptions_[r.tag_id] = d;
+      }
+    }
+  }
+
+  void onEstimates(const TagEstimateArray::ConstPtr& msg)
+  {
+    {
+      std::lock_guard<std::recursive_mutex> lock(mutex_);
+      estimates_ = msg;
+      estimates_received_ = ros::Time::now();
+    }
+    updateSubscription();
+  }
+
+  /// The tags worth looking for now: obstacles and people, not lost, state high enough, with
+  /// a description from their memory.
+  std::vector<core::TrackedTag> trackedTagsLocked() const
+  {
+    std::vector<core::TrackedTag> tags;
+    if (!estimates_ ||
+        (ros::Time::now() - estimates_received_).toSec() > config_.max_estimate_age_s)
+      return tags;
+    for (const TagEstimate& e : estimates_->estimates) {
+      const bool wanted =
+          e.kind == TagEstimate::KIND_OBSTACLE || e.kind == TagEstimate::KIND_PERSON;
+      const auto d = descriptions_.find(e.tag_id);
+      if (!wanted || e.state == TagEstimate::STATE_LOST || e.state < config_.min_tag_state ||
+          d == descriptions_.end())
+        continue;
+      tags.push_back(toTrackedTag(e, d->second));
+    }
+    return tags;
+  }
+
+  // Lazy: the camera's 9 MB/s are only taken while there is something to look for and
+  // someone to tell (image_pipeline's connectCb).
+  void updateSubscription()
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    const bool listened = obstacles_pub_.getNumSubscribers() + people_pub_.getNumSubscribers() +
+                              markers_pub_.getNumSubscribers() + debug_pub_.getNumSubscribers() >
+                          0;
+    const bool wanted = listened && !trackedTagsLocked().empty();
+    if (wanted == subscribed_) return;
+    subscribed_ = wanted;
+    if (wanted) {
+      ros::NodeHandle& nh = getNodeHandle();
+      left_image_.subscribe(nh, "stereo/left/image_raw", 2);
+      left_info_.subscribe(nh, "stereo/left/camera_info", 2);
+      right_image_.subscribe(nh, "stereo/right/image_raw", 2);
+      right_info_.subscribe(nh, "stereo/right/camera_info", 2);
+    } else {
+      left_image_.unsubscribe();
+      left_info_.unsubscribe();
+      right_image_.unsubscribe();
+      right_info_.unsubscribe();
+    }
+    NODELET_INFO("%s the stereo camera", wanted ? "subscribing to" : "unsubscribing from");
+  }
+
+  void onStereo(const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
+                const Info::ConstPtr& rc)
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    const ros::Time stamp = li->header.stamp;
+    if (!last_processed_.isZero() && stamp > last_processed_ &&
+        (stamp - last_processed_).toSec() < 1.0 / config_.max_rate_hz) {
+      ++skipped_["rate cap"];
+      return;
+    }
+    StereoCalibration calib;
+    std::string why = stereoCalibrationFromInfo(*lc, *rc, calib);
+    if (why.empty()) why = checkImageSize(*li, *lc, "left");
+    if (why.empty()) why = checkImageSize(*ri, *rc, "right");
+    core::StereoInput in;
+    if (why.empty()) why = imageToBgr(*li, in.left_bgr);
+    if (why.empty()) why = imageToBgr(*ri, in.right_bgr);
+    if (why.empty() && calib.needs_rectification) {
+      why = rectifier_.configure(*lc, *rc);
+      if (why.empty()) rectifier_.rectify(in.left_bgr, in.right_bgr);
+    }
+    if (why.empty()) why = lookupCamera(li->header.frame_id, stamp, in.optical_in_map);
+    if (!why.empty()) return skip(why);
+    in.camera = calib.camera;
+    in.baseline_m = calib.baseline_m;
+    core::PerceptionResult result;
+    try {
+      result = pipeline_->process(in, trackedTagsLocked());
+    } catch (const std::exception& e) {
+      return skip(std::string("perception failed: ") + e.what());
+    }
+    last_processed_ = stamp;
+    ++processed_;
+    report(result);
+    publish(result, in.left_bgr, li->header);
+  }
+
+  std::string lookupCamera(const std::string& frame, const ros::Time& stamp,
+                           Eigen::Isometry3d& optical_in_map)
+  {
+    if (frame.empty()) return "left image has no frame_id";
+    try {
+      optical_in_map = toIsometry(tf_buffer_
+                                      ->lookupTransform(config_.map_frame, frame, stamp,
+                                                        ros::Duration(config_.tf_timeout_s))
+                                      .transform);
+    } catch (const tf2::TransformException& e) {
+      return "no transform " + config_.map_frame + " <- " + frame + ": " + e.what();
+    }
+    return "";
+  }
+
+  void skip(const std::string& why)
+  {
+    ++skipped_frames_;
+    ++skipped_[why.substr(0, why.find(':'))];
+    warn("stereo frame skipped: " + why);
+  }
+
+  void warn(const std::string& message)
+  {
+    const ros::WallTime now = ros::WallTime::now();
+    auto it = last_warned_.find(message);
+    if (it != last_warned_.end() && (now - it->second).toSec() < kWarnPeriodS) return;
+    last_warned_[message] = now;
+    NODELET_WARN("%s", message.c_str());
+  }
+
+  void report(const core::PerceptionResult& result)
+  {
+    for (const core::TagReport& t : result.tags) {
+      if (t.outcome == core::TagOutcome::kRoiOffImage || t.outcome == core::TagOutcome::kNoDepth) {
+        ++outcomes_[core::toString(t.outcome)];
+        warn("tag " + t.tag_id + ": " + core::toString(t.outcome) +
+             (t.outcome == core::TagOutcome::kNoDepth
+                  ? " (black, saturated or textureless view: no disparity)"
+                  : " (behind the camera or out of view: nothing to look at)"));
+      } else {
+        ++outcomes_[core::toString(t.outcome)];
+      }
+    }
+    people_skipped_ += static_cast<std::uint64_t>(result.people_skipped);
+  }
+
+  void publish(const core::PerceptionResult& result, const cv::Mat& left, const std_msgs::Header& h)
+  {
+    DetectedObjectArray obstacles, people;
+    obstacles.header.stamp = people.header.stamp = h.stamp;
+    obstacles.header.frame_id = people.header.frame_id = config_.map_frame;
+    for (const core::ObstacleDetection& d : result.obstacles) obstacles.objects.push_back(toMsg(d));
+    obstacles_pub_.publish(obstacles);
+    people_pub_.publish(people);
+    if (markers_pub_.getNumSubscribers() > 0) markers_pub_.publish(toMarkers(obstacles));
+    if (debug_pub_.getNumSubscribers() > 0) {
+      debug_pub_.publish(cv_bridge::CvImage(h, "bgr8", drawDebugImage(left, result)).toImageMsg());
+    }
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    if (skipped_frames_ > last_skipped_) {
+      status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN,
+                      "%lu frames skipped since the last "
+                      "report (bad input)",
+                      static_cast<unsigned long>(skipped_frames_ - last_skipped_));
+    } else {
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                     subscribed_ ? "processing" : "idle (nothing tracked or nobody listening)");
+    }
+    status.add("rate [Hz]", static_cast<double>(processed_ - last_processed_count_));
+    last_skipped_ = skipped_frames_;
+    last_processed_count_ = processed_;
+    status.add("subscribed to the camera", subscribed_);
+    status.add("frames processed", processed_);
+    status.add("frames skipped (bad input)", skipped_frames_);
+    for (const auto& [why, n] : skipped_) status.add("skipped: " + why, n);
+    for (const auto& [what, n] : outcomes_) status.add("tags: " + what, n);
+    status.add("person tags not processed (detector not wired)", people_skipped_);
+  }
+
+  core::PerceptionConfig config_;
+  std::unique_ptr<core::PerceptionPipeline> pipeline_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  ros::Publisher obstacles_pub_, people_pub_, markers_pub_, debug_pub_;
+  ros::Subscriber estimates_sub_, inventory_sub_;
+  message_filters::Subscriber<Image> left_image_, right_image_;
+  message_filters::Subscriber<Info> left_info_, right_info_;
+  std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
+  ros::Timer timer_;
+  diagnostic_updater::Updater diagnostics_;
+  StereoRectifier rectifier_;
+  TagEstimateArray::ConstPtr estimates_;
+  ros::Time estimates_received_, last_processed_;
+  std::map<std::string, core::TagDescription> descriptions_;
+  std::map<std::string, ros::WallTime> last_warned_;
+  std::map<std::string, std::uint64_t> skipped_, outcomes_;
+  std::uint64_t processed_ = 0, skipped_frames_ = 0, people_skipped_ = 0;
+  std::uint64_t last_skipped_ = 0, last_processed_count_ = 0;
+  bool subscribed_ = false;
+  std::recursive_mutex mutex_;
+};
+
+}  // namespace rfid_stereo_nav
+
+PLUGINLIB_EXPORT_CLASS(rfid_stereo_nav::PerceptionNodelet, nodelet::Nodelet)
