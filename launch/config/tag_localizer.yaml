@@ -25,6 +25,7 @@ lost_timeout_s: 20.0            # a tag not seen for this long is LOST [s]
 converged_area_m2: 0.1          # 90% region at most this -> CONVERGED [m^2] (paper sim: 0.1)
 detection_buffer_cycles: 10     # length of the detection buffer [cycles] (paper: 10)
 estimate_point: argmax          # argmax (paper: most probable cell) or mean
+position_min_interval_s: 1.0    # a tag takes one stereo measurement (perception/obstacles) per this [s]
 
 posterior:
   initial_size_m: 4.0           # side of the grid made at the first detection [m] (paper: 4)

@@ -1,6 +1,9 @@
 // tag_localizer: RFID inventory cycles + antenna poses from TF -> one posterior grid per tag.
 //
 // Subscribes  rfid/inventory          (rfid_stereo_nav/RfidInventory)
+//             perception/obstacles    (rfid_stereo_nav/DetectedObjectArray: each object's
+//                                      stereo_pose, the camera's measurement alone, refines
+//                                      its tag's posterior as a Gaussian likelihood)
 // Publishes   rfid/tag_estimates      (rfid_stereo_nav/TagEstimateArray, map frame)
 //             rfid/posterior/<tag>    (nav_msgs/OccupancyGrid, latched, 100 = peak cell)
 //             rfid/markers            (visualization_msgs/MarkerArray)
@@ -16,6 +19,7 @@
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
+#include <rfid_stereo_nav/DetectedObjectArray.h>
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
 #include <ros/ros.h>
@@ -67,6 +71,8 @@ class TagLocalizerNodelet : public nodelet::Nodelet
     estimates_pub_ = nh.advertise<TagEstimateArray>("rfid/tag_estimates", 10);
     markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("rfid/markers", 10);
     inventory_sub_ = nh.subscribe("rfid/inventory", 200, &TagLocalizerNodelet::onInventory, this);
+    obstacles_sub_ =
+        nh.subscribe("perception/obstacles", 10, &TagLocalizerNodelet::onObstacles, this);
     drain_timer_ = nh.createTimer(ros::Duration(0.02), [this](const ros::TimerEvent&) { drain(); });
     publish_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate_hz),
                                     [this](const ros::TimerEvent&) { publish(); });
@@ -80,6 +86,26 @@ class TagLocalizerNodelet : public nodelet::Nodelet
     std::lock_guard<std::mutex> lock(mutex_);
     pending_.push_back(Pending{msg, ros::Time::now()});
     drainLocked();
+  }
+
+  // Not stereo_pose's fused sibling `pose`: that already holds this posterior.
+  void onObstacles(const DetectedObjectArray::ConstPtr& msg)
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const DetectedObject& o : msg->objects) {
+      const auto& c = o.stereo_pose.covariance;
+      core::PositionMeasurement z;
+      z.x_m = o.stereo_pose.pose.position.x;
+      z.y_m = o.stereo_pose.pose.position.y;
+      z.cov_xx_m2 = c[0];
+      z.cov_xy_m2 = c[1];
+      z.cov_yy_m2 = c[7];
+      std::vector<std::string> problems;
+      tracker_->applyPosition(o.tag_id, z, msg->header.stamp.toSec(), &problems);
+      for (const std::string& problem : problems) {
+        NODELET_WARN_THROTTLE(5.0, "perception/obstacles: %s", problem.c_str());
+      }
+    }
   }
 
   void drain()
@@ -202,13 +228,15 @@ class TagLocalizerNodelet : public nodelet::Nodelet
     status.add("reads with bad tag memory", c.reads_bad_memory);
     status.add("new tags refused (capacity)", c.tags_refused_capacity);
     status.add("lost tags evicted", c.tags_evicted);
+    status.add("stereo positions applied", c.positions_applied);
+    status.add("stereo positions rejected", c.positions_rejected);
   }
 
   core::TagLocalizerConfig config_;
   std::unique_ptr<core::TagTracker> tracker_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Subscriber inventory_sub_;
+  ros::Subscriber inventory_sub_, obstacles_sub_;
   ros::Publisher estimates_pub_, markers_pub_;
   std::map<std::string, ros::Publisher> grid_pubs_;
   std::map<std::string, std::size_t> grid_updates_;

@@ -260,3 +260,60 @@ TEST(PosteriorParams, ValidateRefusesNonsense)
   p.likelihood_weight = 0.0;
   EXPECT_THROW(p.validate(), ConfigError);
 }
+
+TEST(TagPosterior, AStereoMeasurementConcentratesTheMass)
+{
+  PosteriorParams params;
+  const SensorModelPtr m = model(3.0, 1.6, 0.9, 0.5);
+  TagPosterior post(params, AntennaObservation{TPose2D(0.0, 0.0, 0.0), m, true});
+  const PosteriorSummary before = post.summarize();
+  // The camera measures the object at (1.5, 0.3) within 5 cm.
+  PositionMeasurement z;
+  z.x_m = 1.5;
+  z.y_m = 0.3;
+  z.cov_xx_m2 = z.cov_yy_m2 = 0.05 * 0.05;
+  ASSERT_TRUE(post.updatePosition(z));
+  EXPECT_EQ(post.updates(), 2u);
+  const PosteriorSummary after = post.summarize();
+  EXPECT_LT(after.credible_area_m2, 0.1 * before.credible_area_m2);
+  EXPECT_LT(after.credible_area_m2, 0.1);
+  EXPECT_NEAR(after.mean_x_m, z.x_m, 0.03);
+  EXPECT_NEAR(after.mean_y_m, z.y_m, 0.03);
+  EXPECT_NEAR(std::sqrt(after.cov_xx_m2), 0.05, 0.01);
+  // Exact against the product of the detection's likelihood and the Gaussian.
+  const std::vector<double> det =
+      productReference(post.grid(), {AntennaObservation{TPose2D(0.0, 0.0, 0.0), m, true}});
+  std::vector<double> ref(det.size());
+  double total = 0.0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    int cx = 0, cy = 0;
+    post.grid().idx2cxcy(static_cast<int>(i), cx, cy);
+    const double dx = post.grid().idx2x(cx) - z.x_m, dy = post.grid().idx2y(cy) - z.y_m;
+    ref[i] = det[i] * std::exp(-0.5 * (dx * dx + dy * dy) / z.cov_xx_m2);
+    total += ref[i];
+  }
+  const std::vector<float> p = post.probabilities();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_NEAR(p[i], ref[i] / total, 1e-6 + 1e-4 * ref[i] / total);
+  }
+}
+
+TEST(TagPosterior, BadPositionMeasurementsChangeNothing)
+{
+  PosteriorParams params;
+  const SensorModelPtr m = model(3.0, 1.6, 0.9, 0.5);
+  TagPosterior post(params, AntennaObservation{TPose2D(0.0, 0.0, 0.0), m, true});
+  const std::vector<float> before = post.probabilities();
+  PositionMeasurement z;
+  z.x_m = std::nan("");
+  z.cov_xx_m2 = z.cov_yy_m2 = 0.01;
+  EXPECT_FALSE(post.updatePosition(z));
+  z.x_m = 1.0;
+  z.cov_xx_m2 = 0.0;
+  EXPECT_FALSE(post.updatePosition(z));
+  z.cov_xx_m2 = 0.01;
+  z.cov_xy_m2 = 0.02;  // not positive definite
+  EXPECT_FALSE(post.updatePosition(z));
+  EXPECT_EQ(post.probabilities(), before);
+  EXPECT_EQ(post.updates(), 1u);
+}

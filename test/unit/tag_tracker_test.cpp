@@ -278,3 +278,36 @@ TEST(TagTracker, RegisteredTagsGetTheirDescriptionUntilTheirMemoryIsRead)
   EXPECT_FALSE(from_memory.description_from_registry);
   EXPECT_EQ(from_memory.description.object_class, ObjectClass::kChair);
 }
+
+TEST(TagTracker, StereoPositionsRefineThePosteriorAtMostOncePerInterval)
+{
+  TagTracker t(TrackerParams{}, twoAntennas());
+  for (const InventoryCycle& c : drive()) t.process(c);
+  const double area_before = t.estimates(5.0).front().posterior.credible_area_m2;
+  const TagEstimate rfid_only = t.estimates(5.0).front();
+  PositionMeasurement z;
+  z.x_m = rfid_only.posterior.mean_x_m + 0.1;
+  z.y_m = rfid_only.posterior.mean_y_m;
+  z.cov_xx_m2 = z.cov_yy_m2 = 0.04 * 0.04;
+  EXPECT_TRUE(t.applyPosition("a", z, 5.0));
+  // The next frame's measurement, 0.1 s later: correlated with this one, not applied.
+  EXPECT_FALSE(t.applyPosition("a", z, 5.1));
+  const TagEstimate e = t.estimates(5.2).front();
+  EXPECT_LT(e.posterior.credible_area_m2, 0.2 * area_before);
+  // Pulled to the measurement, the RFID posterior still weighing in.
+  EXPECT_NEAR(e.posterior.mean_x_m, z.x_m, 0.05);
+  EXPECT_GT(e.posterior.mean_x_m, rfid_only.posterior.mean_x_m + 0.05);
+  EXPECT_EQ(e.updates, rfid_only.updates + 1);
+  EXPECT_EQ(t.counters().positions_applied, 1u);
+  EXPECT_TRUE(t.applyPosition("a", z, 6.1));
+  // Unknown tags and bad measurements are counted, never applied.
+  EXPECT_FALSE(t.applyPosition("nobody", z, 7.0));
+  z.cov_xx_m2 = -1.0;
+  const std::vector<float> before = posteriorOf(t, "a");
+  std::vector<std::string> problems;
+  EXPECT_FALSE(t.applyPosition("a", z, 9.0, &problems));
+  EXPECT_EQ(posteriorOf(t, "a"), before);
+  EXPECT_EQ(t.counters().positions_rejected, 2u);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("tag a"), std::string::npos);
+}

@@ -131,6 +131,44 @@ void TagPosterior::apply(const AntennaObservation& observation)
   if (max_bound_ > kRenormaliseAbove) renormalise();
 }
 
+bool TagPosterior::updatePosition(const PositionMeasurement& m)
+{
+  const double det = m.cov_xx_m2 * m.cov_yy_m2 - m.cov_xy_m2 * m.cov_xy_m2;
+  if (!std::isfinite(m.x_m) || !std::isfinite(m.y_m) || !std::isfinite(det) ||
+      !(m.cov_xx_m2 > 0.0) || !(det > 0.0)) {
+    return false;
+  }
+  if (position_history_.size() < static_cast<std::size_t>(params_.max_history)) {
+    position_history_.push_back(m);
+  }
+  applyPosition(m);
+  ++updates_;
+  return true;
+}
+
+void TagPosterior::applyPosition(const PositionMeasurement& m)
+{
+  const double det = m.cov_xx_m2 * m.cov_yy_m2 - m.cov_xy_m2 * m.cov_xy_m2;
+  const double ixx = m.cov_yy_m2 / det, ixy = -m.cov_xy_m2 / det, iyy = m.cov_xx_m2 / det;
+  const double w = -0.5 * params_.likelihood_weight;
+  const int size_x = static_cast<int>(grid_.getSizeX());
+  const int size_y = static_cast<int>(grid_.getSizeY());
+  float* data = grid_.cellByIndex(0, 0);
+  for (int cy = 0; cy < size_y; ++cy) {
+    const double dy = grid_.idx2y(cy) - m.y_m;
+    float* row = data + static_cast<std::ptrdiff_t>(cy) * size_x;
+    for (int cx = 0; cx < size_x; ++cx) {
+      const double dx = grid_.idx2x(cx) - m.x_m;
+      const double log_l = w * (ixx * dx * dx + 2.0 * ixy * dx * dy + iyy * dy * dy);
+      // The floor keeps far cells finite and comparable, as renormalise() does.
+      row[cx] += std::max(static_cast<float>(log_l), kFloorBelowMax);
+    }
+  }
+  // The likelihood's peak is 0 (unnormalised): the largest value can only fall, so the
+  // bound stays; a peak far below it is renormalised at once.
+  renormalise();
+}
+
 void TagPosterior::renormalise()
 {
   float* data = grid_.cellByIndex(0, 0);
@@ -342,6 +380,10 @@ void TagPosterior::rebuild(const Bounds& bounds)
   for (const AntennaObservation& o : history_) {
     if (!overlaps(supportBounds(o), bounds)) continue;
     apply(o);
+    ++updates_;
+  }
+  for (const PositionMeasurement& m : position_history_) {
+    applyPosition(m);
     ++updates_;
   }
   ++growths_;

@@ -31,6 +31,7 @@ void TrackerParams::validate() const
   if (max_tracked_tags < 1) bad("max_tracked_tags must be >= 1");
   if (!(lost_timeout_s > 0.0)) bad("lost_timeout_s must be > 0");
   if (!(converged_area_m2 > 0.0)) bad("converged_area_m2 must be > 0");
+  if (!(position_min_interval_s >= 0.0)) bad("position_min_interval_s must be >= 0");
   if (detection_buffer_cycles < 1) bad("detection_buffer_cycles must be >= 1");
 }
 
@@ -51,7 +52,7 @@ std::uint64_t InputCounters::dropped() const
 {
   return cycles_bad_stamp + cycles_stamp_backwards + antennas_bad_pose + antennas_unknown +
          reads_unknown_antenna + reads_empty_id + reads_bad_rssi + reads_bad_memory +
-         tags_refused_capacity;
+         tags_refused_capacity + positions_rejected;
 }
 
 TagTracker::TagTracker(const TrackerParams& params, std::map<int, SensorModelPtr> antenna_models)
@@ -67,6 +68,31 @@ TagTracker::TagTracker(const TrackerParams& params, std::map<int, SensorModelPtr
 AntennaObservation TagTracker::observation(const CycleAntenna& a, bool seen) const
 {
   return AntennaObservation{a.pose_in_map, models_.at(a.antenna), seen};
+}
+
+bool TagTracker::applyPosition(const std::string& tag_id, const PositionMeasurement& measurement,
+                               double stamp_s, std::vector<std::string>* problems)
+{
+  const auto it = tags_.find(tag_id);
+  const auto reject = [&](const std::string& why) {
+    ++counters_.positions_rejected;
+    if (problems) problems->push_back("position of tag " + tag_id + ": " + why);
+    return false;
+  };
+  if (it == tags_.end()) return reject("tag not tracked");
+  Track& track = it->second;
+  if (stamp_s - track.last_position_s < params_.position_min_interval_s &&
+      stamp_s >= track.last_position_s) {
+    return false;
+  }
+  if (!track.posterior->updatePosition(measurement)) {
+    return reject("not finite or covariance not positive definite");
+  }
+  track.last_position_s = stamp_s;
+  track.estimate.updates = track.posterior->updates();
+  track.dirty = true;
+  ++counters_.positions_applied;
+  return true;
 }
 
 void TagTracker::process(const InventoryCycle& cycle, std::vector<std::string>* problems)

@@ -53,6 +53,7 @@ TagLocalizerConfig loadTagLocalizerConfig(const std::string& path)
   y.get("max_tracked_tags", t.max_tracked_tags);
   y.get("lost_timeout_s", t.lost_timeout_s);
   y.get("converged_area_m2", t.converged_area_m2);
+  y.get("position_min_interval_s", t.position_min_interval_s);
   y.get("detection_buffer_cycles", t.detection_buffer_cycles);
   std::string point = "argmax";
   y.get("estimate_point", point);

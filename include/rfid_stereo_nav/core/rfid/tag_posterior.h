@@ -56,6 +56,15 @@ struct AntennaObservation
   bool seen = false;
 };
 
+/// A direct measurement of the tag's position (the stereo camera's, of the tagged object):
+/// a Gaussian likelihood on the floor, map frame.
+struct PositionMeasurement
+{
+  double x_m = 0.0, y_m = 0.0;  ///< measured position [m]
+  /// Covariance of the measurement alone (not fused with this posterior) [m^2].
+  double cov_xx_m2 = 0.0, cov_xy_m2 = 0.0, cov_yy_m2 = 0.0;
+};
+
 /// Point estimates and spread of a posterior, all in the map frame.
 struct PosteriorSummary
 {
@@ -96,6 +105,13 @@ class TagPosterior
    */
   bool update(const AntennaObservation& observation);
 
+  /**
+   * Multiplies the Gaussian likelihood of @p measurement into every cell (log space; also
+   * replayed when the grid grows). Returns false, changing nothing, when the measurement is
+   * not finite or its covariance not positive definite.
+   */
+  bool updatePosition(const PositionMeasurement& measurement);
+
   /// One pass over the grid: argmax, mean, covariance and the credible region.
   PosteriorSummary summarize() const;
   /// 1 for the credible_cells cells of the credible region of @p summary, 0 elsewhere (grid
@@ -121,6 +137,7 @@ class TagPosterior
   static bool overlaps(const Bounds& a, const Bounds& b);
   Bounds gridBounds() const;
   void apply(const AntennaObservation& observation);
+  void applyPosition(const PositionMeasurement& measurement);
   void renormalise();
   void maybeGrow();
   void rebuild(const Bounds& bounds);
@@ -129,6 +146,7 @@ class TagPosterior
   LogGrid grid_;
   Bounds max_bounds_;
   std::deque<AntennaObservation> history_;
+  std::vector<PositionMeasurement> position_history_;
   bool history_complete_ = true;
   /// Upper bound on the largest cell value; renormalised when it drifts far from 0.
   double max_bound_ = 0.0;

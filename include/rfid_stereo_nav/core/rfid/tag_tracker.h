@@ -70,6 +70,10 @@ struct TrackerParams
   /// Length of each tag's detection buffer [cycles] (paper: 10).
   int detection_buffer_cycles = 10;
   EstimatePoint estimate_point = EstimatePoint::kArgmax;
+  /// A tag takes at most one stereo position measurement per this interval [s]: the camera
+  /// sees the same object in consecutive frames with correlated errors, and multiplying
+  /// each frame in would make the posterior overconfident.
+  double position_min_interval_s = 1.0;
 
   void validate() const;
 };
@@ -118,6 +122,8 @@ struct InputCounters
   std::uint64_t reads_bad_memory = 0;        ///< memory failing its checks: memory ignored
   std::uint64_t tags_refused_capacity = 0;   ///< new tag not tracked: max_tracked_tags
   std::uint64_t tags_evicted = 0;            ///< lost tag dropped to make room
+  std::uint64_t positions_applied = 0;       ///< stereo measurements multiplied in
+  std::uint64_t positions_rejected = 0;      ///< untracked tag or bad measurement: dropped
 
   std::uint64_t dropped() const;
 };
@@ -133,6 +139,15 @@ class TagTracker
    * (when not null), never applied; the rest of the cycle still is.
    */
   void process(const InventoryCycle& cycle, std::vector<std::string>* problems = nullptr);
+
+  /**
+   * Multiplies a position measurement of @p tag_id's object (stereo, map frame) into its
+   * posterior, at most once per position_min_interval_s of @p stamp_s [s] (the others return
+   * false, not counted). An untracked tag or a measurement the posterior refuses is counted
+   * in positions_rejected and described in @p problems.
+   */
+  bool applyPosition(const std::string& tag_id, const PositionMeasurement& measurement,
+                     double stamp_s, std::vector<std::string>* problems = nullptr);
 
   /// Estimates of all tracked tags at time @p now_s [s], sorted by tag id. Summaries are
   /// cached: only tags updated since the last call cost a pass over their grid.
@@ -154,6 +169,7 @@ class TagTracker
     DetectionBuffer buffer;
     TagEstimate estimate;
     bool dirty = true;
+    double last_position_s = -std::numeric_limits<double>::infinity();
   };
   struct PastCycle
   {
