@@ -18,6 +18,7 @@
        doc="what the bag records"/>
   <arg name="frames_dir" default="" doc="save annotated left-camera frames here (scripts/grab_frames.py; empty: none)"/>
   <arg name="device_dir" default="/tmp/rsn_sim" doc="where the simulated devices' links are made"/>
+  <arg name="perception" default="true" doc="run the stereo perception nodelet (refines the tag posteriors)"/>
   <arg name="manager" default="sim_manager"/>
   <arg name="world_file" value="$(find rfid_stereo_nav)/maps/$(arg world).world.yaml"/>
   <arg name="scenario_file" value="$(find rfid_stereo_nav)/launch/scenarios/$(arg scenario).yaml"/>
@@ -41,6 +42,9 @@
   </include>
   <include file="$(find rfid_stereo_nav)/launch/include/robot_frames.launch"/>
   <include file="$(find rfid_stereo_nav)/launch/include/tag_localizer.launch">
+    <arg name="manager" value="$(arg manager)"/>
+  </include>
+  <include if="$(arg perception)" file="$(find rfid_stereo_nav)/launch/include/perception.launch">
     <arg name="manager" value="$(arg manager)"/>
   </include>
 
