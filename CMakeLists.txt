@@ -16,7 +16,7 @@ endif()
 set(RSN_CATKIN_COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs visualization_msgs
   diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs rosbag std_srvs
-  sensor_msgs rosgraph_msgs cv_bridge image_geometry message_generation)
+  sensor_msgs rosgraph_msgs cv_bridge image_geometry message_filters message_generation)
 find_package(catkin REQUIRED COMPONENTS ${RSN_CATKIN_COMPONENTS})
 find_package(mrpt-containers REQUIRED)
 find_package(mrpt-math REQUIRED)
@@ -31,8 +31,10 @@ add_message_files(FILES
   TagEstimate.msg
   TagEstimateArray.msg
   GroundTruthObject.msg
-  GroundTruthObjectArray.msg)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+  GroundTruthObjectArray.msg
+  DetectedObject.msg
+  DetectedObjectArray.msg)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -126,11 +128,14 @@ add_library(rfid_stereo_nav_core_eval
 target_link_libraries(rfid_stereo_nav_core_eval PUBLIC rfid_stereo_nav_core_sim)
 rsn_strict(rfid_stereo_nav_core_eval)
 
-# Stereo perception (issue 5): disparity and its scoring.
+# Stereo perception (issue 5): disparity, segmentation, poses and the per-frame pipeline.
 add_library(rfid_stereo_nav_core_perception
   src/core/perception/colour_blobs.cpp
   src/core/perception/disparity_io.cpp
+  src/core/perception/obstacle_measurement.cpp
   src/core/perception/obstacle_pose.cpp
+  src/core/perception/perception_config.cpp
+  src/core/perception/perception_pipeline.cpp
   src/core/perception/person_detector.cpp
   src/core/perception/region_of_interest.cpp
   src/core/perception/roi_depth.cpp
@@ -150,9 +155,10 @@ add_library(rfid_stereo_nav_ros
   src/ros/conversions.cpp
   src/ros/inventory_conversions.cpp
   src/ros/nodelet_startup.cpp
+  src/ros/perception_conversions.cpp
   src/ros/sim_conversions.cpp)
 target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid rfid_stereo_nav_core_base
-  rfid_stereo_nav_core_render
+  rfid_stereo_nav_core_render rfid_stereo_nav_core_perception
   ${catkin_LIBRARIES})
 add_dependencies(rfid_stereo_nav_ros ${PROJECT_NAME}_generate_messages_cpp)
 rsn_strict(rfid_stereo_nav_ros)
@@ -160,6 +166,7 @@ rsn_strict(rfid_stereo_nav_ros)
 # ---------------------------------------------------------------- nodelets (one plugin library)
 add_library(rfid_stereo_nav_nodelets
   src/nodelets/base_driver_nodelet.cpp
+  src/nodelets/perception_nodelet.cpp
   src/nodelets/rfid_reader_nodelet.cpp
   src/nodelets/simulator_nodelet.cpp
   src/nodelets/tag_localizer_nodelet.cpp
@@ -245,7 +252,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(stereo_renderer_test rfid_stereo_nav_core_render ${GTEST_MAIN_LIBRARIES})
   rsn_strict(stereo_renderer_test)
 
-  foreach(t stereo_matcher obstacle_detection person_detector)
+  foreach(t stereo_matcher obstacle_detection obstacle_measurement perception_pipeline
+      person_detector)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp)
     target_link_libraries(${t}_test rfid_stereo_nav_core_perception rfid_stereo_nav_core_render
       ${GTEST_MAIN_LIBRARIES})
@@ -269,4 +277,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/tag_localizer_bad_config.test)
   add_rostest(test/ros/sim_short_drive.test)
   add_rostest(test/ros/tag_localizer_sim_bag.test)
+  add_rostest(test/ros/perception_bad_input.test)
 endif()
