@@ -132,6 +132,7 @@ rsn_strict(rfid_stereo_nav_core_eval)
 add_library(rfid_stereo_nav_core_perception
   src/core/perception/colour_blobs.cpp
   src/core/perception/disparity_io.cpp
+  src/core/perception/hog_people.cpp
   src/core/perception/obstacle_measurement.cpp
   src/core/perception/obstacle_pose.cpp
   src/core/perception/perception_config.cpp

@@ -89,15 +89,26 @@ def sim(path):
 def perception(path):
     m = medians(path)
     full, roi2, roi3 = m["BM_ColourBlobs/0"], m["BM_ColourBlobs/2"], m["BM_ColourBlobs/3"]
-    step2, step3 = m["BM_PerceptionStep/2"] / 1e3, m["BM_PerceptionStep/3"] / 1e3
+    step2, step3 = m["BM_PerceptionStep/2/1"] / 1e3, m["BM_PerceptionStep/3/1"] / 1e3
+    half2, half3 = m["BM_PerceptionStep/2/2"] / 1e3, m["BM_PerceptionStep/3/2"] / 1e3
+    people = [m["BM_PeopleStep/%d" % i] / 1e3 for i in range(3)]
+    hog = [m["BM_HogFullFrame/%d" % i] / 1e3 for i in range(3)]
     print("\n%-52s %12s" % ("benchmark (median, one core)", "time"))
     print("%-52s %9.1f us" % ("HSV + morphology + labelling, full 640 x 480", full))
     print("%-52s %9.1f us" % ("the same on the chair's ROI, chair 2 m ahead", roi2))
     print("%-52s %9.1f us" % ("the same on the chair's ROI, chair 3 m ahead", roi3))
     print("%-52s %9.1f ms" % ("perception step, one obstacle 2 m ahead", step2))
     print("%-52s %9.1f ms" % ("perception step, one obstacle 3 m ahead", step3))
+    print("%-52s %9.1f ms" % ("the same, stereo at half resolution, 2 m", half2))
+    print("%-52s %9.1f ms" % ("the same, stereo at half resolution, 3 m", half3))
+    for i in range(3):
+        print("%-52s %9.1f ms" % ("people: ours on the tag's ROI, frame %d" % (i + 1), people[i]))
+        print("%-52s %9.1f ms" % ("people: HOG on the full frame, frame %d" % (i + 1), hog[i]))
     print(json.dumps({"roi_speedup": round(full / roi2, 2), "roi_speedup_3m": round(full / roi3, 2),
-                      "frame_ms": round(step2, 2), "frame_ms_3m": round(step3, 2)}))
+                      "frame_ms": round(step2, 2), "frame_ms_3m": round(step3, 2),
+                      "frame_ms_half_res": round(half2, 2), "frame_ms_half_res_3m": round(half3, 2),
+                      "people_ms": round(sum(people) / 3, 2), "hog_ms": round(sum(hog) / 3, 2),
+                      "human_vs_hog_speedup": round(sum(hog) / sum(people), 2)}))
 
 
 if __name__ == "__main__":

@@ -17,6 +17,8 @@ max_region_area_m2: 4.0      # tags with a larger 90% region are not looked for 
 min_depth_fraction: 0.02     # fewer region pixels with a disparity than this: "no depth" [0-1]
 min_texture_grey: 1.5        # a region varying less (std dev) has no depth (black, saturated) [grey levels]
 
+obstacle_downscale: 1        # obstacles' stereo at 1/this resolution (1, 2, 4); 1: 0.041 m, 1.8 deg, 62 ms; 2: 0.049 m, 4.0 deg, 16 ms, less robust
+
 stereo:                      # the matcher (scripts/eval stereo measured these)
   algorithm: sgbm            # sgbm | bm
   block_size: 3              # matching window side [px], odd

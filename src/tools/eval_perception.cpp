@@ -17,7 +17,9 @@
 // annotated left image of every people frame there, and its depth.
 
 #include "rfid_stereo_nav/core/perception/colour_blobs.h"
+#include "rfid_stereo_nav/core/perception/hog_people.h"
 #include "rfid_stereo_nav/core/perception/obstacle_pose.h"
+#include "rfid_stereo_nav/core/perception/perception_pipeline.h"
 #include "rfid_stereo_nav/core/perception/person_detector.h"
 #include "rfid_stereo_nav/core/perception/region_of_interest.h"
 #include "rfid_stereo_nav/core/perception/roi_depth.h"
@@ -27,7 +29,6 @@
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <opencv2/objdetect.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -75,38 +76,50 @@ struct ChairFigures
   int detected = 0;
 };
 
-void evaluateChair(const World& corridor, int seed, ChairFigures& out)
+/// The tag of @p s as the tag localizer would report it: the posterior's mean, an isotropic
+/// standard deviation of @p sigma_m, and its region.
+TrackedTag trackedTagOf(const PerceptionSample& s, double sigma_m)
+{
+  TrackedTag t;
+  t.tag_id = s.tag_id;
+  t.description = s.description;
+  t.posterior.mean_m = s.posterior_mean;
+  t.posterior.cov_m2 = Eigen::Vector2d(sigma_m * sigma_m, sigma_m * sigma_m).asDiagonal();
+  t.region_map = s.region;
+  t.region_area_m2 = (s.region[3] - s.region[0]).cwiseAbs().prod();
+  return t;
+}
+
+StereoInput inputOf(const StereoFrame& frame, const PerceptionSample& s)
+{
+  return StereoInput{frame.left, frame.right, kPinhole, kCamera.baseline_m, s.optical};
+}
+
+void evaluateChair(const World& corridor, int seed, const PerceptionPipeline& pipeline,
+                   ChairFigures& out)
 {
   const PerceptionSample s = makeChairSample(corridor, static_cast<std::uint64_t>(seed));
   const StereoFrame frame = render(s, static_cast<std::uint32_t>(seed));
   const auto start = std::chrono::steady_clock::now();
-  const TagDescription& d = s.description;
-  const double top = d.height_m + 0.1;
-  const cv::Rect roi = regionOfInterest(s.region, d.radius_m, top, s.optical, kPinhole,
-                                        cv::Size(kCamera.width, kCamera.height), 10);
-  // Search only the disparities the object can have.
-  const DisparityRange range = disparityRangeFor(s.region, d.radius_m, top, s.optical, kCamera.fx(),
-                                                 kCamera.baseline_m, 4, 128);
-  const RoiDepth depth = depthInRoi(frame.left, frame.right, roi, kPinhole, kCamera.baseline_m,
-                                    range, StereoMatcherParams{}, 1);
-  const auto blobs = findColourBlobs(frame.left, roi, d);
-  std::optional<ObstaclePose> pose;
-  const auto pick = pickBlobBySize(blobs, depth.depth_m, kPinhole, d);
-  if (pick) pose = estimateObstaclePose(blobs[*pick], depth.depth_m, kPinhole, s.optical, d);
+  const PerceptionResult r = pipeline.process(inputOf(frame, s), {trackedTagOf(s, 0.15)});
   out.times.push_back(msSince(start));
-  if (!pose) {
-    std::printf("chair  seed %2d %-10s not found (roi %dx%d, %zu blobs)\n", seed,
-                s.subject_id.c_str(), roi.width, roi.height, blobs.size());
+  if (r.obstacles.empty()) {
+    std::printf("chair  seed %2d %-10s not found: %s\n", seed, s.subject_id.c_str(),
+                toString(r.tags[0].outcome));
     return;
   }
+  const ObstaclePose& pose = r.obstacles.front().pose;
   ++out.detected;
-  const double err = std::hypot(pose->x_m - s.true_x_m, pose->y_m - s.true_y_m);
+  const double err = std::hypot(pose.x_m - s.true_x_m, pose.y_m - s.true_y_m);
   const double dtheta =
-      std::abs(std::remainder(pose->theta_rad - s.true_yaw_rad, 2.0 * M_PI)) * 180.0 / M_PI;
+      std::abs(std::remainder(pose.theta_rad - s.true_yaw_rad, 2.0 * M_PI)) * 180.0 / M_PI;
   out.errors.push_back(err);
   out.thetas.push_back(dtheta);
-  std::printf("chair  seed %2d %-10s range %.2f m: error %.3f m, theta error %.1f deg, %.1f ms\n",
-              seed, s.subject_id.c_str(), pose->range_m, err, dtheta, out.times.back());
+  std::printf(
+      "chair  seed %2d %-10s range %.2f m: error %.3f m, theta error %.1f deg, r_err "
+      "%.3f m, %.1f ms\n",
+      seed, s.subject_id.c_str(), pose.range_m, err, dtheta, r.obstacles.front().radius_err_m,
+      out.times.back());
 }
 
 struct DetectorFigures
@@ -149,9 +162,9 @@ const char* kindName(PeopleSampleKind k)
 }
 
 void evaluatePeopleFrame(const World& corridor, std::uint64_t seed, PeopleSampleKind kind,
-                         const PersonModel& model, const cv::HOGDescriptor& hog,
-                         const std::string& frames_dir, bool verbose, DetectorFigures& ours,
-                         DetectorFigures& baseline)
+                         const PerceptionPipeline& pipeline, const PersonModel& model,
+                         const HogPeopleDetector& hog, const std::string& frames_dir, bool verbose,
+                         DetectorFigures& ours, DetectorFigures& baseline)
 {
   const PerceptionSample s = makePeopleSample(corridor, seed, kind);
   Scene scene;
@@ -159,38 +172,22 @@ void evaluatePeopleFrame(const World& corridor, std::uint64_t seed, PeopleSample
   const int person = sceneObjectIndex(scene, s.subject_id);
   const cv::Rect truth = person >= 0 ? labelBox(frame.labels, person) : cv::Rect();
 
-  // Ours: the region of the person's tag, stereo inside it at the detector's resolution.
-  const PersonDetectorParams params;
+  // Ours as the perception nodelet runs it: the person's tag, its region, stereo inside it at
+  // the detector's resolution, the person nearest the posterior.
   auto start = std::chrono::steady_clock::now();
-  const double top = s.description.height_m + 0.15;
-  const cv::Rect roi = regionOfInterest(s.region, s.description.radius_m, top, s.optical, kPinhole,
-                                        cv::Size(kCamera.width, kCamera.height), 10);
-  const DisparityRange range = disparityRangeFor(s.region, s.description.radius_m, top, s.optical,
-                                                 kCamera.fx(), kCamera.baseline_m, 4, 128);
-  const RoiDepth depth = depthInRoi(frame.left, frame.right, roi, kPinhole, kCamera.baseline_m,
-                                    range, params.stereo, params.downscale);
-  const std::vector<PersonDetection> people =
-      detectPeople(depth.depth_m, depth.roi, depth.camera, s.optical, model, params);
+  const PerceptionResult r = pipeline.process(inputOf(frame, s), {trackedTagOf(s, 0.2)});
   ours.times.push_back(msSince(start));
   std::vector<cv::Rect> our_boxes;
-  for (const PersonDetection& p : people) {
-    const int k = depth.downscale;
-    our_boxes.emplace_back(p.bbox.x * k, p.bbox.y * k, p.bbox.width * k, p.bbox.height * k);
-  }
+  for (const ObstacleDetection& p : r.people) our_boxes.push_back(p.bbox);
   const bool ours_found = score(our_boxes, truth, ours);
   if (ours_found) {
-    for (const PersonDetection& p : people) {
-      ours.position_errors.push_back(std::hypot(p.x_m - s.true_x_m, p.y_m - s.true_y_m));
-      break;  // the first is the nearest to the model; the matched one in these scenes
-    }
+    const ObstacleDetection& p = r.people.front();
+    ours.position_errors.push_back(std::hypot(p.pose.x_m - s.true_x_m, p.pose.y_m - s.true_y_m));
   }
-
+  const cv::Rect roi = r.tags[0].roi;
   // The baseline on the full frame.
   start = std::chrono::steady_clock::now();
-  std::vector<cv::Rect> hog_boxes;
-  std::vector<double> weights;
-  hog.detectMultiScale(frame.left, hog_boxes, weights, 0.0, cv::Size(8, 8), cv::Size(16, 16), 1.05,
-                       2.0);
+  const std::vector<cv::Rect> hog_boxes = hog.detect(frame.left);
   baseline.times.push_back(msSince(start));
   const bool hog_found = score(hog_boxes, truth, baseline);
 
@@ -203,6 +200,16 @@ void evaluatePeopleFrame(const World& corridor, std::uint64_t seed, PeopleSample
       ours_found ? "found" : (truth.empty() ? "-" : "MISSED"), our_boxes.size(), ours.times.back(),
       hog_found ? "found" : (truth.empty() ? "-" : "missed"), hog_boxes.size(),
       baseline.times.back());
+  // For the diagnosis and the pictures: the depth the detector saw, computed again.
+  const PersonDetectorParams& params = pipeline.params().people;
+  RoiDepth depth;
+  if (verbose || !frames_dir.empty()) {
+    const double top = s.description.height_m + pipeline.params().height_margin_m;
+    depth = depthInRoi(frame.left, frame.right, roi, kPinhole, kCamera.baseline_m,
+                       disparityRangeFor(s.region, s.description.radius_m, top, s.optical,
+                                         kCamera.fx(), kCamera.baseline_m, 4, 128),
+                       params.stereo, params.downscale);
+  }
   if (!ours_found && !truth.empty() && verbose) {
     // Why: every segment, what it shows and the test it failed.
     const auto segments = depthSegments(depth.depth_m, depth.roi, depth.camera, s.optical, params);
@@ -260,6 +267,7 @@ int main(int argc, char** argv)
   std::string world_path, model_path, frames_dir;
   int seeds = 20;
   bool verbose = false;
+  PerceptionParams pipeline_params;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--world")
@@ -272,6 +280,12 @@ int main(int argc, char** argv)
       frames_dir = v;
     else if (a == "--verbose")
       verbose = v == "1";
+    else if (a == "--obstacle-stereo")
+      pipeline_params.stereo.algorithm = stereoAlgorithmFromString(v);
+    else if (a == "--obstacle-downscale")
+      pipeline_params.obstacle_downscale = std::atoi(v.c_str());
+    else if (a == "--obstacle-block")
+      pipeline_params.stereo.block_size = std::atoi(v.c_str());
     else
       return usage();
   }
@@ -279,16 +293,17 @@ int main(int argc, char** argv)
   try {
     const World corridor = loadWorld(world_path);
     const PersonModel model = loadPersonModel(model_path);
+    const PerceptionPipeline pipeline(pipeline_params, model);
     ChairFigures chairs;
-    for (int seed = 1; seed <= seeds; ++seed) evaluateChair(corridor, seed, chairs);
+    for (int seed = 1; seed <= seeds; ++seed) evaluateChair(corridor, seed, pipeline, chairs);
 
-    cv::HOGDescriptor hog;
-    hog.setSVMDetector(cv::HOGDescriptor::getDefaultPeopleDetector());
+    const HogPeopleDetector hog;
     DetectorFigures ours, baseline;
     for (int seed = 1; seed <= seeds; ++seed) {
       for (int k = 0; k < 5; ++k) {
         evaluatePeopleFrame(corridor, static_cast<std::uint64_t>(seed * 10 + k),
-                            peopleSampleKind(k), model, hog, frames_dir, verbose, ours, baseline);
+                            peopleSampleKind(k), pipeline, model, hog, frames_dir, verbose, ours,
+                            baseline);
       }
     }
     std::printf(

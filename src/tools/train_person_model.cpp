@@ -71,6 +71,8 @@ int main(int argc, char** argv)
       params.max_head_width_m = std::atof(v.c_str());
     else if (a == "--head-band-m")
       params.head_band_m = std::atof(v.c_str());
+    else if (a == "--max-slope")
+      params.max_depth_slope = std::atof(v.c_str());
     else if (a == "--max-width-m")
       params.max_width_m = std::atof(v.c_str());
     else if (a == "--body-widths")

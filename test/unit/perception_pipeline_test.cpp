@@ -214,3 +214,37 @@ TEST(PerceptionPipeline, RejectsInputItCannotUse)
   p.max_num_disparities = 100;
   EXPECT_THROW(PerceptionPipeline{p}, ConfigError);
 }
+
+TEST(PerceptionPipeline, HalfResolutionStereoStillFindsChairsFromTheRobotsCamera)
+{
+  PerceptionParams params;
+  params.obstacle_downscale = 2;
+  const PerceptionPipeline pipeline{params};
+  const World corridor = loadWorld(std::string(RSN_SOURCE_DIR) + "/maps/corridor.world.yaml");
+  const StereoCameraModel cam;
+  int found = 0;
+  for (std::uint64_t seed = 300; seed < 306; ++seed) {
+    const PerceptionSample s = makeChairSample(corridor, seed);
+    StereoRenderer renderer(cam, RenderOptions{2.0, 0.05, static_cast<std::uint32_t>(seed)});
+    StereoFrame frame;
+    renderer.render(buildScene(s.world, 0.0), s.optical, frame);
+    const StereoInput input{frame.left, frame.right,
+                            PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()}, cam.baseline_m,
+                            s.optical};
+    TrackedTag tag =
+        trackedTag(s.tag_id, s.description, s.posterior_mean.x(), s.posterior_mean.y());
+    tag.region_map = s.region;
+    const PerceptionResult r = pipeline.process(input, {tag});
+    // Depth only inside the region, at full size.
+    EXPECT_EQ(r.depth_m.size(), frame.left.size());
+    if (r.obstacles.empty()) continue;
+    ++found;
+    EXPECT_LT(
+        std::hypot(r.obstacles[0].pose.x_m - s.true_x_m, r.obstacles[0].pose.y_m - s.true_y_m),
+        0.2)
+        << seed;
+  }
+  // Coarser than full resolution (the default): the evaluation measures 19 of 20 chairs,
+  // median 0.049 m; these six seeds are harder than its median.
+  EXPECT_GE(found, 4);
+}

@@ -36,6 +36,7 @@ PerceptionConfig loadPerceptionConfig(const std::string& path)
   p.get("max_region_area_m2", q.max_region_area_m2);
   p.get("min_depth_fraction", q.min_depth_fraction);
   p.get("min_texture_grey", q.min_texture_grey);
+  p.get("obstacle_downscale", q.obstacle_downscale);
   if (p.has("stereo")) {
     const YamlParams s = p.child("stereo");
     std::string algorithm;

@@ -35,6 +35,8 @@ void PerceptionParams::validate() const
   noise.validate();
   people.validate();
   if (!(person_gate_m >= 0.0)) bad("person_gate_m must be >= 0");
+  if (obstacle_downscale != 1 && obstacle_downscale != 2 && obstacle_downscale != 4)
+    bad("obstacle_downscale must be 1, 2 or 4");
 }
 
 const char* toString(TagOutcome outcome)
@@ -227,12 +229,25 @@ PerceptionResult PerceptionPipeline::process(const StereoInput& input,
   result.disparity_range.min_disparity = d_lo;
   result.disparity_range.num_disparities =
       std::clamp((d_hi - d_lo + 15) / 16 * 16, 16, params_.max_num_disparities);
-  StereoMatcherParams sp = params_.stereo;
-  sp.min_disparity = result.disparity_range.min_disparity;
-  sp.num_disparities = result.disparity_range.num_disparities;
-  result.disparity_px =
-      StereoMatcher(sp).computeInRoi(input.left_bgr, input.right_bgr, result.stereo_roi);
-  result.depth_m = depthFromDisparity(result.disparity_px, input.camera.fx, input.baseline_m);
+  if (params_.obstacle_downscale == 1) {
+    StereoMatcherParams sp = params_.stereo;
+    sp.min_disparity = result.disparity_range.min_disparity;
+    sp.num_disparities = result.disparity_range.num_disparities;
+    result.disparity_px =
+        StereoMatcher(sp).computeInRoi(input.left_bgr, input.right_bgr, result.stereo_roi);
+    result.depth_m = depthFromDisparity(result.disparity_px, input.camera.fx, input.baseline_m);
+  } else {
+    // Stereo on the shrunk pair, its depth brought back to the full image (each pixel the
+    // depth of the shrunk pixel it lies in); the blobs stay at full resolution.
+    const RoiDepth small = depthInRoi(input.left_bgr, input.right_bgr, result.stereo_roi,
+                                      input.camera, input.baseline_m, result.disparity_range,
+                                      params_.stereo, params_.obstacle_downscale);
+    cv::resize(small.depth_m, result.depth_m, size, 0, 0, cv::INTER_NEAREST);
+    cv::Mat outside(size, CV_8UC1, cv::Scalar(255));
+    outside(result.stereo_roi).setTo(0);
+    result.depth_m.setTo(cv::Scalar(std::nanf("")), outside);
+    result.disparity_px = input.camera.fx * input.baseline_m / result.depth_m;
+  }
   result.depth_fraction = finiteFraction(result.disparity_px, result.stereo_roi);
 
   for (const Candidate& c : candidates) {

@@ -335,7 +335,7 @@ std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& 
                            stats.at<int>(c, cv::CC_STAT_HEIGHT));
       s.bbox = local + roi.tl();
       s.mask = (labels(local) == c);
-      std::vector<float> heights, depths;
+      std::vector<float> heights, depths, left_depths, right_depths;
       for (int v = 0; v < local.height; ++v) {
         const std::uint8_t* m_row = s.mask.ptr<std::uint8_t>(v);
         const float* h_row = height.ptr<float>(local.y + v);
@@ -344,6 +344,8 @@ std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& 
           if (!m_row[u] || !std::isfinite(h_row[local.x + u])) continue;
           heights.push_back(h_row[local.x + u]);
           depths.push_back(z_row[local.x + u]);
+          if (3 * u < local.width) left_depths.push_back(z_row[local.x + u]);
+          if (3 * u >= 2 * local.width) right_depths.push_back(z_row[local.x + u]);
         }
       }
       if (heights.size() < static_cast<std::size_t>(params.min_pixels)) continue;
@@ -353,6 +355,13 @@ std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& 
       // The width of its typical row: a bbox would take in what touches the segment low down
       // (a chair, a box at the same depth).
       s.width_m = medianSpan(s.mask, 0, s.mask.rows) * s.depth_m / camera.fx;
+      // At one depth: a wall seen at an angle also gives a slab's worth of columns, but its
+      // depth runs away across them.
+      const double third_m = local.width * s.depth_m / camera.fx / 1.5;
+      s.depth_slope = left_depths.empty() || right_depths.empty()
+                          ? 0.0
+                          : std::abs(percentile(right_depths, 0.5) - percentile(left_depths, 0.5)) /
+                                std::max(third_m, 1e-3);
       if (local.y == 0 && roi.y > 0) {
         s.reject_reason = "cut by the region's top";
       } else if (local.y == 0) {
@@ -363,6 +372,8 @@ std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& 
         s.reject_reason = "width " + std::to_string(s.width_m) + " m";
       } else if (s.visible_height_m < params.min_aspect * s.width_m) {
         s.reject_reason = "aspect " + std::to_string(s.visible_height_m / s.width_m);
+      } else if (s.depth_slope > params.max_depth_slope) {
+        s.reject_reason = "slanted (depth runs " + std::to_string(s.depth_slope) + " m per m)";
       }
       segments.push_back(std::move(s));
     }

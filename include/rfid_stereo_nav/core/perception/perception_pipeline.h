@@ -52,6 +52,11 @@ struct PerceptionParams
   double min_texture_grey = 1.5;
   /// The matcher; min_disparity and num_disparities are replaced by the regions' range.
   StereoMatcherParams stereo;
+  /// Obstacles' stereo at 1/this of the resolution (1, 2 or 4); their colour blobs stay at
+  /// full resolution. scripts/eval perception: 1 gives chairs within 0.041 m and 1.8 deg in
+  /// 62 ms, 2 within 0.049 m and 4.0 deg in 16 ms, but 2 lost a chair seen from 10 deg above
+  /// (perception_pipeline_test): edge pixels take the background's depth.
+  int obstacle_downscale = 1;
   ColourBlobParams blobs;
   StereoNoiseParams noise;
   /// The people detector (its own stereo settings and resolution).

@@ -70,6 +70,9 @@ struct PersonDetectorParams
   /// Visible height over median width of the segment (the model: 1.75 m over 0.45 m, 3.9;
   /// legs below the view lower it) [1].
   double min_aspect = 1.5;
+  /// Change of depth between the segment's left and right thirds per metre across it: a
+  /// person stands at one depth (front or side on), a wall seen at an angle does not [1].
+  double max_depth_slope = 1.5;
   double head_band_m = 0.15;  ///< the head's width is measured over this much below the top [m]
   double min_head_width_m = 0.15;  ///< as measured, stereo's fattening of edges included [m]
   double max_head_width_m = 0.35;
@@ -90,6 +93,8 @@ struct PersonDetectorParams
   {
     StereoMatcherParams p;
     p.fill_holes_max_px = 0;
+    p.algorithm = StereoMatcherParams::Algorithm::kBm;
+    p.block_size = 7;
     return p;
   }
 };
@@ -138,6 +143,7 @@ struct DepthSegment
   cv::Mat mask;  ///< CV_8UC1 of bbox's size
   double depth_m = 0.0;
   double top_m = 0.0, width_m = 0.0, visible_height_m = 0.0;
+  double depth_slope = 0.0;   ///< see PersonDetectorParams::max_depth_slope [1]
   std::string reject_reason;  ///< empty when it passed the human model's size tests
 };
 
