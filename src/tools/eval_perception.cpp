@@ -14,7 +14,7 @@
 // frame. A detection counts when its box's centre lies in the person's true (labelled) box
 // and they overlap by at least 0.3 (intersection over union); every other detection is false.
 // Prints a line per frame and, last, one JSON object of figures. --frames-dir writes the
-// annotated left image of every people frame there, and its depth.
+// annotated left image of every frame there (chair_N.png, people_N.png), and its depth.
 
 #include "rfid_stereo_nav/core/perception/colour_blobs.h"
 #include "rfid_stereo_nav/core/perception/hog_people.h"
@@ -95,14 +95,33 @@ StereoInput inputOf(const StereoFrame& frame, const PerceptionSample& s)
   return StereoInput{frame.left, frame.right, kPinhole, kCamera.baseline_m, s.optical};
 }
 
+/// @p left with its depth beside it (0-6 m in false colour, black: none), for --frames-dir.
+cv::Mat withDepth(const cv::Mat& left, const cv::Mat& depth_m)
+{
+  cv::Mat depth_view, out;
+  cv::resize(falseColourDepth(depth_m, 6.0), depth_view, left.size(), 0, 0, cv::INTER_NEAREST);
+  cv::hconcat(left, depth_view, out);
+  return out;
+}
+
 void evaluateChair(const World& corridor, int seed, const PerceptionPipeline& pipeline,
-                   ChairFigures& out)
+                   const std::string& frames_dir, ChairFigures& out)
 {
   const PerceptionSample s = makeChairSample(corridor, static_cast<std::uint64_t>(seed));
   const StereoFrame frame = render(s, static_cast<std::uint32_t>(seed));
   const auto start = std::chrono::steady_clock::now();
   const PerceptionResult r = pipeline.process(inputOf(frame, s), {trackedTagOf(s, 0.15)});
   out.times.push_back(msSince(start));
+  if (!frames_dir.empty()) {
+    cv::Mat view = frame.left.clone();
+    cv::rectangle(view, r.tags[0].roi, cv::Scalar(0, 255, 255), 1);
+    if (!r.tags[0].blob_bbox.empty())
+      cv::rectangle(view, r.tags[0].blob_bbox, cv::Scalar(0, 255, 0), 2);
+    cv::imwrite(frames_dir + "/chair_" + std::to_string(seed) + ".png",
+                withDepth(view, r.depth_m.empty() ? cv::Mat(view.size(), CV_32FC1,
+                                                            cv::Scalar(std::nanf("")))
+                                                  : r.depth_m));
+  }
   if (r.obstacles.empty()) {
     std::printf("chair  seed %2d %-10s not found: %s\n", seed, s.subject_id.c_str(),
                 toString(r.tags[0].outcome));
@@ -240,10 +259,7 @@ void evaluatePeopleFrame(const World& corridor, std::uint64_t seed, PeopleSample
     if (!truth.empty()) cv::rectangle(view, truth, cv::Scalar(255, 255, 255), 1);
     for (const cv::Rect& b : hog_boxes) cv::rectangle(view, b, cv::Scalar(255, 0, 0), 2);
     for (const cv::Rect& b : our_boxes) cv::rectangle(view, b, cv::Scalar(0, 255, 0), 2);
-    cv::Mat depth_view;
-    cv::resize(falseColourDepth(depth.depth_m, 6.0), depth_view, view.size(), 0, 0,
-               cv::INTER_NEAREST);
-    cv::hconcat(view, depth_view, view);
+    view = withDepth(view, depth.depth_m);
     cv::imwrite(frames_dir + "/people_" + std::to_string(seed) + ".png", view);
   }
 }
@@ -295,7 +311,7 @@ int main(int argc, char** argv)
     const PersonModel model = loadPersonModel(model_path);
     const PerceptionPipeline pipeline(pipeline_params, model);
     ChairFigures chairs;
-    for (int seed = 1; seed <= seeds; ++seed) evaluateChair(corridor, seed, pipeline, chairs);
+    for (int seed = 1; seed <= seeds; ++seed) evaluateChair(corridor, seed, pipeline, frames_dir, chairs);
 
     const HogPeopleDetector hog;
     DetectorFigures ours, baseline;
