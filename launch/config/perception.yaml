@@ -17,7 +17,8 @@ max_region_area_m2: 4.0      # tags with a larger 90% region are not looked for 
 min_depth_fraction: 0.02     # fewer region pixels with a disparity than this: "no depth" [0-1]
 min_texture_grey: 1.5        # a region varying less (std dev) has no depth (black, saturated) [grey levels]
 
-obstacle_downscale: 1        # obstacles' stereo at 1/this resolution (1, 2, 4); 1: 0.041 m, 1.8 deg, 62 ms; 2: 0.049 m, 4.0 deg, 16 ms, less robust
+obstacle_gate_m: 0.5         # an obstacle found farther from its tag's posterior mean (beyond 2 sigma) is something else [m]
+obstacle_downscale: 1        # obstacles' stereo at 1/this resolution (1, 2, 4); 1: 0.039 m, 1.7 deg, 62 ms; 2: 0.047 m, 3.9 deg, 17 ms, less robust
 
 stereo:                      # the matcher (scripts/eval stereo measured these)
   algorithm: sgbm            # sgbm | bm

@@ -211,3 +211,36 @@ TEST(RegionOfInterest, TheDisparityRangeCoversTheObjectsDepthsOnly)
   EXPECT_EQ(behind.min_disparity, 0);
   EXPECT_EQ(behind.num_disparities, 96);
 }
+
+TEST(ObstaclePose, ABlobSpreadAlongAWallIsNoChair)
+{
+  // A level camera 1 m up looking along +x at a wall 3 m away that runs along the view at a
+  // slant (depth 2.5 to 4.5 m across the blob): a red patch 2 m long on the floor plan, four
+  // times the chair's diagonal.
+  const PinholeCamera cam{500.0, 500.0, 320.0, 240.0};
+  Eigen::Isometry3d optical = Eigen::Isometry3d::Identity();
+  optical.translation() = Eigen::Vector3d(0, 0, 1.0);
+  optical.linear() << 0, 0, 1, -1, 0, 0, 0, -1, 0;
+  ColourBlob blob;
+  blob.bbox = cv::Rect(200, 250, 240, 100);
+  blob.mask = cv::Mat(blob.bbox.size(), CV_8UC1, cv::Scalar(255));
+  blob.pixels = blob.bbox.area();
+  cv::Mat depth(480, 640, CV_32FC1, cv::Scalar(std::nanf("")));
+  for (int u = 0; u < blob.bbox.width; ++u) {
+    depth(cv::Rect(blob.bbox.x + u, blob.bbox.y, 1, blob.bbox.height))
+        .setTo(cv::Scalar(2.5f + 2.0f * u / blob.bbox.width));
+  }
+  TagDescription chair = redThing();
+  chair.footprint_length_m = chair.footprint_width_m = 0.45;
+  chair.height_m = 0.85;
+  EXPECT_FALSE(estimateObstaclePose(blob, depth, cam, optical, chair));
+  // The same patch at one depth, as wide as a chair (0.48 m at 3 m): not rejected for its
+  // spread (it may still fail the chair's shape, which is not what this checks).
+  ColourBlob compact = blob;
+  compact.bbox = cv::Rect(260, 250, 80, 100);
+  compact.mask = cv::Mat(compact.bbox.size(), CV_8UC1, cv::Scalar(255));
+  cv::Mat flat(480, 640, CV_32FC1, cv::Scalar(3.0f));
+  TagDescription table = chair;
+  table.object_class = ObjectClass::kTable;
+  EXPECT_TRUE(estimateObstaclePose(compact, flat, cam, optical, table));
+}

@@ -240,11 +240,29 @@ TEST(PerceptionPipeline, HalfResolutionStereoStillFindsChairsFromTheRobotsCamera
     if (r.obstacles.empty()) continue;
     ++found;
     EXPECT_LT(
-        std::hypot(r.obstacles[0].pose.x_m - s.true_x_m, r.obstacles[0].pose.y_m - s.true_y_m),
-        0.2)
+        std::hypot(r.obstacles[0].pose.x_m - s.true_x_m, r.obstacles[0].pose.y_m - s.true_y_m), 0.2)
         << seed;
   }
   // Coarser than full resolution (the default): the evaluation measures 19 of 20 chairs,
   // median 0.049 m; these six seeds are harder than its median.
   EXPECT_GE(found, 4);
+}
+
+TEST(PerceptionPipeline, AnObjectFarFromItsTagsPosteriorIsSomethingElse)
+{
+  const View v = viewRedChair(0.4);
+  // The posterior 1.5 m beyond the chair (sigma 0.2 m: the gate is 0.5 + 0.4 m), its region
+  // drawn around the chair, so that the chair is in view but not where the tag says.
+  TrackedTag tag = trackedTag(v.chair.tag_id, v.chair.description, v.chair.x_m + 1.5, v.chair.y_m);
+  for (const double sx : {-0.3, 0.3}) {
+    for (const double sy : {-0.3, 0.3})
+      tag.region_map.push_back(Eigen::Vector2d(v.chair.x_m + sx, v.chair.y_m + sy));
+  }
+  const PerceptionResult far = PerceptionPipeline(PerceptionParams{}).process(v.input, {tag});
+  EXPECT_TRUE(far.obstacles.empty());
+  EXPECT_EQ(far.tags[0].outcome, TagOutcome::kOutsidePosterior);
+  // The same with the posterior on the chair: found.
+  tag.posterior.mean_m = Eigen::Vector2d(v.chair.x_m + 0.1, v.chair.y_m);
+  const PerceptionResult near = PerceptionPipeline(PerceptionParams{}).process(v.input, {tag});
+  EXPECT_EQ(near.obstacles.size(), 1u) << toString(near.tags[0].outcome);
 }

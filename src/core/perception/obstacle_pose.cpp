@@ -106,6 +106,23 @@ std::optional<ObstaclePose> estimateObstaclePose(const ColourBlob& blob, const c
 
   const double height = d.height_m > 0.1 ? d.height_m : 0.8;
   const double length = std::max(0.2, d.footprint_length_m);
+  // A blob of the object's colour whose points spread over the floor much farther than the
+  // footprint is not the object (a wall of the same colour): 10th to 90th percentile along
+  // the points' principal axis against the footprint's diagonal.
+  {
+    std::vector<Eigen::Vector2d> floor;
+    floor.reserve(points.size());
+    for (const auto& p : points) floor.push_back(p.head<2>());
+    Eigen::Vector2d mean;
+    const Eigen::Vector2d axis = principalAxis(floor, mean);
+    std::vector<double> along;
+    along.reserve(floor.size());
+    for (const auto& f : floor) along.push_back((f - mean).dot(axis));
+    std::sort(along.begin(), along.end());
+    const double spread = along[along.size() * 9 / 10] - along[along.size() / 10];
+    const double diagonal = std::hypot(length, std::max(0.2, d.footprint_width_m));
+    if (spread > 1.5 * diagonal) return std::nullopt;
+  }
   if (d.object_class == ObjectClass::kChair) {
     std::vector<Eigen::Vector2d> back, seat;
     for (const auto& p : points) {

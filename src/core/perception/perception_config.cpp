@@ -37,6 +37,7 @@ PerceptionConfig loadPerceptionConfig(const std::string& path)
   p.get("min_depth_fraction", q.min_depth_fraction);
   p.get("min_texture_grey", q.min_texture_grey);
   p.get("obstacle_downscale", q.obstacle_downscale);
+  p.get("obstacle_gate_m", q.obstacle_gate_m);
   if (p.has("stereo")) {
     const YamlParams s = p.child("stereo");
     std::string algorithm;

@@ -35,6 +35,7 @@ void PerceptionParams::validate() const
   noise.validate();
   people.validate();
   if (!(person_gate_m >= 0.0)) bad("person_gate_m must be >= 0");
+  if (!(obstacle_gate_m >= 0.0)) bad("obstacle_gate_m must be >= 0");
   if (obstacle_downscale != 1 && obstacle_downscale != 2 && obstacle_downscale != 4)
     bad("obstacle_downscale must be 1, 2 or 4");
 }
@@ -62,6 +63,8 @@ const char* toString(TagOutcome outcome)
       return "no blob of the tag's colour and size";
     case TagOutcome::kNoPose:
       return "blob did not fit the object's shape";
+    case TagOutcome::kOutsidePosterior:
+      return "found far from the tag's posterior (something else)";
   }
   return "?";
 }
@@ -123,6 +126,15 @@ double greyStdDev(const cv::Mat& grey, const cv::Rect& roi)
   cv::Scalar mean, sd;
   cv::meanStdDev(grey(roi), mean, sd);
   return sd[0];
+}
+
+/// Whether @p at lies within @p gate_m plus twice the largest standard deviation of
+/// @p posterior from its mean.
+bool withinGate(const Eigen::Vector2d& at, const PlanarGaussian& posterior, double gate_m)
+{
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(posterior.cov_m2);
+  const double sigma = std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
+  return (at - posterior.mean_m).norm() <= gate_m + 2.0 * sigma;
 }
 
 struct Candidate
@@ -285,6 +297,13 @@ std::optional<ObstacleDetection> PerceptionPipeline::detectObstacle(const Stereo
            : Eigen::Vector3d::Zero();
   if (!pose || !(centre_in_optical.z() > 0.1)) {
     report.outcome = TagOutcome::kNoPose;
+    return std::nullopt;
+  }
+  // A blob of the right colour and size far from where the tag's posterior says the object
+  // is, is something else (a wall of the same colour behind the region): taking it would
+  // also pull the posterior there.
+  if (!withinGate(Eigen::Vector2d(pose->x_m, pose->y_m), tag.posterior, params_.obstacle_gate_m)) {
+    report.outcome = TagOutcome::kOutsidePosterior;
     return std::nullopt;
   }
   ObstacleDetection det;

@@ -46,7 +46,8 @@ std::optional<std::size_t> pickBlobBySize(const std::vector<ColourBlob>& blobs,
  * the rear edge; its line gives theta (the normal towards the seat's points) and the centre
  * lies half a footprint length in front of it. Other objects: the top's points, their
  * principal axis (theta modulo pi) and the middle of their extent. Nothing when fewer than 30
- * points have depth or the shape cannot be fitted.
+ * points have depth, when they spread over the floor farther than 1.5 footprint diagonals
+ * (10th-90th percentile: a wall of the object's colour), or the shape cannot be fitted.
  */
 std::optional<ObstaclePose> estimateObstaclePose(const ColourBlob& blob, const cv::Mat& depth_m,
                                                  const PinholeCamera& camera,

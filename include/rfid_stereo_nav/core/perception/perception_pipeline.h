@@ -53,8 +53,8 @@ struct PerceptionParams
   /// The matcher; min_disparity and num_disparities are replaced by the regions' range.
   StereoMatcherParams stereo;
   /// Obstacles' stereo at 1/this of the resolution (1, 2 or 4); their colour blobs stay at
-  /// full resolution. scripts/eval perception: 1 gives chairs within 0.041 m and 1.8 deg in
-  /// 62 ms, 2 within 0.049 m and 4.0 deg in 16 ms, but 2 lost a chair seen from 10 deg above
+  /// full resolution. eval_perception: 1 gives chairs within 0.039 m and 1.7 deg in 62 ms,
+  /// 2 within 0.047 m and 3.9 deg in 17 ms, but 2 lost a chair seen from 10 deg above
   /// (perception_pipeline_test): edge pixels take the background's depth.
   int obstacle_downscale = 1;
   ColourBlobParams blobs;
@@ -64,6 +64,9 @@ struct PerceptionParams
   /// A person found farther than this from their tag's posterior mean, beyond twice the
   /// posterior's largest standard deviation, is someone else [m].
   double person_gate_m = 0.5;
+  /// The same for obstacles: a blob of the tag's colour and size beyond it is something else
+  /// (a wall of that colour behind the region) [m].
+  double obstacle_gate_m = 0.5;
 
   /// Throws ConfigError naming the bad field (also of the nested parameters).
   void validate() const;
@@ -117,15 +120,16 @@ struct ObstacleDetection
 enum class TagOutcome : std::uint8_t
 {
   kDetected,
-  kNotAnObstacle,   ///< landmarks, unknown kinds: not this pipeline's
-  kNoPersonModel,   ///< people: no trained person model was given
-  kNoPerson,        ///< people: nobody in the region passed the human model
-  kRegionTooLarge,  ///< credible region above max_region_area_m2
-  kBadPosterior,    ///< non-finite or non-PSD posterior
-  kRoiOffImage,     ///< the region projects outside the image or lies behind the camera
-  kNoDepth,         ///< too few disparities inside the tag's region
-  kNoBlob,          ///< no blob of the tag's colour and size
-  kNoPose,          ///< the blob's 3-D points did not fit the shape
+  kNotAnObstacle,     ///< landmarks, unknown kinds: not this pipeline's
+  kNoPersonModel,     ///< people: no trained person model was given
+  kNoPerson,          ///< people: nobody in the region passed the human model
+  kRegionTooLarge,    ///< credible region above max_region_area_m2
+  kBadPosterior,      ///< non-finite or non-PSD posterior
+  kRoiOffImage,       ///< the region projects outside the image or lies behind the camera
+  kNoDepth,           ///< too few disparities inside the tag's region
+  kNoBlob,            ///< no blob of the tag's colour and size
+  kNoPose,            ///< the blob's 3-D points did not fit the shape
+  kOutsidePosterior,  ///< the object found lies outside the gate around the tag's posterior
 };
 const char* toString(TagOutcome outcome);
 
