@@ -147,6 +147,7 @@ target_link_libraries(rfid_stereo_nav_core_perception PUBLIC rfid_stereo_nav_cor
 rsn_strict(rfid_stereo_nav_core_perception)
 
 add_library(rfid_stereo_nav_core_nav
+  src/core/nav/topological_map.cpp
   src/core/nav/waypoint_tracker.cpp)
 target_link_libraries(rfid_stereo_nav_core_nav PUBLIC rfid_stereo_nav_core_base mrpt::math)
 rsn_strict(rfid_stereo_nav_core_nav)
@@ -227,7 +228,7 @@ if(CATKIN_ENABLE_TESTING)
     detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
     rfid_truth_model config_files rfid_localization world run_metrics
-    sim_base rfid_scene robot_simulator waypoint_tracker frame_worker)
+    sim_base rfid_scene robot_simulator waypoint_tracker frame_worker topological_map)
   foreach(t ${RSN_UNIT_TESTS})
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

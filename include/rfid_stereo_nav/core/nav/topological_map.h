@@ -1,0 +1,77 @@
+// The paper's topological map (its section 6): landmark nodes of four wall tags each, and the
+// edges between adjacent nodes in the 6-digit code FFTTAA (../shared/PROTOCOLS.md section 4:
+// from-node, to-node, direction of travel in units of 10 deg counter-clockwise from the map's
+// x axis). Loaded from YAML with errors that name the file and the entry; shortest routes by
+// Dijkstra over the edges' lengths. ROS-free.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rfid_stereo_nav::core
+{
+
+struct TopoNode
+{
+  std::string id;                      ///< e.g. "A"
+  int number = 0;                      ///< 0-99, as in the edge code
+  std::array<std::string, 4> tag_ids;  ///< the node's landmark tags 1-4 (the paper's order)
+  double x_m = 0.0, y_m = 0.0;         ///< the node's position (centre of its tags), map frame
+};
+
+/// One directed edge; the map holds both directions of a corridor as two edges.
+struct TopoEdge
+{
+  int from = 0, to = 0;      ///< node numbers
+  double heading_rad = 0.0;  ///< direction of travel from the code (AA * 10 deg)
+  double length_m = 0.0;     ///< distance between the two nodes
+  std::string code;          ///< as written, "010200"
+};
+
+struct EdgeCode
+{
+  int from = 0, to = 0, direction_tens_deg = 0;
+};
+
+/// Parses "FFTTAA" (exactly six decimal digits). Throws std::invalid_argument naming what is
+/// wrong: not six digits, AA > 35, or FF equal to TT.
+EdgeCode parseEdgeCode(const std::string& code);
+
+class TopologicalMap
+{
+ public:
+  TopologicalMap(std::vector<TopoNode> nodes, std::vector<TopoEdge> edges);
+
+  const std::vector<TopoNode>& nodes() const { return nodes_; }
+  const std::vector<TopoEdge>& edges() const { return edges_; }
+  /// The node with @p number, or null.
+  const TopoNode* node(int number) const;
+  /// The node with @p id, or null.
+  const TopoNode* node(const std::string& id) const;
+
+  /**
+   * The shortest route from node @p from to node @p to (node numbers, both ends included;
+   * {from} when they are equal), by Dijkstra over the edges' lengths; nothing when @p to
+   * cannot be reached or either node is unknown.
+   */
+  std::optional<std::vector<int>> shortestRoute(int from, int to) const;
+
+ private:
+  std::vector<TopoNode> nodes_;
+  std::vector<TopoEdge> edges_;
+  std::vector<int> index_of_number_;                 // node number -> index, -1 if none
+  std::vector<std::vector<std::size_t>> out_edges_;  // per node index: its edges
+};
+
+/**
+ * Loads a map file (keys: nodes: [{id, number, tags: [4 ids], x_m, y_m}], edges: ["FFTTAA",
+ * ...], direction_tolerance_deg: optional, default 20). Throws ConfigError naming the file and
+ * the entry for: duplicate ids or numbers, numbers outside 0-99, not four tags, an edge code
+ * that does not parse, an edge to an unknown node, a duplicate edge, and a direction that
+ * disagrees with the node positions by more than the tolerance.
+ */
+TopologicalMap loadTopologicalMap(const std::string& path);
+
+}  // namespace rfid_stereo_nav::core

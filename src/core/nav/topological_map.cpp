@@ -1,0 +1,181 @@
+#include "rfid_stereo_nav/core/nav/topological_map.h"
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <set>
+#include <stdexcept>
+
+namespace rfid_stereo_nav::core
+{
+
+EdgeCode parseEdgeCode(const std::string& code)
+{
+  if (code.size() != 6 ||
+      !std::all_of(code.begin(), code.end(), [](char c) { return std::isdigit(c) != 0; })) {
+    throw std::invalid_argument("edge code '" + code + "' is not six decimal digits (FFTTAA)");
+  }
+  EdgeCode e;
+  e.from = std::stoi(code.substr(0, 2));
+  e.to = std::stoi(code.substr(2, 2));
+  e.direction_tens_deg = std::stoi(code.substr(4, 2));
+  if (e.direction_tens_deg > 35) {
+    throw std::invalid_argument("edge code '" + code +
+                                "': direction AA = " + std::to_string(e.direction_tens_deg) +
+                                " is beyond 35 (units of 10 deg)");
+  }
+  if (e.from == e.to)
+    throw std::invalid_argument("edge code '" + code + "' leads from a node to itself");
+  return e;
+}
+
+TopologicalMap::TopologicalMap(std::vector<TopoNode> nodes, std::vector<TopoEdge> edges)
+    : nodes_(std::move(nodes)), edges_(std::move(edges)), index_of_number_(100, -1)
+{
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    const int n = nodes_[i].number;
+    if (n < 0 || n > 99 || index_of_number_[static_cast<std::size_t>(n)] >= 0)
+      throw std::invalid_argument("topological map: node number " + std::to_string(n) +
+                                  " out of 0-99 or used twice");
+    index_of_number_[static_cast<std::size_t>(n)] = static_cast<int>(i);
+  }
+  out_edges_.resize(nodes_.size());
+  for (std::size_t k = 0; k < edges_.size(); ++k) {
+    const TopoNode* from = node(edges_[k].from);
+    if (!from || !node(edges_[k].to))
+      throw std::invalid_argument("topological map: edge " + edges_[k].code +
+                                  " joins an unknown node");
+    out_edges_[static_cast<std::size_t>(index_of_number_[static_cast<std::size_t>(from->number)])]
+        .push_back(k);
+  }
+}
+
+const TopoNode* TopologicalMap::node(int number) const
+{
+  if (number < 0 || number > 99) return nullptr;
+  const int i = index_of_number_[static_cast<std::size_t>(number)];
+  return i < 0 ? nullptr : &nodes_[static_cast<std::size_t>(i)];
+}
+
+const TopoNode* TopologicalMap::node(const std::string& id) const
+{
+  for (const TopoNode& n : nodes_) {
+    if (n.id == id) return &n;
+  }
+  return nullptr;
+}
+
+std::optional<std::vector<int>> TopologicalMap::shortestRoute(int from, int to) const
+{
+  if (!node(from) || !node(to)) return std::nullopt;
+  const auto index = [&](int number) {
+    return static_cast<std::size_t>(index_of_number_[static_cast<std::size_t>(number)]);
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> cost(nodes_.size(), inf);
+  std::vector<int> previous(nodes_.size(), -1);
+  using Entry = std::pair<double, std::size_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  cost[index(from)] = 0.0;
+  open.push({0.0, index(from)});
+  while (!open.empty()) {
+    const auto [c, i] = open.top();
+    open.pop();
+    if (c > cost[i]) continue;  // a stale entry
+    if (i == index(to)) break;
+    for (const std::size_t k : out_edges_[i]) {
+      const std::size_t j = index(edges_[k].to);
+      const double next = c + edges_[k].length_m;
+      if (next < cost[j]) {
+        cost[j] = next;
+        previous[j] = static_cast<int>(i);
+        open.push({next, j});
+      }
+    }
+  }
+  if (cost[index(to)] == inf) return std::nullopt;
+  std::vector<int> route;
+  for (int i = static_cast<int>(index(to)); i >= 0; i = previous[static_cast<std::size_t>(i)])
+    route.push_back(nodes_[static_cast<std::size_t>(i)].number);
+  std::reverse(route.begin(), route.end());
+  return route;
+}
+
+TopologicalMap loadTopologicalMap(const std::string& path)
+{
+  const YamlParams y = YamlParams::loadFile(path);
+  double tolerance_deg = 20.0;
+  y.get("direction_tolerance_deg", tolerance_deg);
+  if (!(tolerance_deg > 0.0 && tolerance_deg < 90.0))
+    y.fail("direction_tolerance_deg", "must be in (0, 90) deg");
+  std::vector<TopoNode> nodes;
+  std::set<std::string> ids;
+  std::set<int> numbers;
+  for (const YamlParams& e : y.childList("nodes")) {
+    TopoNode n;
+    e.require("id", n.id);
+    e.require("number", n.number);
+    e.require("x_m", n.x_m);
+    e.require("y_m", n.y_m);
+    std::vector<std::string> tags;
+    e.require("tags", tags);
+    e.finish();
+    if (!ids.insert(n.id).second) e.fail("id", "'" + n.id + "' is used twice");
+    if (n.number < 0 || n.number > 99) e.fail("number", "must be 0-99 (two digits of the code)");
+    if (!numbers.insert(n.number).second) e.fail("number", "is used twice");
+    if (tags.size() != 4) e.fail("tags", "a node has exactly four landmark tags");
+    std::copy(tags.begin(), tags.end(), n.tag_ids.begin());
+    nodes.push_back(n);
+  }
+  const auto find = [&](int number) -> const TopoNode* {
+    for (const TopoNode& n : nodes) {
+      if (n.number == number) return &n;
+    }
+    return nullptr;
+  };
+  std::vector<std::string> codes;
+  y.require("edges", codes);
+  y.finish();
+  std::vector<TopoEdge> edges;
+  std::set<std::pair<int, int>> seen;
+  for (std::size_t k = 0; k < codes.size(); ++k) {
+    const std::string key = "edges[" + std::to_string(k) + "]";
+    EdgeCode c;
+    try {
+      c = parseEdgeCode(codes[k]);
+    } catch (const std::invalid_argument& e) {
+      y.fail(key, e.what());
+    }
+    const TopoNode* a = find(c.from);
+    const TopoNode* b = find(c.to);
+    if (!a || !b) {
+      y.fail(key, "edge " + codes[k] + " joins node " + std::to_string(a ? c.to : c.from) +
+                      ", which is not in the map");
+    }
+    if (!seen.insert({c.from, c.to}).second) y.fail(key, "edge " + codes[k] + " is given twice");
+    TopoEdge edge;
+    edge.from = c.from;
+    edge.to = c.to;
+    edge.code = codes[k];
+    edge.heading_rad = c.direction_tens_deg * 10.0 * M_PI / 180.0;
+    edge.length_m = std::hypot(b->x_m - a->x_m, b->y_m - a->y_m);
+    const double actual = std::atan2(b->y_m - a->y_m, b->x_m - a->x_m);
+    const double off_deg =
+        std::abs(std::remainder(actual - edge.heading_rad, 2.0 * M_PI)) * 180.0 / M_PI;
+    if (off_deg > tolerance_deg) {
+      y.fail(key, "edge " + codes[k] + " says " + std::to_string(c.direction_tens_deg * 10) +
+                      " deg, but node " + b->id + " lies at " +
+                      std::to_string(static_cast<int>(std::lround(actual * 180.0 / M_PI))) +
+                      " deg from node " + a->id);
+    }
+    edges.push_back(edge);
+  }
+  return TopologicalMap(std::move(nodes), std::move(edges));
+}
+
+}  // namespace rfid_stereo_nav::core
