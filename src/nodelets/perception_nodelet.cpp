@@ -233,11 +233,8 @@ class PerceptionNodelet : public nodelet::Nodelet
 
   void publish(const core::PerceptionResult& result, const cv::Mat& left, const std_msgs::Header& h)
   {
-    DetectedObjectArray obstacles, people;
-    obstacles.header.stamp = people.header.stamp = h.stamp;
-    obstacles.header.frame_id = people.header.frame_id = config_.map_frame;
-    for (const core::ObstacleDetection& d : result.obstacles) obstacles.objects.push_back(toMsg(d));
-    for (const core::ObstacleDetection& d : result.people) people.objects.push_back(toMsg(d));
+    const DetectedObjectArray obstacles = toMsg(result.obstacles, h.stamp, config_.map_frame);
+    const DetectedObjectArray people = toMsg(result.people, h.stamp, config_.map_frame);
     obstacles_pub_.publish(obstacles);
     people_pub_.publish(people);
     if (markers_pub_.getNumSubscribers() > 0) {

@@ -186,6 +186,16 @@ DetectedObject toMsg(const core::ObstacleDetection& d)
   return m;
 }
 
+DetectedObjectArray toMsg(const std::vector<core::ObstacleDetection>& detections,
+                          const ros::Time& stamp, const std::string& frame_id)
+{
+  DetectedObjectArray a;
+  a.header.stamp = stamp;
+  a.header.frame_id = frame_id;
+  for (const core::ObstacleDetection& d : detections) a.objects.push_back(toMsg(d));
+  return a;
+}
+
 visualization_msgs::MarkerArray toMarkers(const DetectedObjectArray& objects)
 {
   visualization_msgs::MarkerArray out;

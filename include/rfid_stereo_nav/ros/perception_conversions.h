@@ -16,6 +16,7 @@
 #include <opencv2/core.hpp>
 
 #include <string>
+#include <vector>
 
 namespace rfid_stereo_nav
 {
@@ -69,6 +70,9 @@ core::TrackedTag toTrackedTag(const TagEstimate& estimate, const core::TagDescri
 
 /// The message of @p detection, map frame (see msg/DetectedObject.msg for every field).
 DetectedObject toMsg(const core::ObstacleDetection& detection);
+/// All of @p detections in one array stamped @p stamp in @p frame_id (the map frame).
+DetectedObjectArray toMsg(const std::vector<core::ObstacleDetection>& detections,
+                          const ros::Time& stamp, const std::string& frame_id);
 
 /**
  * Markers of the detections in @p frame, namespace "perception": per object a cylinder of
