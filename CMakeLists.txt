@@ -16,7 +16,8 @@ endif()
 set(RSN_CATKIN_COMPONENTS
   roscpp nodelet pluginlib std_msgs geometry_msgs nav_msgs visualization_msgs
   diagnostic_msgs diagnostic_updater tf2 tf2_ros tf2_geometry_msgs rosbag std_srvs
-  sensor_msgs rosgraph_msgs cv_bridge image_geometry message_filters message_generation)
+  sensor_msgs rosgraph_msgs cv_bridge image_geometry message_filters message_generation
+  actionlib actionlib_msgs)
 find_package(catkin REQUIRED COMPONENTS ${RSN_CATKIN_COMPONENTS})
 find_package(mrpt-containers REQUIRED)
 find_package(mrpt-math REQUIRED)
@@ -34,13 +35,14 @@ add_message_files(FILES
   GroundTruthObjectArray.msg
   DetectedObject.msg
   DetectedObjectArray.msg)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs)
+add_action_files(FILES GoToNode.action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs actionlib_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES rfid_stereo_nav_core_rfid rfid_stereo_nav_ros
   CATKIN_DEPENDS message_runtime roscpp nodelet std_msgs geometry_msgs nav_msgs
-                 visualization_msgs diagnostic_msgs tf2_ros sensor_msgs)
+                 visualization_msgs diagnostic_msgs tf2_ros sensor_msgs actionlib_msgs)
 
 include_directories(include)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIRS})
@@ -147,6 +149,7 @@ target_link_libraries(rfid_stereo_nav_core_perception PUBLIC rfid_stereo_nav_cor
 rsn_strict(rfid_stereo_nav_core_perception)
 
 add_library(rfid_stereo_nav_core_nav
+  src/core/nav/route_navigator.cpp
   src/core/nav/topological_map.cpp
   src/core/nav/waypoint_tracker.cpp)
 target_link_libraries(rfid_stereo_nav_core_nav PUBLIC rfid_stereo_nav_core_base mrpt::math)
@@ -156,11 +159,12 @@ rsn_strict(rfid_stereo_nav_core_nav)
 add_library(rfid_stereo_nav_ros
   src/ros/conversions.cpp
   src/ros/inventory_conversions.cpp
+  src/ros/navigation_conversions.cpp
   src/ros/nodelet_startup.cpp
   src/ros/perception_conversions.cpp
   src/ros/sim_conversions.cpp)
 target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid rfid_stereo_nav_core_base
-  rfid_stereo_nav_core_render rfid_stereo_nav_core_perception
+  rfid_stereo_nav_core_render rfid_stereo_nav_core_perception rfid_stereo_nav_core_nav
   ${catkin_LIBRARIES})
 add_dependencies(rfid_stereo_nav_ros ${PROJECT_NAME}_generate_messages_cpp)
 rsn_strict(rfid_stereo_nav_ros)
@@ -168,6 +172,7 @@ rsn_strict(rfid_stereo_nav_ros)
 # ---------------------------------------------------------------- nodelets (one plugin library)
 add_library(rfid_stereo_nav_nodelets
   src/nodelets/base_driver_nodelet.cpp
+  src/nodelets/navigator_nodelet.cpp
   src/nodelets/perception_nodelet.cpp
   src/nodelets/rfid_reader_nodelet.cpp
   src/nodelets/simulator_nodelet.cpp
@@ -195,6 +200,8 @@ rsn_tool(stereo_depth rfid_stereo_nav_core_perception)
 rsn_tool(eval_perception rfid_stereo_nav_core_perception rfid_stereo_nav_core_render)
 rsn_tool(train_person_model rfid_stereo_nav_core_perception rfid_stereo_nav_core_render)
 rsn_tool(evaluator rfid_stereo_nav_core_eval rfid_stereo_nav_ros)
+rsn_tool(go_to_node rfid_stereo_nav_ros)
+add_dependencies(go_to_node ${PROJECT_NAME}_generate_messages_cpp)
 add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---------------------------------------------------------------- benchmarks
@@ -228,7 +235,7 @@ if(CATKIN_ENABLE_TESTING)
     detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
     rfid_truth_model config_files rfid_localization world run_metrics
-    sim_base rfid_scene robot_simulator waypoint_tracker frame_worker topological_map)
+    sim_base rfid_scene robot_simulator waypoint_tracker frame_worker topological_map route_navigator)
   foreach(t ${RSN_UNIT_TESTS})
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
@@ -280,4 +287,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ros/sim_short_drive.test)
   add_rostest(test/ros/tag_localizer_sim_bag.test)
   add_rostest(test/ros/perception_bad_input.test)
+  add_rostest(test/ros/navigation_sim.test)
 endif()

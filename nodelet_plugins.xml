@@ -42,4 +42,12 @@
       subscription to the stereo pair; debug image, markers and diagnostics.
     </description>
   </class>
+  <class name="rfid_stereo_nav/navigator" type="rfid_stereo_nav::NavigatorNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      The go_to_node action: the shortest route on the topological map of landmark nodes,
+      followed with pure pursuit, with feedback (node passed, route ahead); publishes the
+      route (nav_msgs/Path), the graph as markers and cmd_vel.
+    </description>
+  </class>
 </library>

@@ -35,6 +35,8 @@
   <depend>cv_bridge</depend>
   <depend>image_geometry</depend>
   <depend>message_filters</depend>
+  <depend>actionlib</depend>
+  <depend>actionlib_msgs</depend>
   <depend>mrpt2</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

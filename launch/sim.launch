@@ -1,7 +1,8 @@
 <!-- The whole stack on the simulated robot, in simulated time: the simulator (devices on
      pseudo-terminals, clock, stereo camera, ground truth), the real drivers, the fixed mounts
      and every estimator; optionally a scripted drive, the evaluator and rviz.
-       roslaunch rfid_stereo_nav sim.launch                        (corridor, rviz, drive with cmd_vel)
+       roslaunch rfid_stereo_nav sim.launch                        (corridor, rviz, drive with cmd_vel
+                                                                    or rosrun rfid_stereo_nav go_to_node F)
        roslaunch rfid_stereo_nav sim.launch scenario:=corridor_pass metrics:=/tmp/m.json duration:=60
 -->
 <launch>
@@ -19,6 +20,7 @@
   <arg name="frames_dir" default="" doc="save annotated left-camera frames here (scripts/grab_frames.py; empty: none)"/>
   <arg name="device_dir" default="/tmp/rsn_sim" doc="where the simulated devices' links are made"/>
   <arg name="perception" default="true" doc="run the stereo perception nodelet (refines the tag posteriors)"/>
+  <arg name="navigation" default="true" doc="run the navigator (the go_to_node action)"/>
   <arg name="manager" default="sim_manager"/>
   <arg name="world_file" value="$(find rfid_stereo_nav)/maps/$(arg world).world.yaml"/>
   <arg name="scenario_file" value="$(find rfid_stereo_nav)/launch/scenarios/$(arg scenario).yaml"/>
@@ -46,6 +48,10 @@
   </include>
   <include if="$(arg perception)" file="$(find rfid_stereo_nav)/launch/include/perception.launch">
     <arg name="manager" value="$(arg manager)"/>
+  </include>
+  <include if="$(arg navigation)" file="$(find rfid_stereo_nav)/launch/include/navigation.launch">
+    <arg name="manager" value="$(arg manager)"/>
+    <arg name="map" value="$(arg world)"/>
   </include>
 
   <node if="$(eval scenario != '')" pkg="nodelet" type="nodelet" name="waypoint_follower"

@@ -191,4 +191,23 @@ geometry_msgs::PoseWithCovariance::_covariance_type planarCovariance(const std::
   return out;
 }
 
+visualization_msgs::Marker makeMarker(const std::string& ns, int id, int type,
+                                      const std::string& frame, const ros::Time& stamp, float r,
+                                      float g, float b, float a)
+{
+  visualization_msgs::Marker m;
+  m.header.frame_id = frame;
+  m.header.stamp = stamp;
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.action = visualization_msgs::Marker::ADD;
+  m.color.r = r;
+  m.color.g = g;
+  m.color.b = b;
+  m.color.a = a;
+  m.pose.orientation.w = 1.0;
+  return m;
+}
+
 }  // namespace rfid_stereo_nav

@@ -53,29 +53,6 @@ GroundTruthObjectArray toGroundTruthObjects(const core::World& world, double tim
   return a;
 }
 
-namespace
-{
-
-visualization_msgs::Marker marker(const std::string& ns, int id, int type, const std::string& frame,
-                                  const ros::Time& stamp, float r, float g, float b, float a = 1.0f)
-{
-  visualization_msgs::Marker m;
-  m.header.frame_id = frame;
-  m.header.stamp = stamp;
-  m.ns = ns;
-  m.id = id;
-  m.type = type;
-  m.action = visualization_msgs::Marker::ADD;
-  m.color.r = r;
-  m.color.g = g;
-  m.color.b = b;
-  m.color.a = a;
-  m.pose.orientation.w = 1.0;
-  return m;
-}
-
-}  // namespace
-
 visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double time_s,
                                                const core::SimBaseState& robot,
                                                double robot_radius_m, const std::string& map_frame,
@@ -85,7 +62,7 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
   visualization_msgs::MarkerArray a;
   int id = 0;
   for (const core::WorldWall& w : world.walls) {
-    Marker m = marker("ground_truth walls", id++, Marker::CUBE, map_frame, stamp, 0.75f, 0.72f,
+    Marker m = makeMarker("ground_truth walls", id++, Marker::CUBE, map_frame, stamp, 0.75f, 0.72f,
                       0.68f, 0.9f);
     const double dx = w.to.x_m - w.from.x_m, dy = w.to.y_m - w.from.y_m;
     m.pose =
@@ -98,7 +75,7 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
   }
   for (const core::WorldObstacle& o : world.obstacles) {
     const bool chair = o.description.object_class == core::ObjectClass::kChair;
-    Marker m = marker("ground_truth obstacles", id++, Marker::CUBE, map_frame, stamp,
+    Marker m = makeMarker("ground_truth obstacles", id++, Marker::CUBE, map_frame, stamp,
                       chair ? 0.85f : 0.6f, chair ? 0.35f : 0.45f, chair ? 0.25f : 0.25f, 0.8f);
     m.pose = toPoseMsg(o.x_m, o.y_m, o.yaw_rad);
     m.pose.position.z = 0.5 * o.description.height_m;
@@ -108,7 +85,7 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
     a.markers.push_back(m);
   }
   for (const core::WorldPerson& p : world.people) {
-    Marker m = marker("ground_truth people", id++, Marker::CYLINDER, map_frame, stamp, 0.3f, 0.6f,
+    Marker m = makeMarker("ground_truth people", id++, Marker::CYLINDER, map_frame, stamp, 0.3f, 0.6f,
                       0.95f, 0.8f);
     const core::Point2 at = core::personPosition(p, time_s);
     m.pose = toPoseMsg(at.x_m, at.y_m, 0.0);
@@ -118,7 +95,7 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
     a.markers.push_back(m);
   }
   for (const core::WorldLandmarkTag& l : world.landmarks) {
-    Marker m = marker("ground_truth landmark tags", id++, Marker::CUBE, map_frame, stamp, 0.1f,
+    Marker m = makeMarker("ground_truth landmark tags", id++, Marker::CUBE, map_frame, stamp, 0.1f,
                       0.1f, 0.1f);
     m.pose = toPoseMsg(l.x_m, l.y_m, l.facing_rad);
     m.pose.position.z = l.z_m;
@@ -126,7 +103,7 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
     m.scale.y = m.scale.z = core::kTagSquareM;
     a.markers.push_back(m);
   }
-  Marker disc = marker("ground_truth robot", id++, Marker::CYLINDER, map_frame, stamp, 0.95f, 0.85f,
+  Marker disc = makeMarker("ground_truth robot", id++, Marker::CYLINDER, map_frame, stamp, 0.95f, 0.85f,
                        0.2f, 0.5f);
   disc.pose = toPoseMsg(robot.pose.x, robot.pose.y, robot.pose.phi);
   disc.pose.position.z = 0.05;
@@ -134,7 +111,7 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
   disc.scale.z = 0.1;
   a.markers.push_back(disc);
   Marker heading =
-      marker("ground_truth robot", id++, Marker::ARROW, map_frame, stamp, 0.95f, 0.85f, 0.2f);
+      makeMarker("ground_truth robot", id++, Marker::ARROW, map_frame, stamp, 0.95f, 0.85f, 0.2f);
   heading.pose = disc.pose;
   heading.pose.position.z = 0.12;
   heading.scale.x = robot_radius_m * 1.3;

@@ -29,6 +29,24 @@ const std::string kNodes =
     "  - {id: B, number: 2, x_m: 3, y_m: 0, tags: [b1, b2, b3, b4]}\n"
     "  - {id: C, number: 3, x_m: 3, y_m: 4, tags: [c1, c2, c3, c4]}\n";
 
+void expectSameNodes(const TopologicalMap& map, const World& world)
+{
+  ASSERT_EQ(map.nodes().size(), world.nodes.size());
+  for (const WorldNode& w : world.nodes) {
+    const TopoNode* n = map.node(w.id);
+    ASSERT_NE(n, nullptr) << w.id;
+    EXPECT_EQ(n->number, w.number) << w.id;
+    EXPECT_NEAR(n->x_m, w.x_m, 1e-9) << w.id;
+    EXPECT_NEAR(n->y_m, w.y_m, 1e-9) << w.id;
+    // Its four tags are the world's tags of that node, in their index order.
+    for (const WorldLandmarkTag& t : world.landmarks) {
+      if (t.node == w.id) {
+        EXPECT_EQ(n->tag_ids[static_cast<std::size_t>(t.index - 1)], t.tag_id);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 TEST(EdgeCode, ReadsFromToAndDirection)
@@ -44,23 +62,14 @@ TEST(EdgeCode, ReadsFromToAndDirection)
   EXPECT_THROW(parseEdgeCode("020209"), std::invalid_argument);  // to itself
 }
 
-TEST(TopologicalMap, TheCorridorsMapAgreesWithItsWorld)
+TEST(TopologicalMap, EachWorldsMapAgreesWithItsWorld)
 {
-  const TopologicalMap map = loadTopologicalMap(kMap);
-  const World world = loadWorld(std::string(RSN_SOURCE_DIR) + "/maps/corridor.world.yaml");
-  ASSERT_EQ(map.nodes().size(), world.nodes.size());
-  for (const WorldNode& w : world.nodes) {
-    const TopoNode* n = map.node(w.id);
-    ASSERT_NE(n, nullptr) << w.id;
-    EXPECT_EQ(n->number, w.number) << w.id;
-    EXPECT_NEAR(n->x_m, w.x_m, 1e-9) << w.id;
-    EXPECT_NEAR(n->y_m, w.y_m, 1e-9) << w.id;
-    // Its four tags are the world's tags of that node, in their index order.
-    for (const WorldLandmarkTag& t : world.landmarks) {
-      if (t.node == w.id) {
-        EXPECT_EQ(n->tag_ids[static_cast<std::size_t>(t.index - 1)], t.tag_id);
-      }
-    }
+  for (const std::string name : {"corridor", "office"}) {
+    SCOPED_TRACE(name);
+    const std::string maps = std::string(RSN_SOURCE_DIR) + "/maps/";
+    const TopologicalMap map = loadTopologicalMap(maps + name + ".topo.yaml");
+    const World world = loadWorld(maps + name + ".world.yaml");
+    expectSameNodes(map, world);
   }
 }
 

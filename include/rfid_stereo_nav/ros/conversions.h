@@ -55,4 +55,9 @@ geometry_msgs::Pose toPoseMsg(double x_m, double y_m, double yaw_rad);
 geometry_msgs::PoseWithCovariance::_covariance_type planarCovariance(
     const std::array<double, 9>& xy_yaw);
 
+/// A marker to ADD in namespace @p ns with colour (r, g, b, a) in 0-1 and identity pose.
+visualization_msgs::Marker makeMarker(const std::string& ns, int id, int type,
+                                      const std::string& frame, const ros::Time& stamp, float r,
+                                      float g, float b, float a = 1.0f);
+
 }  // namespace rfid_stereo_nav

@@ -1,0 +1,11 @@
+<!-- navigator loaded into an existing nodelet manager: the go_to_node action on the
+     topological map (topics and parameters: README, section Navigation). -->
+<launch>
+  <arg name="manager" doc="name of the nodelet manager to load into"/>
+  <arg name="map" default="corridor" doc="the topological map maps/NAME.topo.yaml"/>
+  <node pkg="nodelet" type="nodelet" name="navigator"
+        args="load rfid_stereo_nav/navigator $(arg manager)" required="true">
+    <param name="map_file" value="$(find rfid_stereo_nav)/maps/$(arg map).topo.yaml"/>
+    <rosparam command="load" file="$(find rfid_stereo_nav)/launch/config/navigator.yaml"/>
+  </node>
+</launch>

@@ -1,0 +1,210 @@
+// navigator: the go_to_node action. Plans the shortest route on the topological map from the
+// node nearest the robot to the goal node and drives it (pure pursuit through the nodes).
+//
+// Action:     go_to_node (rfid_stereo_nav/GoToNode): goal node id; feedback: the last node
+//             passed, the nodes ahead, the distance left [m]; cancel stops the robot.
+// Publishes:  cmd_vel (geometry_msgs/Twist; zero once when a goal ends),
+//             navigation/route (nav_msgs/Path, latched: the path being followed, map frame),
+//             navigation/graph (visualization_msgs/MarkerArray, latched: nodes, edges, the
+//             route's edges in green)
+// Reads TF:   ~frame -> ~base_frame (default map -> base_link)
+// Parameters: ~map_file (maps/*.topo.yaml, required), ~rate_hz (control rate, 20 Hz),
+//             ~speed_mps (0.4), ~lookahead_m (0.6), ~goal_tolerance_m (0.15),
+//             ~max_angular_radps (1.0), ~max_start_distance_m (nearest node at most this far
+//             from the robot to start a route, 3.0 m), ~node_pass_distance_m (1.5 m),
+//             ~pose_timeout_s (stop when the pose is older than this, 1.0 s),
+//             ~frame (map), ~base_frame (base_link)
+
+#include "rfid_stereo_nav/GoToNodeAction.h"
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/nav/route_navigator.h"
+#include "rfid_stereo_nav/ros/conversions.h"
+#include "rfid_stereo_nav/ros/navigation_conversions.h"
+#include "rfid_stereo_nav/ros/nodelet_startup.h"
+
+#include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <memory>
+#include <optional>
+
+namespace rfid_stereo_nav
+{
+
+class NavigatorNodelet : public nodelet::Nodelet
+{
+  using Server = actionlib::SimpleActionServer<GoToNodeAction>;
+
+ private:
+  void onInit() override
+  {
+    ros::NodeHandle& nh = getNodeHandle();
+    ros::NodeHandle& pnh = getPrivateNodeHandle();
+    const std::string map_file =
+        requireStringParam(pnh, getName(), "map_file", "the topological map (maps/*.topo.yaml)");
+    core::RouteNavigatorParams p;
+    pnh.param("speed_mps", p.tracker.speed_mps, p.tracker.speed_mps);
+    pnh.param("lookahead_m", p.tracker.lookahead_m, p.tracker.lookahead_m);
+    pnh.param("goal_tolerance_m", p.tracker.goal_tolerance_m, p.tracker.goal_tolerance_m);
+    pnh.param("max_angular_radps", p.tracker.max_angular_radps, p.tracker.max_angular_radps);
+    pnh.param("max_start_distance_m", p.max_start_distance_m, p.max_start_distance_m);
+    pnh.param("node_pass_distance_m", p.node_pass_distance_m, p.node_pass_distance_m);
+    double rate_hz = 20.0;
+    pnh.param("rate_hz", rate_hz, rate_hz);
+    pnh.param("pose_timeout_s", pose_timeout_s_, 1.0);
+    pnh.param<std::string>("frame", frame_, "map");
+    pnh.param<std::string>("base_frame", base_frame_, "base_link");
+    try {
+      if (!(rate_hz > 0.0)) throw core::ConfigError("~rate_hz must be > 0");
+      if (!(pose_timeout_s_ > 0.0)) throw core::ConfigError("~pose_timeout_s must be > 0");
+      navigator_ = std::make_unique<core::RouteNavigator>(core::loadTopologicalMap(map_file), p);
+    } catch (const core::ConfigError& e) {
+      failStartup(getName(), e.what());
+    }
+
+    cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+    route_pub_ = nh.advertise<nav_msgs::Path>("navigation/route", 1, true);
+    graph_pub_ = nh.advertise<visualization_msgs::MarkerArray>("navigation/graph", 1, true);
+    graph_pub_.publish(toGraphMarkers(navigator_->map(), {}, frame_, ros::Time::now()));
+    listener_ = std::make_unique<tf2_ros::TransformListener>(buffer_);
+    server_ = std::make_unique<Server>(nh, "go_to_node", false);
+    server_->registerGoalCallback([this] { onGoal(); });
+    server_->registerPreemptCallback([this] { onPreempt(); });
+    server_->start();
+    timer_ = nh.createTimer(ros::Duration(1.0 / rate_hz), &NavigatorNodelet::onTimer, this);
+  }
+
+  /// The robot's pose in the map, or nothing (and a warning) when TF has none or a stale one.
+  std::optional<mrpt::math::TPose2D> pose()
+  {
+    try {
+      const geometry_msgs::TransformStamped t =
+          buffer_.lookupTransform(frame_, base_frame_, ros::Time(0));
+      const double age_s = (ros::Time::now() - t.header.stamp).toSec();
+      if (age_s > pose_timeout_s_) {
+        NODELET_WARN_THROTTLE(2.0, "pose %s -> %s is %.2f s old (~pose_timeout_s %.2f): stopped",
+                              frame_.c_str(), base_frame_.c_str(), age_s, pose_timeout_s_);
+        return std::nullopt;
+      }
+      return toPose2D(t.transform);
+    } catch (const tf2::TransformException& e) {
+      NODELET_WARN_THROTTLE(2.0, "no pose %s -> %s: %s", frame_.c_str(), base_frame_.c_str(),
+                            e.what());
+      return std::nullopt;
+    }
+  }
+
+  void onGoal()
+  {
+    const std::string goal = server_->acceptNewGoal()->node_id;
+    GoToNodeResult result;
+    const std::optional<mrpt::math::TPose2D> now = pose();
+    if (!now) {
+      result.message = "no pose of " + base_frame_ + " in " + frame_ + ": cannot plan";
+      finish(false, result);
+      return;
+    }
+    std::string detail;
+    const core::RouteStatus status = navigator_->start(goal, *now, &detail);
+    if (status != core::RouteStatus::kOk) {
+      result.message = std::string(core::toString(status)) + ": " + detail;
+      finish(false, result);
+      return;
+    }
+    NODELET_INFO("go_to_node %s: route %s", goal.c_str(), routeText().c_str());
+    publishRoute();
+  }
+
+  void onPreempt()
+  {
+    GoToNodeResult result;
+    result.final_node = navigator_->currentNode();
+    result.message = "cancelled";
+    navigator_->cancel();
+    stop();
+    server_->setPreempted(result, result.message);
+    publishRoute();
+  }
+
+  void onTimer(const ros::TimerEvent&)
+  {
+    if (!server_->isActive() || !navigator_->active()) return;
+    const std::optional<mrpt::math::TPose2D> now = pose();
+    if (!now) {
+      // Without a pose the robot must not drive on an old command.
+      stop();
+      return;
+    }
+    const core::BodyTwist twist = navigator_->step(*now);
+    geometry_msgs::Twist cmd;
+    cmd.linear.x = twist.linear_mps;
+    cmd.angular.z = twist.angular_radps;
+    cmd_pub_.publish(cmd);
+
+    GoToNodeFeedback feedback;
+    feedback.current_node = navigator_->currentNode();
+    feedback.remaining_route = navigator_->remainingNodes();
+    feedback.distance_remaining_m = static_cast<float>(navigator_->distanceRemaining(*now));
+    feedback.state = navigator_->onDetour() ? "avoiding" : "following route";
+    server_->publishFeedback(feedback);
+    if (navigator_->arrived()) {
+      GoToNodeResult result;
+      result.success = true;
+      result.final_node = navigator_->currentNode();
+      result.message = "arrived";
+      NODELET_INFO("go_to_node: arrived at %s", result.final_node.c_str());
+      finish(true, result);
+    }
+  }
+
+  void finish(bool success, const GoToNodeResult& result)
+  {
+    stop();
+    if (success) {
+      server_->setSucceeded(result, result.message);
+    } else {
+      NODELET_WARN("go_to_node aborted: %s", result.message.c_str());
+      server_->setAborted(result, result.message);
+    }
+  }
+
+  void stop()
+  {
+    cmd_pub_.publish(geometry_msgs::Twist());
+  }
+
+  void publishRoute()
+  {
+    const ros::Time now = ros::Time::now();
+    route_pub_.publish(toPathMsg(navigator_->path(), frame_, now));
+    graph_pub_.publish(toGraphMarkers(navigator_->map(), navigator_->route(), frame_, now));
+  }
+
+  std::string routeText() const
+  {
+    std::string text;
+    for (const int n : navigator_->route()) {
+      text += (text.empty() ? "" : " -> ") + navigator_->map().node(n)->id;
+    }
+    return text;
+  }
+
+  std::unique_ptr<core::RouteNavigator> navigator_;
+  std::unique_ptr<Server> server_;
+  std::string frame_, base_frame_;
+  double pose_timeout_s_ = 1.0;
+  ros::Publisher cmd_pub_, route_pub_, graph_pub_;
+  tf2_ros::Buffer buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> listener_;
+  ros::Timer timer_;
+};
+
+}  // namespace rfid_stereo_nav
+
+PLUGINLIB_EXPORT_CLASS(rfid_stereo_nav::NavigatorNodelet, nodelet::Nodelet)

@@ -1,0 +1,83 @@
+#include "rfid_stereo_nav/ros/navigation_conversions.h"
+
+#include "rfid_stereo_nav/ros/conversions.h"
+
+#include <geometry_msgs/Point.h>
+
+#include <cmath>
+#include <set>
+#include <utility>
+
+namespace rfid_stereo_nav
+{
+
+nav_msgs::Path toPathMsg(const std::vector<core::PathPoint>& points, const std::string& frame,
+                         const ros::Time& stamp)
+{
+  nav_msgs::Path path;
+  path.header.frame_id = frame;
+  path.header.stamp = stamp;
+  double yaw = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i + 1 < points.size()) {
+      yaw = std::atan2(points[i + 1].y_m - points[i].y_m, points[i + 1].x_m - points[i].x_m);
+    }
+    geometry_msgs::PoseStamped p;
+    p.header = path.header;
+    p.pose = toPoseMsg(points[i].x_m, points[i].y_m, yaw);
+    path.poses.push_back(p);
+  }
+  return path;
+}
+
+visualization_msgs::MarkerArray toGraphMarkers(const core::TopologicalMap& map,
+                                               const std::vector<int>& route,
+                                               const std::string& frame, const ros::Time& stamp)
+{
+  using visualization_msgs::Marker;
+  visualization_msgs::MarkerArray out;
+  Marker clear;
+  clear.action = Marker::DELETEALL;
+  out.markers.push_back(clear);
+  const std::string ns = "topological_map";
+  std::set<std::pair<int, int>> on_route;
+  for (std::size_t i = 0; i + 1 < route.size(); ++i) on_route.insert({route[i], route[i + 1]});
+  int id = 0;
+  for (const core::TopoNode& n : map.nodes()) {
+    Marker sphere = makeMarker(ns, id++, Marker::SPHERE, frame, stamp, 0.2f, 0.4f, 0.9f);
+    sphere.pose = toPoseMsg(n.x_m, n.y_m, 0.0);
+    sphere.scale.x = sphere.scale.y = sphere.scale.z = 0.25;
+    out.markers.push_back(sphere);
+    Marker label = makeMarker(ns, id++, Marker::TEXT_VIEW_FACING, frame, stamp, 1.0f, 1.0f, 1.0f);
+    label.pose = toPoseMsg(n.x_m, n.y_m, 0.0);
+    label.pose.position.z = 0.45;
+    label.scale.z = 0.3;
+    label.text = n.id + " (" + std::to_string(n.number) + ")";
+    out.markers.push_back(label);
+  }
+  for (const core::TopoEdge& e : map.edges()) {
+    const core::TopoNode* a = map.node(e.from);
+    const core::TopoNode* b = map.node(e.to);
+    const bool route_edge = on_route.count({e.from, e.to}) > 0;
+    Marker arrow = route_edge ? makeMarker(ns, id++, Marker::ARROW, frame, stamp, 0.1f, 0.9f, 0.2f)
+                              : makeMarker(ns, id++, Marker::ARROW, frame, stamp, 0.6f, 0.6f,
+                                           0.6f, 0.6f);
+    // Both directions of a corridor would overlap: each arrow keeps to its right.
+    const double dx = b->x_m - a->x_m, dy = b->y_m - a->y_m, len = std::hypot(dx, dy);
+    const double ox = len > 0 ? 0.08 * dy / len : 0.0, oy = len > 0 ? -0.08 * dx / len : 0.0;
+    geometry_msgs::Point from, to;
+    from.x = a->x_m + ox + 0.15 * dx / len;
+    from.y = a->y_m + oy + 0.15 * dy / len;
+    to.x = b->x_m + ox - 0.15 * dx / len;
+    to.y = b->y_m + oy - 0.15 * dy / len;
+    from.z = to.z = 0.05;
+    arrow.points = {from, to};
+    arrow.scale.x = route_edge ? 0.06 : 0.03;  // shaft diameter
+    arrow.scale.y = route_edge ? 0.15 : 0.08;  // head diameter
+    arrow.scale.z = 0.15;                      // head length
+    out.markers.push_back(arrow);
+  }
+  return out;
+}
+
+}  // namespace rfid_stereo_nav

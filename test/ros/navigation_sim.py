@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""Checker of test/ros/navigation_sim.test: drives the simulated robot with the go_to_node
+action and checks what a user sees: refusals with reasons, feedback through the route's nodes,
+arrival by the ground truth, and that cancel stops the robot."""
+import math
+import unittest
+
+import actionlib
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+from nav_msgs.msg import Odometry, Path
+from rfid_stereo_nav.msg import GoToNodeAction, GoToNodeGoal
+
+# maps/corridor.topo.yaml
+NODE_B = (4.0, 0.0)
+
+
+class NavigationSim(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node('navigation_sim_checker')
+        cls.truth = None
+        cls.route = None
+        rospy.Subscriber('/ground_truth/odom', Odometry, cls.on_truth)
+        rospy.Subscriber('/navigation/route', Path, cls.on_route)
+        cls.client = actionlib.SimpleActionClient('/go_to_node', GoToNodeAction)
+        assert cls.client.wait_for_server(rospy.Duration(60.0)), 'no go_to_node server'
+
+    @classmethod
+    def on_truth(cls, msg):
+        cls.truth = msg
+
+    @classmethod
+    def on_route(cls, msg):
+        cls.route = msg
+
+    def run_goal(self, node_id, timeout_s, feedback=None):
+        self.client.send_goal(GoToNodeGoal(node_id=node_id),
+                              feedback_cb=feedback.append if feedback is not None else None)
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(timeout_s)),
+                        'no result for %s after %.0f s' % (node_id, timeout_s))
+        return self.client.get_state(), self.client.get_result()
+
+    def test_1_unknown_node_is_refused_with_the_reason(self):
+        state, result = self.run_goal('Z', 20.0)
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertFalse(result.success)
+        self.assertIn("'Z' is not in the map", result.message)
+
+    def test_2_reaches_b_through_the_nodes(self):
+        feedback = []
+        state, result = self.run_goal('B', 90.0, feedback)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, result.message)
+        self.assertTrue(result.success)
+        self.assertEqual(result.final_node, 'B')
+        self.assertTrue(feedback, 'no feedback')
+        self.assertEqual(feedback[0].current_node, 'A')
+        self.assertEqual(list(feedback[0].remaining_route), ['B'])
+        self.assertGreater(feedback[0].distance_remaining_m, 3.0)
+        self.assertLess(feedback[-1].distance_remaining_m, 0.5)
+        self.assertIsNotNone(self.route)
+        self.assertEqual(self.route.header.frame_id, 'map')
+        last = self.route.poses[-1].pose.position
+        self.assertAlmostEqual(last.x, NODE_B[0], places=6)
+        p = self.truth.pose.pose.position
+        # The odometry the robot drives on drifts from the truth: 0.3 m, as the evaluator allows.
+        self.assertLess(math.hypot(p.x - NODE_B[0], p.y - NODE_B[1]), 0.3,
+                        'truth at (%.2f, %.2f)' % (p.x, p.y))
+
+    def test_3_cancel_stops_the_robot(self):
+        self.client.send_goal(GoToNodeGoal(node_id='F'))
+        rospy.sleep(4.0)
+        moving = math.hypot(self.truth.twist.twist.linear.x, self.truth.twist.twist.linear.y)
+        self.assertGreater(moving, 0.1, 'not moving towards F')
+        self.client.cancel_goal()
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(10.0)))
+        self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
+        rospy.sleep(2.0)
+        speed = math.hypot(self.truth.twist.twist.linear.x, self.truth.twist.twist.linear.y)
+        self.assertLess(speed, 0.02, 'still moving after cancel')
+
+
+if __name__ == '__main__':
+    rostest.rosrun('rfid_stereo_nav', 'navigation_sim', NavigationSim)
