@@ -230,7 +230,7 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   set(RSN_UNIT_TESTS
-    crc16 yaml_params tag_memory serial_port des_protocol des_amplifier des_simulator
+    crc16 json yaml_params tag_memory serial_port des_protocol des_amplifier des_simulator
     rfid_protocol rfid_reader tag_registry tag_memory_cache diff_drive odometry base_controller base_end_to_end
     detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv

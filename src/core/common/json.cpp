@@ -1,5 +1,6 @@
 #include "rfid_stereo_nav/core/common/json.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace rfid_stereo_nav::core
@@ -22,6 +23,41 @@ std::string jsonEscape(const std::string& text)
     }
   }
   return out;
+}
+
+JsonObject& JsonObject::add(const std::string& key, double value)
+{
+  char buf[32];
+  if (std::isfinite(value)) {
+    // %.6g keeps six significant digits: enough for every figure the tools report.
+    std::snprintf(buf, sizeof(buf), "%.6g", value);
+  } else {
+    std::snprintf(buf, sizeof(buf), "null");
+  }
+  fields_.emplace_back(key, buf);
+  return *this;
+}
+
+JsonObject& JsonObject::add(const std::string& key, int value)
+{
+  fields_.emplace_back(key, std::to_string(value));
+  return *this;
+}
+
+JsonObject& JsonObject::add(const std::string& key, const std::string& value)
+{
+  fields_.emplace_back(key, "\"" + jsonEscape(value) + "\"");
+  return *this;
+}
+
+std::string JsonObject::str() const
+{
+  std::string out = "{";
+  for (std::size_t i = 0; i < fields_.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += "\"" + jsonEscape(fields_[i].first) + "\": " + fields_[i].second;
+  }
+  return out + "}";
 }
 
 }  // namespace rfid_stereo_nav::core

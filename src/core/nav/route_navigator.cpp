@@ -172,6 +172,21 @@ void RouteNavigator::followDetour(const std::vector<PathPoint>& detour)
   on_detour_ = true;
 }
 
+void RouteNavigator::followRoute(const mrpt::math::TPose2D& pose)
+{
+  if (!active() || !on_detour_) return;
+  path_ = remainingRoute(pose);
+  tracker_ = std::make_unique<WaypointTracker>(params_.tracker, path_);
+  on_detour_ = false;
+}
+
+std::vector<PathPoint> RouteNavigator::remainingRoute(const mrpt::math::TPose2D& pose) const
+{
+  std::vector<PathPoint> rest{positionOf(pose)};
+  for (std::size_t i = next_node_; i < route_.size(); ++i) rest.push_back(nodePoint(i));
+  return rest;
+}
+
 std::string RouteNavigator::currentNode() const
 {
   if (route_.empty()) return "";

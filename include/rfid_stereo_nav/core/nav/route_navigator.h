@@ -65,6 +65,8 @@ class RouteNavigator
    * rest of the route from the node after the detour's end. Ignored when idle.
    */
   void followDetour(const std::vector<PathPoint>& detour);
+  /// Leaves a detour: follows the route again from @p pose through the nodes ahead.
+  void followRoute(const mrpt::math::TPose2D& pose);
   bool onDetour() const { return on_detour_; }
 
   bool active() const { return tracker_ != nullptr && !arrived_; }
@@ -82,6 +84,9 @@ class RouteNavigator
   const std::vector<PathPoint>& path() const { return path_; }
   /// What is left of path() ahead of @p pose: the robot's position, then the points ahead.
   std::vector<PathPoint> remainingPath(const mrpt::math::TPose2D& pose) const;
+  /// The route ahead regardless of any detour: the robot's position, then the nodes not yet
+  /// passed (what a detour must rejoin).
+  std::vector<PathPoint> remainingRoute(const mrpt::math::TPose2D& pose) const;
   /// Length of remainingPath(@p pose) [m].
   double distanceRemaining(const mrpt::math::TPose2D& pose) const;
 
