@@ -147,6 +147,10 @@ target_link_libraries(rfid_stereo_nav_core_perception PUBLIC rfid_stereo_nav_cor
 rsn_strict(rfid_stereo_nav_core_perception)
 
 add_library(rfid_stereo_nav_core_nav
+  src/core/nav/closed_form_pose.cpp
+  src/core/nav/landmark_pose.cpp
+  src/core/nav/least_squares_pose.cpp
+  src/core/nav/pose_ekf.cpp
   src/core/nav/topological_map.cpp
   src/core/nav/waypoint_tracker.cpp)
 target_link_libraries(rfid_stereo_nav_core_nav PUBLIC rfid_stereo_nav_core_base mrpt::math)
@@ -217,6 +221,16 @@ if(benchmark_FOUND)
   target_compile_definitions(perception_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rsn_strict(perception_bench)
   rsn_strict(rfid_bench)
+  # Navigation: one executable from several files (routes, poses, avoidance).
+  add_executable(navigation_bench bench/route_bench.cpp bench/pose_bench.cpp)
+  if(TARGET benchmark::benchmark_main)
+    target_link_libraries(navigation_bench rfid_stereo_nav_core_nav benchmark::benchmark_main)
+  else()
+    target_link_libraries(navigation_bench rfid_stereo_nav_core_nav benchmark::benchmark)
+    target_compile_definitions(navigation_bench PRIVATE RSN_BENCHMARK_OWN_MAIN)
+  endif()
+  target_compile_definitions(navigation_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  rsn_strict(navigation_bench)
 endif()
 
 # ---------------------------------------------------------------- tests
@@ -228,7 +242,8 @@ if(CATKIN_ENABLE_TESTING)
     detection_buffer sensor_model table_sensor_model
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
     rfid_truth_model config_files rfid_localization world run_metrics
-    sim_base rfid_scene robot_simulator waypoint_tracker frame_worker topological_map)
+    sim_base rfid_scene robot_simulator waypoint_tracker frame_worker topological_map
+    landmark_pose pose_ekf)
   foreach(t ${RSN_UNIT_TESTS})
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -35,13 +35,23 @@ EdgeCode parseEdgeCode(const std::string& code)
 }
 
 TopologicalMap::TopologicalMap(std::vector<TopoNode> nodes, std::vector<TopoEdge> edges)
-    : nodes_(std::move(nodes)), edges_(std::move(edges)), index_of_number_(100, -1)
+    : nodes_(std::move(nodes)), edges_(std::move(edges))
 {
+  // Numbers are dense in practice (0-99 from a map file, 0..N-1 for generated graphs), so a
+  // vector indexed by number is the fastest lookup for Dijkstra's inner loop.
+  int largest = -1;
+  for (const TopoNode& n : nodes_) {
+    if (n.number < 0 || n.number > kMaxNodeNumber)
+      throw std::invalid_argument("topological map: node number " + std::to_string(n.number) +
+                                  " out of 0-" + std::to_string(kMaxNodeNumber));
+    largest = std::max(largest, n.number);
+  }
+  index_of_number_.assign(static_cast<std::size_t>(largest + 1), -1);
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     const int n = nodes_[i].number;
-    if (n < 0 || n > 99 || index_of_number_[static_cast<std::size_t>(n)] >= 0)
+    if (index_of_number_[static_cast<std::size_t>(n)] >= 0)
       throw std::invalid_argument("topological map: node number " + std::to_string(n) +
-                                  " out of 0-99 or used twice");
+                                  " used twice");
     index_of_number_[static_cast<std::size_t>(n)] = static_cast<int>(i);
   }
   out_edges_.resize(nodes_.size());
@@ -57,7 +67,7 @@ TopologicalMap::TopologicalMap(std::vector<TopoNode> nodes, std::vector<TopoEdge
 
 const TopoNode* TopologicalMap::node(int number) const
 {
-  if (number < 0 || number > 99) return nullptr;
+  if (number < 0 || static_cast<std::size_t>(number) >= index_of_number_.size()) return nullptr;
   const int i = index_of_number_[static_cast<std::size_t>(number)];
   return i < 0 ? nullptr : &nodes_[static_cast<std::size_t>(i)];
 }

@@ -16,7 +16,9 @@ namespace rfid_stereo_nav::core
 struct TopoNode
 {
   std::string id;                      ///< e.g. "A"
-  int number = 0;                      ///< 0-99, as in the edge code
+  /// 0-99 in a map file (two digits of the edge code); programmatic graphs may use up to
+  /// TopologicalMap::kMaxNodeNumber.
+  int number = 0;
   std::array<std::string, 4> tag_ids;  ///< the node's landmark tags 1-4 (the paper's order)
   double x_m = 0.0, y_m = 0.0;         ///< the node's position (centre of its tags), map frame
 };
@@ -42,6 +44,11 @@ EdgeCode parseEdgeCode(const std::string& code);
 class TopologicalMap
 {
  public:
+  /// Largest node number the constructor accepts (map files are limited to 99 by the code).
+  static constexpr int kMaxNodeNumber = 9'999'999;
+
+  /// Throws std::invalid_argument for a node number out of 0-kMaxNodeNumber or used twice,
+  /// and for an edge that joins an unknown node.
   TopologicalMap(std::vector<TopoNode> nodes, std::vector<TopoEdge> edges);
 
   const std::vector<TopoNode>& nodes() const { return nodes_; }
