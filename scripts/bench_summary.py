@@ -111,6 +111,27 @@ def perception(path):
                       "human_vs_hog_speedup": round(sum(hog) / sum(people), 2)}))
 
 
+def navigation(path):
+    m = medians(path)
+    route_ms = m["BM_ShortestRoute10k"] / 1e3
+    pose_ms = m["BM_LeastSquaresPose"] / 1e3
+    closed_form_ms = m["BM_ClosedFormPose"] / 1e3
+    print("\n%-52s %12s" % ("benchmark (median, one core)", "time"))
+    print("%-52s %9.3f ms" % ("shortest route, 10,000 nodes, corner to corner", route_ms))
+    if "BM_BuildMap10k" in m:
+        print("%-52s %9.3f ms" % ("building that map", m["BM_BuildMap10k"] / 1e3))
+    print("%-52s %9.2f us" % ("pose, least squares, 4 bearings + 4 ranges", pose_ms * 1e3))
+    print("%-52s %9.2f us" % ("pose, the paper's closed form", closed_form_ms * 1e3))
+    figures = {"route_ms_10k": round(route_ms, 3), "pose_ms": round(pose_ms, 6),
+               "closed_form_ms": round(closed_form_ms, 6)}
+    # The avoidance benchmark lives in another file of the same executable; absent until built.
+    if "BM_LocalAvoidancePlan" in m:
+        avoid_ms = m["BM_LocalAvoidancePlan"] / 1e3
+        print("%-52s %9.2f ms" % ("one local avoidance plan", avoid_ms))
+        figures["avoid_ms"] = round(avoid_ms, 2)
+    print(json.dumps(figures))
+
+
 if __name__ == "__main__":
     if sys.argv[1] == "drivers":
         drivers(sys.argv[2])
@@ -118,5 +139,7 @@ if __name__ == "__main__":
         sim(sys.argv[2])
     elif sys.argv[1] == "perception":
         perception(sys.argv[2])
+    elif sys.argv[1] == "navigation":
+        navigation(sys.argv[2])
     else:
         {"rfid": rfid}[sys.argv[1]](medians(sys.argv[2]))

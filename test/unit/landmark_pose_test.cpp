@@ -85,7 +85,10 @@ bool observeNoisy(std::array<LandmarkObservation, 4>& tags, const TPose2D& robot
   return true;
 }
 
-double positionError(const TPose2D& a, const TPose2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double positionError(const TPose2D& a, const TPose2D& b)
+{
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 double yawError(const TPose2D& a, const TPose2D& b) { return std::abs(wrapAngle(a.phi - b.phi)); }
 
 double median(std::vector<double> v)
@@ -295,7 +298,8 @@ TEST(LeastSquaresPose, ExactMeasurementsFromAnOffsetGuess)
   const CameraMount2D mount{0.2, 0.05, 2 * kDeg};
   for (const TPose2D& robot : posesBeforeNodeA()) {
     const TPose2D guess{robot.x + 0.4, robot.y - 0.3, robot.phi + 8 * kDeg};
-    const PoseEstimate e = leastSquaresPose(asVector(observe(nodeTags(), robot, mount)), mount, guess);
+    const PoseEstimate e =
+        leastSquaresPose(asVector(observe(nodeTags(), robot, mount)), mount, guess);
     ASSERT_EQ(e.status, PoseStatus::kOk) << e.detail << " at " << robot.asString();
     EXPECT_LT(positionError(e.pose, robot), 1e-6);
     EXPECT_LT(yawError(e.pose, robot), 1e-6);

@@ -25,7 +25,10 @@ Eigen::Matrix3d diag(double sx, double sy, double syaw)
   return Eigen::Vector3d(sx * sx, sy * sy, syaw * syaw).asDiagonal();
 }
 
-double positionError(const TPose2D& a, const TPose2D& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double positionError(const TPose2D& a, const TPose2D& b)
+{
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 TEST(PoseEkf, PredictComposesTheIncrementInTheBodyFrame)
 {
@@ -64,7 +67,8 @@ TEST(PoseEkf, BoundedErrorWithLandmarkFixesOverASimulatedDrive)
       const double turn = 0.3 * std::sin(k * step_m / 5.0) * step_m;  // gentle S-curves
       truth = composePose(truth, {step_m, 0.0, turn});
       const TPose2D odom_before = odom;
-      odom = composePose(odom, {step_m * (1.0 + scale_error), 0.0, turn + drift_rad_per_m * step_m});
+      odom = composePose(odom,
+                         {step_m * (1.0 + scale_error), 0.0, turn + drift_rad_per_m * step_m});
       odom_only = composePose(odom_only, composePose(inversePose(odom_before), odom));
       ekf.predict(odom_before, odom);
       since_fix += step_m;

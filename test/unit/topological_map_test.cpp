@@ -116,3 +116,34 @@ TEST(TopologicalMap, BrokenFilesNameTheFileAndTheEntry)
               "'nodes[3].tags'");
   expectError(kNodes + "edges: [\"0102\"]\n", "six decimal digits");
 }
+
+TEST(TopologicalMap, GeneratedGraphsMayNumberBeyond99)
+{
+  // Map files are limited to two digits by the edge code; graphs built in code are not.
+  std::vector<TopoNode> nodes(3);
+  const int numbers[3] = {7, 150, 9999};
+  for (int i = 0; i < 3; ++i) {
+    nodes[static_cast<std::size_t>(i)].number = numbers[i];
+    nodes[static_cast<std::size_t>(i)].id = "n" + std::to_string(numbers[i]);
+    nodes[static_cast<std::size_t>(i)].x_m = i;
+  }
+  const auto edge = [](int from, int to, double length_m) {
+    TopoEdge e;
+    e.from = from;
+    e.to = to;
+    e.length_m = length_m;
+    return e;
+  };
+  const TopologicalMap map(nodes, {edge(7, 150, 1.0), edge(150, 9999, 1.0), edge(7, 9999, 5.0)});
+  EXPECT_EQ(map.shortestRoute(7, 9999), (std::vector<int>{7, 150, 9999}));
+  EXPECT_EQ(map.node(9999)->id, "n9999");
+  EXPECT_EQ(map.node(10000), nullptr);
+  EXPECT_EQ(map.node(8), nullptr);
+  EXPECT_FALSE(map.shortestRoute(9999, 7).has_value());  // edges are directed
+  nodes[0].number = -1;
+  EXPECT_THROW(TopologicalMap(nodes, {}), std::invalid_argument);
+  nodes[0].number = 150;
+  EXPECT_THROW(TopologicalMap(nodes, {}), std::invalid_argument);  // used twice
+  nodes[0].number = 7;
+  EXPECT_THROW(TopologicalMap(nodes, {edge(7, 8, 1.0)}), std::invalid_argument);
+}

@@ -116,7 +116,8 @@ ClosedFormResult closedFormPose(const std::array<LandmarkObservation, 4>& tags,
     return fail(r, PoseStatus::kDegenerate,
                 "the two circles are (nearly) concentric: the camera is on the circle through "
                 "all four tags");
-  const double x = (c * c + R1 * R1 * std::sin(alpha) * std::sin(alpha) - R2 * R2) / (2.0 * (c - a));
+  const double sin_alpha = std::sin(alpha);
+  const double x = (c * c + R1 * R1 * sin_alpha * sin_alpha - R2 * R2) / (2.0 * (c - a));
   double disc = R1 * R1 - (x - a) * (x - a);
   if (disc < -params.intersection_tolerance * R1 * R1)
     return fail(r, PoseStatus::kNoIntersection,

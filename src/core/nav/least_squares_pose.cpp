@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rfid_stereo_nav::core
@@ -28,7 +29,10 @@ using Vector3 = Eigen::Vector3d;
 using Matrix3 = Eigen::Matrix3d;
 
 /// Robust weight and cost of one normalised residual.
-double huberWeight(double r, double k) { return k > 0.0 && std::abs(r) > k ? k / std::abs(r) : 1.0; }
+double huberWeight(double r, double k)
+{
+  return k > 0.0 && std::abs(r) > k ? k / std::abs(r) : 1.0;
+}
 double huberCost(double r, double k)
 {
   const double a = std::abs(r);
@@ -154,7 +158,8 @@ PoseEstimate leastSquaresPose(const std::vector<LandmarkObservation>& obs,
 
   const Eigen::SelfAdjointEigenSolver<Matrix3> eig(lin.H);
   const double smallest = eig.eigenvalues()(0), largest = eig.eigenvalues()(2);
-  e.condition_number = smallest > 0.0 ? largest / smallest : std::numeric_limits<double>::infinity();
+  e.condition_number =
+      smallest > 0.0 ? largest / smallest : std::numeric_limits<double>::infinity();
   if (!(e.condition_number <= params.max_condition))
     return fail(e, PoseStatus::kDegenerate,
                 "the measurements do not fix the pose: condition number of J^T W J " +

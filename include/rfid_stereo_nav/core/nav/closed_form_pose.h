@@ -20,7 +20,8 @@
 //          wall of tags 1-2 (x = 0)             wall of tags 3-4 (x = W)
 //
 //   circle 1: through tags 1, 2 and the camera, R1 = L / (2 sin alpha), centre (R1 cos alpha, L/2)
-//   circle 2: through tags 3, 4 and the camera, R2 = L / (2 sin beta), centre (W - R2 cos beta, L/2)
+//   circle 2: through tags 3, 4 and the camera, R2 = L / (2 sin beta),
+//             centre (W - R2 cos beta, L/2)
 //   x = ((W - R2 cos beta)^2 + R1^2 sin^2 alpha - R2^2) / (2 (W - R2 cos beta - R1 cos alpha))
 //   y = L/2 -+ sqrt(R1^2 - (x - R1 cos alpha)^2)     (both roots tried, see below)
 //   epsilon = atan2(-y, -x) - delta                  (the optical axis from local x, CCW)

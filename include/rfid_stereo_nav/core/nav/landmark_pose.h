@@ -13,6 +13,7 @@
 
 #include <mrpt/math/TPose2D.h>
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -32,7 +33,7 @@ struct LandmarkObservation
   /// The tag's place in its node in the paper's order (1-2 on one wall, 3 opposite 1, 4
   /// opposite 2), or 0 when not known; lets localizeFromLandmarks() try the closed form.
   int node_index = 0;
-  bool hasRange() const { return range_m == range_m; }
+  bool hasRange() const { return !std::isnan(range_m); }
 };
 
 /// The camera's optical centre and axis in base_link (horizontal plane).
