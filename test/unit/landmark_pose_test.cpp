@@ -392,6 +392,17 @@ TEST(LeastSquaresPose, CoincidentTagsAreIllConditioned)
   EXPECT_NE(e.detail.find("condition"), std::string::npos);
 }
 
+TEST(LeastSquaresPose, IterationLimitGivesNotConverged)
+{
+  const CameraMount2D mount;
+  const TPose2D robot{-3.0, 0.1, 4 * kDeg};
+  LeastSquaresParams one_step;
+  one_step.max_iterations = 1;
+  const PoseEstimate e = leastSquaresPose(asVector(observe(nodeTags(), robot, mount)), mount,
+                                          {-2.0, 0.5, -5 * kDeg}, one_step);
+  EXPECT_EQ(e.status, PoseStatus::kNotConverged) << e.detail;
+}
+
 TEST(LeastSquaresPose, TagBehindTheCamera)
 {
   const CameraMount2D mount;
