@@ -17,3 +17,11 @@ edges: ["010200", "020118",   # A - B, along the corridor
         "040600", "060418",   # D - F
         "020505", "050223",   # B - E, into the branch (53 deg)
         "030512", "050330"]   # C - E (120 deg and back at 300 deg)
+via:
+  - {edge: "020505", points: [[7.0, 0.0]]}
+  - {edge: "050223", points: [[7.0, 0.0]]}
+  - {edge: "030512", points: [[7.0, 0.0]]}
+  - {edge: "050330", points: [[7.0, 0.0]]}
+corridors:
+  - {from: [-1.0, 0.0], to: [16.0, 0.0], half_width_m: 1.165}  # the main corridor
+  - {from: [7.0, 0.0], to: [7.0, 6.0], half_width_m: 1.0}      # the branch to E

@@ -25,6 +25,7 @@ struct RouteRun
   double max_abs_y_m = 0.0;
   double max_distance_increase_m = 0.0;   // the remaining distance should only shrink
   mrpt::math::TPose2D final_pose;
+  std::vector<mrpt::math::TPose2D> poses;
 };
 
 RouteRun drive(RouteNavigator& nav, mrpt::math::TPose2D pose, double max_time_s = 200.0)
@@ -41,6 +42,7 @@ RouteRun drive(RouteNavigator& nav, mrpt::math::TPose2D pose, double max_time_s 
     if (nav.currentNode() != run.nodes_passed.back())
       run.nodes_passed.push_back(nav.currentNode());
     run.max_abs_y_m = std::max(run.max_abs_y_m, std::abs(pose.y));
+    run.poses.push_back(pose);
     const double remaining = nav.distanceRemaining(pose);
     run.max_distance_increase_m =
         std::max(run.max_distance_increase_m, remaining - last_remaining);
@@ -80,6 +82,11 @@ TEST(RouteNavigator, TurnsIntoTheBranchAndBack)
   RouteRun run = drive(nav, mrpt::math::TPose2D(4.0, 0.0, 0.0));
   ASSERT_TRUE(run.arrived);
   EXPECT_LT(std::hypot(run.final_pose.x - 7.0, run.final_pose.y - 4.0), 0.2);
+  // Inside the corridor or inside the branch (x 6-8) all the way, 0.25 m from the walls.
+  for (const mrpt::math::TPose2D& p : run.poses) {
+    EXPECT_TRUE(std::abs(p.y) < 1.165 - 0.25 || (p.x > 6.25 && p.x < 7.75))
+        << p.x << ", " << p.y;
+  }
   ASSERT_EQ(nav.start("A", run.final_pose), RouteStatus::kOk);
   EXPECT_EQ(nav.remainingNodes(), (std::vector<std::string>{"B", "A"}));
   run = drive(nav, run.final_pose);

@@ -156,3 +156,45 @@ TEST(TopologicalMap, GeneratedGraphsMayNumberBeyond99)
   nodes[0].number = 7;
   EXPECT_THROW(TopologicalMap(nodes, {edge(7, 8, 1.0)}), std::invalid_argument);
 }
+
+TEST(TopologicalMap, EdgesTurnAtTheirViaPoints)
+{
+  const TopologicalMap map = loadTopologicalMap(kMap);
+  const TopoEdge* b_to_e = map.edge(2, 5);
+  ASSERT_NE(b_to_e, nullptr);
+  ASSERT_EQ(b_to_e->via.size(), 1u);
+  // B (4, 0) -> (7, 0) -> E (7, 4): 3 + 4 m, not the 5 m straight through the wall.
+  EXPECT_NEAR(b_to_e->length_m, 7.0, 1e-9);
+  EXPECT_EQ(map.edge(1, 3), nullptr);
+  const std::vector<PathPoint> path = map.routePath({1, 2, 5});
+  ASSERT_EQ(path.size(), 4u);
+  EXPECT_NEAR(path[2].x_m, 7.0, 1e-9);
+  EXPECT_NEAR(path[3].y_m, 4.0, 1e-9);
+  EXPECT_THROW(map.routePath({1, 3}), std::invalid_argument);
+  EXPECT_EQ(map.corridors().size(), 2u);
+}
+
+TEST(TopologicalMap, ViaPointsAndCorridorsAreChecked)
+{
+  const std::string edges = "edges: [\"010200\", \"020100\"]\n";
+  EXPECT_NE(errorOf(kNodes + edges + "via: [{edge: \"010300\", points: [[1, 0]]}]\n")
+                .find("'010300' is not one of the edges"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kNodes + edges + "via: [{edge: \"010200\", points: [[1, 0, 2]]}]\n")
+                .find("each point is [x, y]"),
+            std::string::npos);
+  const std::string corridor = "corridors: [{from: [-1, 0], to: [4, 0], half_width_m: 1}]\n";
+  // Node C (3, 4) lies 4 m off the only corridor.
+  EXPECT_NE(errorOf(kNodes + edges + corridor).find("node C lies outside every corridor"),
+            std::string::npos);
+  const std::string two = "corridors: [{from: [-1, 0], to: [4, 0], half_width_m: 1},"
+                          " {from: [3, -1], to: [3, 5], half_width_m: 1}]\n";
+  EXPECT_NE(errorOf(kNodes + edges + "via: [{edge: \"010200\", points: [[1, 3]]}]\n" + two)
+                .find("a via point lies outside every corridor"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kNodes + edges +
+                    "corridors: [{from: [-1, 0], to: [4, 0], half_width_m: 0}]\n")
+                .find("half_width_m"),
+            std::string::npos);
+}
+

@@ -89,14 +89,22 @@ RouteStatus RouteNavigator::start(const std::string& goal_id, const mrpt::math::
     return RouteStatus::kUnreachable;
   }
   route_ = *route;
+  route_points_ = map_.routePath(route_);
+  node_point_.clear();
+  for (std::size_t i = 0, k = 0; i < route_.size(); ++i) {
+    const PathPoint n = PathPoint{map_.node(route_[i])->x_m, map_.node(route_[i])->y_m};
+    // routePath() copies each node's position exactly; the via points before it are skipped.
+    while (k + 1 < route_points_.size() && distance(route_points_[k], n) > 0.0) ++k;
+    node_point_.push_back(k++);
+  }
   next_node_ = 1;
   path_ = {positionOf(pose)};
   // A robot already past its start node along the first edge goes on, not back to it.
-  const bool past_start =
-      route_.size() > 1 && projection(nodePoint(0), nodePoint(1), positionOf(pose)) > 0.0;
+  const bool past_start = route_points_.size() > 1 &&
+                          projection(route_points_[0], route_points_[1], positionOf(pose)) > 0.0;
   if (!past_start && distance(positionOf(pose), nodePoint(0)) > params_.tracker.goal_tolerance_m)
     path_.push_back(nodePoint(0));
-  for (std::size_t i = 1; i < route_.size(); ++i) path_.push_back(nodePoint(i));
+  path_.insert(path_.end(), route_points_.begin() + 1, route_points_.end());
   if (path_.size() == 1) path_.push_back(nodePoint(0));  // already at the goal
   tracker_ = std::make_unique<WaypointTracker>(params_.tracker, path_);
   say("route " + std::to_string(route_.size()) + " nodes");
@@ -107,6 +115,8 @@ void RouteNavigator::cancel()
 {
   tracker_.reset();
   route_.clear();
+  route_points_.clear();
+  node_point_.clear();
   path_.clear();
   next_node_ = 0;
   arrived_ = false;
@@ -115,8 +125,12 @@ void RouteNavigator::cancel()
 
 PathPoint RouteNavigator::nodePoint(std::size_t route_index) const
 {
-  const TopoNode* n = map_.node(route_.at(route_index));
-  return PathPoint{n->x_m, n->y_m};
+  return route_points_.at(node_point_.at(route_index));
+}
+
+PathPoint RouteNavigator::approachPoint(std::size_t route_index) const
+{
+  return route_points_.at(node_point_.at(route_index) - 1);
 }
 
 void RouteNavigator::updatePassedNodes(const mrpt::math::TPose2D& pose)
@@ -125,7 +139,7 @@ void RouteNavigator::updatePassedNodes(const mrpt::math::TPose2D& pose)
   // The goal is passed only on arrival (the tracker's goal tolerance), not by crossing it.
   while (next_node_ + 1 < route_.size()) {
     const PathPoint node = nodePoint(next_node_);
-    const PathPoint before = nodePoint(next_node_ - 1);
+    const PathPoint before = approachPoint(next_node_);
     if (projection(before, node, p) < 1.0 || distance(p, node) > params_.node_pass_distance_m)
       break;
     ++next_node_;
@@ -149,13 +163,14 @@ BodyTwist RouteNavigator::step(const mrpt::math::TPose2D& pose)
 void RouteNavigator::followDetour(const std::vector<PathPoint>& detour)
 {
   if (!active() || detour.size() < 2) return;
-  // The detour rejoins the route on the segment nearest its end; the nodes from that
-  // segment's end on come after it.
+  // The detour rejoins the route on the segment (of those not yet passed) nearest its end;
+  // the route's points from that segment's end on come after it.
   const PathPoint end = detour.back();
-  std::size_t rejoin = next_node_;
+  const std::size_t first = node_point_[next_node_ - 1];
+  std::size_t rejoin = first + 1;
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = std::max<std::size_t>(next_node_, 1); i < route_.size(); ++i) {
-    const PathPoint a = nodePoint(i - 1), b = nodePoint(i);
+  for (std::size_t i = first + 1; i < route_points_.size(); ++i) {
+    const PathPoint a = route_points_[i - 1], b = route_points_[i];
     const double t = std::min(1.0, std::max(0.0, projection(a, b, end)));
     const PathPoint q{a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)};
     const double d = distance(q, end);
@@ -165,9 +180,8 @@ void RouteNavigator::followDetour(const std::vector<PathPoint>& detour)
     }
   }
   path_ = detour;
-  for (std::size_t i = rejoin; i < route_.size(); ++i) path_.push_back(nodePoint(i));
-  if (rejoin >= route_.size() && distance(path_.back(), nodePoint(route_.size() - 1)) > 1e-9)
-    path_.push_back(nodePoint(route_.size() - 1));
+  for (std::size_t i = rejoin; i < route_points_.size(); ++i) path_.push_back(route_points_[i]);
+  if (distance(path_.back(), route_points_.back()) > 1e-9) path_.push_back(route_points_.back());
   tracker_ = std::make_unique<WaypointTracker>(params_.tracker, path_);
   on_detour_ = true;
 }
@@ -183,7 +197,13 @@ void RouteNavigator::followRoute(const mrpt::math::TPose2D& pose)
 std::vector<PathPoint> RouteNavigator::remainingRoute(const mrpt::math::TPose2D& pose) const
 {
   std::vector<PathPoint> rest{positionOf(pose)};
-  for (std::size_t i = next_node_; i < route_.size(); ++i) rest.push_back(nodePoint(i));
+  if (route_.empty()) return rest;
+  // From the last node passed, without the via points the robot is already past.
+  std::size_t i = node_point_[std::min(next_node_, route_.size()) - 1] + 1;
+  while (i + 1 < route_points_.size() &&
+         projection(route_points_[i - 1], route_points_[i], rest[0]) >= 1.0)
+    ++i;
+  for (; i < route_points_.size(); ++i) rest.push_back(route_points_[i]);
   return rest;
 }
 

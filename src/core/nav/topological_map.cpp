@@ -7,6 +7,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <map>
 #include <queue>
 #include <set>
 #include <stdexcept>
@@ -34,8 +35,9 @@ EdgeCode parseEdgeCode(const std::string& code)
   return e;
 }
 
-TopologicalMap::TopologicalMap(std::vector<TopoNode> nodes, std::vector<TopoEdge> edges)
-    : nodes_(std::move(nodes)), edges_(std::move(edges))
+TopologicalMap::TopologicalMap(std::vector<TopoNode> nodes, std::vector<TopoEdge> edges,
+                               std::vector<TopoCorridor> corridors)
+    : nodes_(std::move(nodes)), edges_(std::move(edges)), corridors_(std::move(corridors))
 {
   // Numbers are dense in practice (0-99 from a map file, 0..N-1 for generated graphs), so a
   // vector indexed by number is the fastest lookup for Dijkstra's inner loop.
@@ -70,6 +72,37 @@ const TopoNode* TopologicalMap::node(int number) const
   if (number < 0 || static_cast<std::size_t>(number) >= index_of_number_.size()) return nullptr;
   const int i = index_of_number_[static_cast<std::size_t>(number)];
   return i < 0 ? nullptr : &nodes_[static_cast<std::size_t>(i)];
+}
+
+const TopoEdge* TopologicalMap::edge(int from, int to) const
+{
+  const TopoNode* a = node(from);
+  if (a == nullptr) return nullptr;
+  const auto i = static_cast<std::size_t>(index_of_number_[static_cast<std::size_t>(from)]);
+  for (const std::size_t k : out_edges_[i]) {
+    if (edges_[k].to == to) return &edges_[k];
+  }
+  return nullptr;
+}
+
+std::vector<PathPoint> TopologicalMap::routePath(const std::vector<int>& route) const
+{
+  std::vector<PathPoint> path;
+  for (std::size_t i = 0; i < route.size(); ++i) {
+    const TopoNode* n = node(route[i]);
+    if (n == nullptr)
+      throw std::invalid_argument("routePath: node " + std::to_string(route[i]) + " is unknown");
+    if (i > 0) {
+      const TopoEdge* e = edge(route[i - 1], route[i]);
+      if (e == nullptr)
+        throw std::invalid_argument("routePath: no edge from node " +
+                                    std::to_string(route[i - 1]) + " to " +
+                                    std::to_string(route[i]));
+      path.insert(path.end(), e->via.begin(), e->via.end());
+    }
+    path.push_back(PathPoint{n->x_m, n->y_m});
+  }
+  return path;
 }
 
 const TopoNode* TopologicalMap::node(const std::string& id) const
@@ -150,7 +183,59 @@ TopologicalMap loadTopologicalMap(const std::string& path)
   };
   std::vector<std::string> codes;
   y.require("edges", codes);
+  std::map<std::string, std::vector<PathPoint>> via;
+  if (y.has("via")) {
+    for (const YamlParams& v : y.childList("via")) {
+      std::string code;
+      std::vector<std::vector<double>> points;
+      v.require("edge", code);
+      v.require("points", points);
+      v.finish();
+      if (std::find(codes.begin(), codes.end(), code) == codes.end())
+        v.fail("edge", "'" + code + "' is not one of the edges");
+      if (via.count(code)) v.fail("edge", "'" + code + "' has via points twice");
+      for (const std::vector<double>& p : points) {
+        if (p.size() != 2 || !std::isfinite(p[0]) || !std::isfinite(p[1]))
+          v.fail("points", "each point is [x, y] in metres");
+        via[code].push_back(PathPoint{p[0], p[1]});
+      }
+    }
+  }
+  std::vector<TopoCorridor> corridors;
+  if (y.has("corridors")) {
+    for (const YamlParams& c : y.childList("corridors")) {
+      std::vector<double> from, to;
+      TopoCorridor corridor;
+      c.require("from", from);
+      c.require("to", to);
+      c.require("half_width_m", corridor.half_width_m);
+      c.finish();
+      if (from.size() != 2 || to.size() != 2) c.fail("from", "from and to are [x, y] in metres");
+      if (!(corridor.half_width_m > 0.0)) c.fail("half_width_m", "must be > 0");
+      corridor.from = PathPoint{from[0], from[1]};
+      corridor.to = PathPoint{to[0], to[1]};
+      corridors.push_back(corridor);
+    }
+  }
   y.finish();
+  const auto inside = [&corridors](const PathPoint& p) {
+    if (corridors.empty()) return true;
+    for (const TopoCorridor& c : corridors) {
+      const double dx = c.to.x_m - c.from.x_m, dy = c.to.y_m - c.from.y_m;
+      const double len2 = dx * dx + dy * dy;
+      const double t =
+          len2 > 0 ? ((p.x_m - c.from.x_m) * dx + (p.y_m - c.from.y_m) * dy) / len2 : 0.0;
+      if (t < 0.0 || t > 1.0) continue;
+      const double off = std::hypot(p.x_m - c.from.x_m - t * dx, p.y_m - c.from.y_m - t * dy);
+      if (off <= c.half_width_m) return true;
+    }
+    return false;
+  };
+  for (std::size_t k = 0; k < nodes.size(); ++k) {
+    if (!inside(PathPoint{nodes[k].x_m, nodes[k].y_m}))
+      y.fail("nodes[" + std::to_string(k) + "]", "node " + nodes[k].id +
+                                                     " lies outside every corridor");
+  }
   std::vector<TopoEdge> edges;
   std::set<std::pair<int, int>> seen;
   for (std::size_t k = 0; k < codes.size(); ++k) {
@@ -173,7 +258,14 @@ TopologicalMap loadTopologicalMap(const std::string& path)
     edge.to = c.to;
     edge.code = codes[k];
     edge.heading_rad = c.direction_tens_deg * 10.0 * M_PI / 180.0;
-    edge.length_m = std::hypot(b->x_m - a->x_m, b->y_m - a->y_m);
+    edge.via = via[codes[k]];
+    PathPoint last{a->x_m, a->y_m};
+    for (const PathPoint& p : edge.via) {
+      if (!inside(p)) y.fail(key, "edge " + codes[k] + ": a via point lies outside every corridor");
+      edge.length_m += std::hypot(p.x_m - last.x_m, p.y_m - last.y_m);
+      last = p;
+    }
+    edge.length_m += std::hypot(b->x_m - last.x_m, b->y_m - last.y_m);
     const double actual = std::atan2(b->y_m - a->y_m, b->x_m - a->x_m);
     const double off_deg =
         std::abs(std::remainder(actual - edge.heading_rad, 2.0 * M_PI)) * 180.0 / M_PI;
@@ -185,7 +277,7 @@ TopologicalMap loadTopologicalMap(const std::string& path)
     }
     edges.push_back(edge);
   }
-  return TopologicalMap(std::move(nodes), std::move(edges));
+  return TopologicalMap(std::move(nodes), std::move(edges), std::move(corridors));
 }
 
 }  // namespace rfid_stereo_nav::core

@@ -93,10 +93,14 @@ class RouteNavigator
  private:
   void updatePassedNodes(const mrpt::math::TPose2D& pose);
   PathPoint nodePoint(std::size_t route_index) const;
+  /// The point of route_points_ before node @p route_index (the previous node or a via point).
+  PathPoint approachPoint(std::size_t route_index) const;
 
   TopologicalMap map_;
   RouteNavigatorParams params_;
   std::vector<int> route_;
+  std::vector<PathPoint> route_points_;   // the route's nodes with the edges' via points
+  std::vector<std::size_t> node_point_;  // per route_ index: its index in route_points_
   std::size_t next_node_ = 0;  // index into route_ of the next node to pass
   std::vector<PathPoint> path_;
   std::unique_ptr<WaypointTracker> tracker_;
