@@ -23,7 +23,7 @@ find_package(mrpt-math REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(benchmark QUIET)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d objdetect aruco)
 
 add_message_files(FILES
   RfidReading.msg
@@ -113,6 +113,7 @@ rsn_strict(rfid_stereo_nav_core_sim)
 
 # The stereo renderer: the only part of the simulator that needs OpenCV.
 add_library(rfid_stereo_nav_core_render
+  src/core/sim/marker_pattern.cpp
   src/core/sim/perception_scenes.cpp
   src/core/sim/scene.cpp
   src/core/sim/simulator_config.cpp
@@ -133,6 +134,7 @@ add_library(rfid_stereo_nav_core_perception
   src/core/perception/colour_blobs.cpp
   src/core/perception/disparity_io.cpp
   src/core/perception/hog_people.cpp
+  src/core/perception/landmark_detector.cpp
   src/core/perception/obstacle_measurement.cpp
   src/core/perception/obstacle_pose.cpp
   src/core/perception/perception_config.cpp
@@ -192,6 +194,7 @@ rsn_tool(tag_memory rfid_stereo_nav_core_drivers)
 rsn_tool(sim_devices rfid_stereo_nav_core_sim)
 rsn_tool(render_view rfid_stereo_nav_core_render)
 rsn_tool(stereo_depth rfid_stereo_nav_core_perception)
+rsn_tool(landmark_detect rfid_stereo_nav_core_perception)
 rsn_tool(eval_perception rfid_stereo_nav_core_perception rfid_stereo_nav_core_render)
 rsn_tool(train_person_model rfid_stereo_nav_core_perception rfid_stereo_nav_core_render)
 rsn_tool(evaluator rfid_stereo_nav_core_eval rfid_stereo_nav_ros)
@@ -255,7 +258,7 @@ if(CATKIN_ENABLE_TESTING)
   rsn_strict(stereo_renderer_test)
 
   foreach(t stereo_matcher obstacle_detection obstacle_measurement perception_pipeline
-      person_detector)
+      person_detector landmark_detector)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp)
     target_link_libraries(${t}_test rfid_stereo_nav_core_perception rfid_stereo_nav_core_render
       ${GTEST_MAIN_LIBRARIES})

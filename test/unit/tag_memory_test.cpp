@@ -121,7 +121,8 @@ TEST(TagMemory, OnlyTheCanonicalEncodingDecodes)
   const std::vector<std::uint8_t> good = bytesOf(chair());
   TagDescription out;
   std::vector<std::uint8_t> b = good;
-  b[30] = 1;  // reserved
+  b[30] = 0x4C;  // marker field 588 = id 587, one beyond AprilTag 36h11
+  b[31] = 0x02;
   EXPECT_EQ(decodeTagMemory(resealed(b), out), TagMemoryStatus::kBadField);
   b = good;
   b[69] = 'x';  // after the label's NUL
@@ -134,4 +135,46 @@ TEST(TagMemory, OnlyTheCanonicalEncodingDecodes)
   b[19] = 0x80;  // world x = INT32_MIN, which encode refuses
   EXPECT_EQ(decodeTagMemory(resealed(b), out), TagMemoryStatus::kBadField);
   EXPECT_EQ(decodeTagMemory(resealed(good), out), TagMemoryStatus::kOk);
+}
+
+TEST(TagMemory, MarkerIdIsStoredPlusOneAtOffset30)
+{
+  TagDescription d = chair();
+  EXPECT_EQ(d.marker_id, -1);
+  std::vector<std::uint8_t> b = bytesOf(d);
+  EXPECT_EQ(b[30], 0);
+  EXPECT_EQ(b[31], 0);
+  TagDescription out;
+  ASSERT_EQ(decodeTagMemory(b, out), TagMemoryStatus::kOk);
+  EXPECT_EQ(out.marker_id, -1);
+
+  for (const int id : {0, 1, 255, 256, 586}) {
+    d.marker_id = id;
+    b = bytesOf(d);
+    EXPECT_EQ(b[30] | (b[31] << 8), id + 1) << "id " << id;
+    ASSERT_EQ(decodeTagMemory(b, out), TagMemoryStatus::kOk) << "id " << id;
+    EXPECT_EQ(out.marker_id, id);
+    const auto again = encodeTagMemory(out);
+    EXPECT_TRUE(std::equal(again.begin(), again.end(), b.begin())) << "id " << id;
+  }
+}
+
+TEST(TagMemory, MarkerIdOutsideTheDictionaryIsRejected)
+{
+  TagDescription d = chair();
+  d.marker_id = 587;
+  EXPECT_THROW(encodeTagMemory(d), std::invalid_argument);
+  d.marker_id = -2;
+  EXPECT_THROW(encodeTagMemory(d), std::invalid_argument);
+
+  d.marker_id = 586;
+  std::vector<std::uint8_t> b = bytesOf(d);
+  b[30] = 0xFF;  // 0x02FF = 767
+  const std::uint16_t crc = rfid_stereo_nav::core::crc16Xmodem(b.data(), 70);
+  b[70] = static_cast<std::uint8_t>(crc & 0xFF);
+  b[71] = static_cast<std::uint8_t>(crc >> 8);
+  TagDescription out;
+  out.label = "untouched";
+  EXPECT_EQ(decodeTagMemory(b, out), TagMemoryStatus::kBadField);
+  EXPECT_EQ(out.label, "untouched");
 }

@@ -86,10 +86,39 @@ TEST(World, EveryTagCarriesItsDescription)
         EXPECT_NEAR(d.world_x_m, l.x_m, 1e-3);
         EXPECT_NEAR(d.world_y_m, l.y_m, 1e-3);
         EXPECT_EQ(d.node_index, l.index);
+        EXPECT_EQ(d.marker_id, l.marker_id);
       }
       EXPECT_TRUE(found) << id;
     }
   }
+}
+
+TEST(World, CorridorLandmarksCarryTheirPrintedMarker)
+{
+  const World w = loadWorld(kMaps + "corridor.world.yaml");
+  for (const WorldLandmarkTag& l : w.landmarks) {
+    const WorldNode* n = w.node(l.node);
+    ASSERT_NE(n, nullptr);
+    EXPECT_EQ(l.marker_id, n->number * 10 + l.index) << l.tag_id;
+  }
+}
+
+TEST(World, MarkerIdsOutOfRangeOrTwiceAreRefused)
+{
+  auto withMarker = [](std::string text, const std::string& entry, const std::string& marker) {
+    text.replace(text.find(entry), entry.size(), entry.substr(0, entry.size() - 1) +
+                                                     ", marker_id: " + marker + "}");
+    return text;
+  };
+  const std::string ok = withMarker(kBase, "index: 1}", "0");
+  EXPECT_EQ(errorOf(withMarker(ok, "index: 2}", "586")), "");
+  const std::string e_range = errorOf(withMarker(kBase, "index: 3}", "587"));
+  EXPECT_NE(e_range.find("'landmarks[2].marker_id'"), std::string::npos) << e_range;
+  const std::string e_negative = errorOf(withMarker(kBase, "index: 1}", "-1"));
+  EXPECT_NE(e_negative.find("'landmarks[0].marker_id'"), std::string::npos) << e_negative;
+  const std::string e_twice = errorOf(withMarker(ok, "index: 4}", "0"));
+  EXPECT_NE(e_twice.find("'landmarks[3].marker_id'"), std::string::npos) << e_twice;
+  EXPECT_NE(e_twice.find("used twice"), std::string::npos) << e_twice;
 }
 
 TEST(World, TheOfficeLoads)

@@ -16,7 +16,7 @@ namespace
 constexpr std::size_t kMagic = 0, kVersion = 1, kKind = 2, kClass = 3, kHueMin = 4, kHueMax = 5,
                       kSatMin = 6, kValMin = 7, kLength = 8, kWidth = 10, kRadius = 12,
                       kHeight = 14, kWorldX = 16, kWorldY = 20, kWorldZ = 24, kNode = 28,
-                      kNodeIndex = 29, kReserved = 30, kLabel = 32, kLabelBytes = 38, kCrc = 70;
+                      kNodeIndex = 29, kMarker = 30, kLabel = 32, kLabelBytes = 38, kCrc = 70;
 
 void putU16(std::array<std::uint8_t, kTagMemoryBytes>& b, std::size_t at, std::uint16_t v)
 {
@@ -127,6 +127,10 @@ std::array<std::uint8_t, kTagMemoryBytes> encodeTagMemory(const TagDescription& 
   if (d.hue_min > 179 || d.hue_max > 179) {
     throw std::invalid_argument("tag memory: hue must be in [0, 179]");
   }
+  if (d.marker_id < -1 || d.marker_id > kMaxMarkerId) {
+    throw std::invalid_argument("tag memory: marker_id " + std::to_string(d.marker_id) +
+                                " must be -1 (none) or in [0, 586]");
+  }
   std::array<std::uint8_t, kTagMemoryBytes> b{};
   b[kMagic] = kTagMemoryMagic;
   b[kVersion] = kTagMemoryVersion;
@@ -145,6 +149,8 @@ std::array<std::uint8_t, kTagMemoryBytes> encodeTagMemory(const TagDescription& 
   putI32(b, kWorldZ, millimetresI32(d.world_z_m, "world_z_m"));
   b[kNode] = d.node_id;
   b[kNodeIndex] = d.node_index;
+  // Stored as id + 1 so that 0, what every older tag holds, means "no printed marker".
+  putU16(b, kMarker, static_cast<std::uint16_t>(d.marker_id + 1));
   std::copy(d.label.begin(), d.label.end(), b.begin() + kLabel);
   const std::uint16_t crc = crc16Xmodem(b.data(), kCrc);
   putU16(b, kCrc, crc);
@@ -163,7 +169,7 @@ TagMemoryStatus decodeTagMemory(const std::vector<std::uint8_t>& b, TagDescripti
   if (crc16Xmodem(b.data(), kCrc) != getU16(b, kCrc)) return TagMemoryStatus::kBadChecksum;
   if (b[kKind] > static_cast<std::uint8_t>(TagKind::kPerson) ||
       b[kClass] > static_cast<std::uint8_t>(ObjectClass::kDoor) || b[kHueMin] > 179 ||
-      b[kHueMax] > 179 || b[kNodeIndex] > 4 ||
+      b[kHueMax] > 179 || b[kNodeIndex] > 4 || getU16(b, kMarker) > kMaxMarkerId + 1 ||
       getI32(b, kWorldX) == std::numeric_limits<std::int32_t>::min() ||
       getI32(b, kWorldY) == std::numeric_limits<std::int32_t>::min() ||
       getI32(b, kWorldZ) == std::numeric_limits<std::int32_t>::min()) {
@@ -185,11 +191,11 @@ TagMemoryStatus decodeTagMemory(const std::vector<std::uint8_t>& b, TagDescripti
   d.world_z_m = getI32(b, kWorldZ) / 1000.0;
   d.node_id = b[kNode];
   d.node_index = b[kNodeIndex];
+  d.marker_id = static_cast<int>(getU16(b, kMarker)) - 1;
   const auto label_begin = b.begin() + kLabel;
   const auto label_end = std::find(label_begin, label_begin + kLabelBytes, 0);
-  // Only the one canonical encoding decodes: reserved bytes zero, the label NUL-terminated
-  // and NUL-padded.
-  if (b[kReserved] != 0 || b[kReserved + 1] != 0 || label_end == label_begin + kLabelBytes ||
+  // Only the one canonical encoding decodes: the label NUL-terminated and NUL-padded.
+  if (label_end == label_begin + kLabelBytes ||
       !std::all_of(label_end, label_begin + kLabelBytes, [](std::uint8_t v) { return v == 0; })) {
     return TagMemoryStatus::kBadField;
   }

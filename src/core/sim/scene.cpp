@@ -184,6 +184,7 @@ Scene buildScene(const World& world, double time_s)
       scene.triangles[i].u_axis = u;
       scene.triangles[i].v_axis = V3(0, 0, 1);
       scene.triangles[i].size_m = kTagSquareM;
+      scene.triangles[i].marker_id = l.marker_id;
     }
   }
 

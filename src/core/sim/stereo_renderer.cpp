@@ -1,6 +1,7 @@
 #include "rfid_stereo_nav/core/sim/stereo_renderer.h"
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/sim/marker_pattern.h"
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -51,6 +52,19 @@ inline void surfaceCoordinates(const Triangle& t, const V3& p, float& s, float& 
     s = -p.x() * t.normal.y() + p.y() * t.normal.x();
     u = p.z();
   }
+}
+
+const V3 kInkBlack(25, 25, 25), kPaperWhite(235, 235, 235);
+
+/// A printed AprilTag at square coordinates (a, b) in [0, 1] (a to the right, b up): a quiet
+/// zone of one cell, then the 8 x 8 cells; beyond the square, paper (the wall is close to it).
+V3 markerColour(int marker_id, float a, float b)
+{
+  const int col = static_cast<int>(std::floor(a * kMarkerSquareCells)) - 1;
+  const int row = kMarkerCells - 1 - (static_cast<int>(std::floor(b * kMarkerSquareCells)) - 1);
+  if (col < 0 || col >= kMarkerCells || row < 0 || row >= kMarkerCells) return kPaperWhite;
+  return (aprilTag36h11Cells(marker_id) >> (row * kMarkerCells + col)) & 1u ? kInkBlack
+                                                                             : kPaperWhite;
 }
 
 /// The surface colour at @p p (BGR, 0-255) before lighting.
@@ -113,6 +127,7 @@ V3 surfaceColour(const Triangle& t, const V3& p)
     case Material::kTag: {
       const V3 d = p - t.origin;
       const float a = d.dot(t.u_axis) / t.size_m, b = d.dot(t.v_axis) / t.size_m;
+      if (t.marker_id >= 0) return markerColour(t.marker_id, a, b);
       // A black border of one sixth, then 4 x 4 cells from the pattern, white for 0.
       if (a < 1.0f / 6 || a > 5.0f / 6 || b < 1.0f / 6 || b > 5.0f / 6) return V3(25, 25, 25);
       const int cx = std::min(3, static_cast<int>((a - 1.0f / 6) * 6.0f));
@@ -122,6 +137,34 @@ V3 surfaceColour(const Triangle& t, const V3& p)
     }
   }
   return V3(128, 128, 128);
+}
+
+/**
+ * A marker's colour averaged over pixel (x, y): 4 x 4 rays through the pixel met with the
+ * marker's plane. One sample per pixel, as the other textures get, aliases a marker's cells at
+ * 3 px per cell (a 15 cm marker at 4 m) into a code the detector cannot read; a camera
+ * integrates over the pixel.
+ */
+V3 markerPixel(const Triangle& t, const Eigen::Matrix3f& r, const V3& centre, float x, float y,
+               float inv_fx, float inv_fy, float cx, float cy)
+{
+  constexpr int kSub = 4;
+  const float plane = t.normal.dot(t.origin - centre);
+  V3 sum(0, 0, 0);
+  for (int j = 0; j < kSub; ++j) {
+    for (int i = 0; i < kSub; ++i) {
+      const float sx = x - 0.5f + (i + 0.5f) / kSub, sy = y - 0.5f + (j + 0.5f) / kSub;
+      const V3 ray = r * V3((sx - cx) * inv_fx, (sy - cy) * inv_fy, 1.0f);
+      const float along = t.normal.dot(ray);
+      if (std::abs(along) < 1e-9f) {
+        sum += kPaperWhite;
+        continue;
+      }
+      const V3 d = centre + ray * (plane / along) - t.origin;
+      sum += markerColour(t.marker_id, d.dot(t.u_axis) / t.size_m, d.dot(t.v_axis) / t.size_m);
+    }
+  }
+  return sum / static_cast<float>(kSub * kSub);
 }
 
 }  // namespace
@@ -272,7 +315,11 @@ void StereoRenderer::shade(const Scene& scene, const Eigen::Isometry3d& optical_
         const V3 p = r * V3((static_cast<float>(x) - cx) * inv_fx * z, ray_y * z, z) + t;
         // Two-sided Lambert under a light from above, plus ambient.
         const float lambert = std::abs(tri.normal.dot(light));
-        c = surfaceColour(tri, p) * (0.55f + 0.45f * lambert);
+        const V3 surface = tri.material == Material::kTag && tri.marker_id >= 0
+                               ? markerPixel(tri, r, t, static_cast<float>(x), static_cast<float>(y),
+                                             inv_fx, inv_fy, cx, cy)
+                               : surfaceColour(tri, p);
+        c = surface * (0.55f + 0.45f * lambert);
       }
       for (int ch = 0; ch < 3; ++ch) {
         const float v = c[ch] + noise_[k];

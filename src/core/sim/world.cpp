@@ -70,6 +70,7 @@ std::vector<std::pair<std::string, std::array<std::uint8_t, kTagMemoryBytes>>> W
     d.world_z_m = l.z_m;
     d.node_id = static_cast<std::uint8_t>(node(l.node)->number);
     d.node_index = static_cast<std::uint8_t>(l.index);
+    d.marker_id = l.marker_id;
     d.label = "node " + l.node + " tag " + std::to_string(l.index);
     out.emplace_back(l.tag_id, encodeTagMemory(d));
   }
@@ -138,6 +139,7 @@ World loadWorld(const std::string& path)
     }
   }
   std::map<std::string, std::set<int>> indices;
+  std::set<int> marker_ids;
   if (y.has("landmarks")) {
     for (const YamlParams& e : y.childList("landmarks")) {
       WorldLandmarkTag l;
@@ -147,6 +149,15 @@ World loadWorld(const std::string& path)
       e.get("z_m", l.z_m);
       e.require("node", l.node);
       e.require("index", l.index);
+      if (e.has("marker_id")) {
+        e.require("marker_id", l.marker_id);
+        if (l.marker_id < 0 || l.marker_id > kMaxMarkerId) {
+          e.fail("marker_id", "must be an AprilTag 36h11 id in [0, 586]");
+        }
+        if (!marker_ids.insert(l.marker_id).second) {
+          e.fail("marker_id", std::to_string(l.marker_id) + " is used twice");
+        }
+      }
       e.finish();
       uniqueTag(e, l.tag_id);
       if (!w.node(l.node)) e.fail("node", "'" + l.node + "' is not a node");

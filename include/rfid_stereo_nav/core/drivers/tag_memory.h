@@ -13,6 +13,8 @@ namespace rfid_stereo_nav::core
 constexpr std::size_t kTagMemoryBytes = 72;
 constexpr std::uint8_t kTagMemoryMagic = 0xA5;
 constexpr std::uint8_t kTagMemoryVersion = 1;
+/// Highest printed-marker id a tag can name: the AprilTag 36h11 dictionary has 587 markers.
+constexpr int kMaxMarkerId = 586;
 
 enum class TagKind : std::uint8_t
 {
@@ -51,6 +53,8 @@ struct TagDescription
   double world_x_m = 0.0, world_y_m = 0.0, world_z_m = 0.0;
   std::uint8_t node_id = 0;
   std::uint8_t node_index = 0;
+  /// Id of the printed AprilTag 36h11 marker beside the tag (0-586), -1 for none.
+  int marker_id = -1;
   /// Free text, at most 37 ASCII characters ("red chair").
   std::string label;
 };
@@ -69,7 +73,8 @@ enum class TagMemoryStatus
 const char* toString(TagMemoryStatus status);
 
 /// Encodes @p description into the 72-byte layout with its CRC. Throws std::invalid_argument
-/// for values that do not fit (negative sizes, label too long, coordinates beyond +-2147 km).
+/// for values that do not fit (negative sizes, label too long, coordinates beyond +-2147 km,
+/// marker id outside -1..586).
 std::array<std::uint8_t, kTagMemoryBytes> encodeTagMemory(const TagDescription& description);
 
 /// Decodes @p bytes; on any status but kOk, @p description is left unchanged.

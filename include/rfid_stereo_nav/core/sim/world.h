@@ -31,6 +31,9 @@ struct WorldLandmarkTag
   std::string node;         ///< id of the node it belongs to
   int index = 1;            ///< 1-4 within the node (the paper's tags 1-2 and 3-4)
   double facing_rad = 0.0;  ///< normal of its wall, towards the free space (derived on load)
+  /// Printed AprilTag 36h11 marker beside the tag (0-586, unique), -1 for none; written into
+  /// the tag's memory and drawn by the renderer.
+  int marker_id = -1;
 };
 
 /// A landmark node: four wall tags; its position is the centre of the four (the paper's).
@@ -117,7 +120,7 @@ double personHeading(const WorldPerson& person, double time_s);
  * Loads and validates @p path. Errors (ConfigError) name the file and the entry, e.g.
  * "corridor.world.yaml: key 'landmarks[3].node' 'G' is not a node". Checked: every key known,
  * ids unique (tags across landmarks, obstacles and people), each node with exactly the
- * indices 1-4, landmark tags within 5 cm of a wall, obstacles and people not inside walls.
+ * indices 1-4, landmark tags within 5 cm of a wall, marker ids unique and in 0-586, obstacles and people not inside walls.
  */
 World loadWorld(const std::string& path);
 
