@@ -231,6 +231,7 @@ struct Truth
 {
   int id;
   std::array<cv::Point2d, 4> corners;
+  std::array<cv::Point2d, 4> right_corners;  ///< in the right image
   cv::Vec3d centre_optical;
 };
 
@@ -251,13 +252,15 @@ std::vector<Truth> truthMarkers(const World& w, const Eigen::Isometry3d& optical
     const double h = 0.5 * kTagSquareM * 8.0 / kMarkerSquareCells;
     const Eigen::Vector3d corners[4] = {c - h * u + h * up, c + h * u + h * up, c + h * u - h * up,
                                         c - h * u - h * up};
-    Truth t{l.marker_id, {}, {}};
+    Truth t{l.marker_id, {}, {}, {}};
     bool in_front = true;
     for (int i = 0; i < 4; ++i) {
       const Eigen::Vector3d q = map_to_optical * corners[i];
       if (q.z() <= 0.05) in_front = false;
       t.corners[static_cast<std::size_t>(i)] =
           cv::Point2d(k.fx * q.x() / q.z() + k.cx, k.fy * q.y() / q.z() + k.cy);
+      t.right_corners[static_cast<std::size_t>(i)] =
+          cv::Point2d(k.fx * (q.x() - k.baseline_m) / q.z() + k.cx, k.fy * q.y() / q.z() + k.cy);
     }
     if (!in_front) continue;
     const Eigen::Vector3d q = map_to_optical * c;
@@ -299,11 +302,15 @@ TEST(LandmarkDetector, RenderedCorridorMarkersFoundWithBearingAndRange)
       renderer.render(scene, optical, f);
       const MarkerDetections d = detectMarkers(f.left, &f.right, k, LandmarkDetectorParams{});
       for (const Truth& t : truthMarkers(w, optical, k)) {
-        bool inside = true;
+        const auto inImage = [&](const cv::Point2d& q) {
+          return q.x >= 4 && q.y >= 4 && q.x <= cam.width - 5 && q.y <= cam.height - 5;
+        };
+        bool inside = true, inside_right = true;
         double min_edge = 1e9;
         for (std::size_t c = 0; c < 4; ++c) {
           const cv::Point2d& q = t.corners[c];
-          if (q.x < 4 || q.y < 4 || q.x > cam.width - 5 || q.y > cam.height - 5) inside = false;
+          if (!inImage(q)) inside = false;
+          if (!inImage(t.right_corners[c])) inside_right = false;
           min_edge = std::min(min_edge, cv::norm(q - t.corners[(c + 1) % 4]));
         }
         const cv::Point2d centre = markerCentre(t.corners);
@@ -325,6 +332,7 @@ TEST(LandmarkDetector, RenderedCorridorMarkersFoundWithBearingAndRange)
         const double truth_bearing = std::atan2(-t.centre_optical[0], t.centre_optical[2]);
         bearing_err.push_back(std::abs(m->bearing_rad - truth_bearing));
         const double truth_range = std::hypot(t.centre_optical[0], t.centre_optical[2]);
+        if (!inside_right) continue;  // no range to expect
         if (truth_range <= 4.0 && std::isfinite(m->stereo_range_m)) {
           ++ranged;
           range_err.push_back(std::abs(m->stereo_range_m - truth_range));

@@ -58,6 +58,13 @@ struct Found
   std::array<cv::Point2d, 4> corners;
 };
 
+double perimeter(const Found& f)
+{
+  double p = 0.0;
+  for (std::size_t k = 0; k < 4; ++k) p += cv::norm(f.corners[k] - f.corners[(k + 1) % 4]);
+  return p;
+}
+
 std::vector<Found> find(const cv::Mat& image, const LandmarkDetectorParams& params)
 {
   cv::Ptr<cv::aruco::DetectorParameters> p = cv::aruco::DetectorParameters::create();
@@ -67,6 +74,16 @@ std::vector<Found> find(const cv::Mat& image, const LandmarkDetectorParams& para
   p->cornerRefinementWinSize = 2;
   p->cornerRefinementMinAccuracy = 0.01;
   p->cornerRefinementMaxIterations = 50;
+  // The contour of a large white data region lies about one cell inside the black border;
+  // at the default 0.05 of the perimeter aruco keeps only one of the two close candidates and
+  // may keep the inner one, which decodes to nothing (AprilTag 36h11 ids 13, 26, 65 ... were
+  // missed so). Keep both and let decoding choose.
+  p->minMarkerDistanceRate = 0.02;
+  // Read each cell from its central half, resampled at 8 px: at 2-3 image pixels per cell
+  // (15 cm prints at 4-5 m, or nearer and oblique) the default 4 px with 13 % margins mixes
+  // the neighbouring cells' blur into the bit.
+  p->perspectiveRemovePixelPerCell = 8;
+  p->perspectiveRemoveIgnoredMarginPerCell = 0.25;
   std::vector<std::vector<cv::Point2f>> corners;
   std::vector<int> ids;
   cv::aruco::detectMarkers(image, dictionary(params.dictionary), corners, ids, p);
@@ -74,7 +91,16 @@ std::vector<Found> find(const cv::Mat& image, const LandmarkDetectorParams& para
   for (std::size_t i = 0; i < ids.size(); ++i) {
     Found f{ids[i], {}};
     for (std::size_t k = 0; k < 4; ++k) f.corners[k] = cv::Point2d(corners[i][k].x, corners[i][k].y);
-    out.push_back(f);
+    // Two candidates of one print (see above) that both decode: keep the larger, the outer.
+    const auto same = std::find_if(out.begin(), out.end(), [&](const Found& o) {
+      return o.id == f.id && cv::norm(markerCentre(o.corners) - markerCentre(f.corners)) <
+                                 0.5 * std::max(perimeter(o), perimeter(f)) / 4.0;
+    });
+    if (same == out.end()) {
+      out.push_back(f);
+    } else if (perimeter(f) > perimeter(*same)) {
+      *same = f;
+    }
   }
   return out;
 }
