@@ -265,6 +265,10 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rsn_strict(${t}_test)
   endforeach()
+  # The CLI test runs the built tool.
+  add_dependencies(landmark_detector_test landmark_detect)
+  target_compile_definitions(landmark_detector_test PRIVATE
+    RSN_LANDMARK_DETECT="$<TARGET_FILE:landmark_detect>")
 
   # Real data, fetched into the build folder by scripts/fetch_middlebury.
   catkin_add_gtest(middlebury_test test/unit/middlebury_test.cpp)

@@ -10,11 +10,15 @@
 
 #include <gtest/gtest.h>
 #include <opencv2/aruco.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <sys/wait.h>
 
 using namespace rfid_stereo_nav::core;
 
@@ -363,4 +367,90 @@ TEST(LandmarkDetector, RenderedCorridorMarkersFoundWithBearingAndRange)
               "%.4f m\n",
               visible, found_visible, wrong, median(bearing_err), worst(bearing_err), ranged,
               median(range_err), worst(range_err));
+}
+
+namespace
+{
+
+struct CliRun
+{
+  int exit_code = -1;
+  std::string out;
+};
+
+/// Runs landmark_detect with @p args; stdout captured, stderr discarded.
+CliRun landmarkDetect(const std::string& args)
+{
+  CliRun r;
+  const std::string command = std::string(RSN_LANDMARK_DETECT) + " " + args + " 2>/dev/null";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return r;
+  char buffer[4096];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) r.out.append(buffer, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string lastLine(const std::string& text)
+{
+  std::string t = text;
+  while (!t.empty() && t.back() == '\n') t.pop_back();
+  const auto nl = t.rfind('\n');
+  return nl == std::string::npos ? t : t.substr(nl + 1);
+}
+
+}  // namespace
+
+TEST(LandmarkDetectCli, PrintsTheMarkersAsJsonOnItsLastLine)
+{
+  const Synthetic s = syntheticImage({42, 300}, 11);
+  const std::string image = testing::TempDir() + "/landmark_detect_cli.png";
+  ASSERT_TRUE(cv::imwrite(image, s.image));
+  const PinholeIntrinsics k = bumblebee();
+  const std::string intrinsics = " --fx " + std::to_string(k.fx) + " --fy " +
+                                 std::to_string(k.fy) + " --cx " + std::to_string(k.cx) +
+                                 " --cy " + std::to_string(k.cy);
+  const CliRun run = landmarkDetect("--image " + image + intrinsics +
+                                 " --marker-size-m 0.12 --dictionary apriltag_36h11");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const YAML::Node json = YAML::Load(lastLine(run.out));
+  ASSERT_TRUE(json.IsSequence()) << run.out;
+  ASSERT_EQ(json.size(), 2u) << run.out;
+  for (const YAML::Node& m : json) {
+    const int id = m["id"].as<int>();
+    const auto truth = std::find(s.ids.begin(), s.ids.end(), id);
+    ASSERT_NE(truth, s.ids.end()) << id;
+    const auto& corners = s.corners[static_cast<std::size_t>(truth - s.ids.begin())];
+    ASSERT_EQ(m["corners_px"].size(), 4u);
+    for (std::size_t c = 0; c < 4; ++c) {
+      const cv::Point2d p(m["corners_px"][c][0].as<double>(), m["corners_px"][c][1].as<double>());
+      EXPECT_LT(cv::norm(p - corners[c]), 0.5) << "marker " << id << " corner " << c;
+    }
+    EXPECT_NEAR(m["bearing_rad"].as<double>(), bearingOf(markerCentre(corners), k), 1e-3);
+    EXPECT_EQ(m["position_m"].size(), 3u);
+    EXPECT_GT(m["position_m"][2].as<double>(), 0.0);
+    ASSERT_EQ(m["orientation_xyzw"].size(), 4u);
+    double norm2 = 0.0;
+    for (std::size_t i = 0; i < 4; ++i) norm2 += std::pow(m["orientation_xyzw"][i].as<double>(), 2);
+    EXPECT_NEAR(norm2, 1.0, 1e-4);
+    EXPECT_FALSE(m["stereo_range_m"]) << "no right image, no range";
+  }
+
+  const CliRun none = landmarkDetect("--image " + image + intrinsics + " --ids 5");
+  ASSERT_EQ(none.exit_code, 0);
+  EXPECT_EQ(lastLine(none.out), "[]");
+}
+
+TEST(LandmarkDetectCli, BadArgumentsAndUnreadableImages)
+{
+  const std::string intrinsics = " --fx 811 --fy 811 --cx 319.5 --cy 239.5";
+  EXPECT_EQ(landmarkDetect("").exit_code, 2);
+  EXPECT_EQ(landmarkDetect("--image x.png --fx 811").exit_code, 2);
+  EXPECT_EQ(landmarkDetect("--image x.png --fx 0 --fy 811 --cx 1 --cy 1").exit_code, 2);
+  EXPECT_EQ(landmarkDetect("--image x.png" + intrinsics + " --dictionary nope").exit_code, 2);
+  EXPECT_EQ(landmarkDetect("--image x.png" + intrinsics + " --right y.png").exit_code, 2);
+  EXPECT_EQ(landmarkDetect("--image x.png" + intrinsics + " --bogus 1").exit_code, 2);
+  EXPECT_EQ(landmarkDetect("--image /nonexistent/x.png" + intrinsics).exit_code, 1);
 }

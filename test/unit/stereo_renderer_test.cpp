@@ -3,6 +3,7 @@
 #include "rfid_stereo_nav/core/sim/stereo_renderer.h"
 
 #include <gtest/gtest.h>
+#include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
@@ -158,4 +159,58 @@ TEST(StereoRenderer, NoiseHasTheRequestedSpread)
   cv::meanStdDev(diff.reshape(1), mean, stddev);
   EXPECT_NEAR(stddev[0], 4.0, 0.5);  // clamping at 0 and 255 trims it a little
   EXPECT_NEAR(mean[0], 0.0, 0.3);
+}
+
+namespace
+{
+
+/// Markers found by OpenCV's own detector (default parameters, sub-pixel corners).
+std::vector<int> arucoIds(const cv::Mat& bgr, std::vector<std::vector<cv::Point2f>>* corners)
+{
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  cv::Ptr<cv::aruco::DetectorParameters> p = cv::aruco::DetectorParameters::create();
+  p->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
+  std::vector<std::vector<cv::Point2f>> c;
+  std::vector<int> ids;
+  cv::aruco::detectMarkers(
+      grey, cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11), c, ids, p);
+  if (corners) *corners = c;
+  return ids;
+}
+
+}  // namespace
+
+TEST(StereoRenderer, PrintedMarkersAreReadByAruco)
+{
+  const StereoCameraModel cam;
+  for (const double d : {2.0, 3.0, 4.0}) {
+    World w = wallAt(d, "plaster");
+    // Two prints on the wall facing the camera (towards -x), and a tag without a print.
+    for (const auto& [y, id] : std::vector<std::pair<double, int>>{{0.4, 7}, {-0.3, 586}, {0.0, -1}}) {
+      WorldLandmarkTag l;
+      l.tag_id = "01" + std::to_string(id + 10);
+      l.x_m = d;
+      l.y_m = y;
+      l.z_m = 1.0;
+      l.facing_rad = M_PI;
+      l.marker_id = id;
+      w.landmarks.push_back(l);
+    }
+    StereoRenderer r(cam, RenderOptions{});
+    StereoFrame f;
+    r.render(buildScene(w, 0.0), cameraAt(1.0), f);
+    for (const cv::Mat* image : {&f.left, &f.right}) {
+      std::vector<std::vector<cv::Point2f>> corners;
+      std::vector<int> ids = arucoIds(*image, &corners);
+      std::vector<int> sorted = ids;
+      std::sort(sorted.begin(), sorted.end());
+      EXPECT_EQ(sorted, (std::vector<int>{7, 586})) << "at " << d << " m";
+      // The black square (8 of 10 cells of 15 cm) at the distance the geometry says.
+      for (const auto& c : corners) {
+        const double side = 0.5 * (cv::norm(c[1] - c[0]) + cv::norm(c[2] - c[3]));
+        EXPECT_NEAR(side, cam.fx() * 0.12 / d, 0.1 * cam.fx() * 0.12 / d) << "at " << d << " m";
+      }
+    }
+  }
 }
