@@ -107,6 +107,8 @@ TEST(TagRegistry, BadEntriesNameTheFileAndTheEntry)
       {"    kind: landmark\n    object_class: wall_landmark\n", "'tags.0A1B.node_index'", "1-4"},
       {"    kind: landmark\n    object_class: wall_landmark\n    node_index: 5\n",
        "'tags.0A1B.node_index'", "[0, 4]"},
+      {kChairBody + "    marker_id: 587\n", "'tags.0A1B.marker_id'", "586"},
+      {kChairBody + "    marker_id: -2\n", "'tags.0A1B.marker_id'", "586"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const std::string path =
@@ -183,4 +185,12 @@ TEST(TagRegistry, TheYamlFormReadsBackToTheSameDescription)
   EXPECT_EQ(back.label, "null");
   EXPECT_NE(text.find("world_x_m: -12.345"), std::string::npos) << text;
   EXPECT_NE(text.find("kind: landmark"), std::string::npos) << text;
+  EXPECT_EQ(text.find("marker_id"), std::string::npos) << "no print, no key: " << text;
+
+  d.marker_id = 53;
+  const std::string with_marker = tagDescriptionToYaml(d);
+  const TagDescription back_marker =
+      readTagDescription(YamlParams(YAML::Load(with_marker), "roundtrip.yaml"));
+  EXPECT_EQ(back_marker.marker_id, 53) << with_marker;
+  EXPECT_EQ(encodeTagMemory(back_marker), encodeTagMemory(d)) << with_marker;
 }

@@ -102,6 +102,9 @@ TagDescription readTagDescription(const YamlParams& p)
   if (d.kind != TagKind::kLandmark && d.node_index != 0) {
     p.fail("node_index", "must be 0 (or absent) unless the tag is a landmark");
   }
+  if (p.get("marker_id", d.marker_id) && (d.marker_id < -1 || d.marker_id > kMaxMarkerId)) {
+    p.fail("marker_id", "must be -1 (no printed marker) or an AprilTag 36h11 id in [0, 586]");
+  }
   if (p.get("label", d.label)) {
     if (d.label.size() > kMaxLabelChars) {
       p.fail("label", "is longer than " + std::to_string(kMaxLabelChars) + " characters");
@@ -139,6 +142,8 @@ std::string tagDescriptionToYaml(const TagDescription& d)
   out << YAML::Key << "world_z_m" << YAML::Value << millimetres(d.world_z_m);
   out << YAML::Key << "node_id" << YAML::Value << static_cast<int>(d.node_id);
   out << YAML::Key << "node_index" << YAML::Value << static_cast<int>(d.node_index);
+  // Only when there is one: descriptions without a print keep their earlier text.
+  if (d.marker_id >= 0) out << YAML::Key << "marker_id" << YAML::Value << d.marker_id;
   out << YAML::Key << "label" << YAML::Value << YAML::DoubleQuoted << d.label;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

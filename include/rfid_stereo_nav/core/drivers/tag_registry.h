@@ -17,7 +17,8 @@ namespace rfid_stereo_nav::core
  * toString() spells them: "landmark", "chair", ...) are required; hue_min, hue_max (0-179),
  * sat_min, val_min (0-255), footprint_length_m, footprint_width_m, radius_m, height_m
  * (0-65.535 m), world_x_m, world_y_m, world_z_m [m, map frame], node_id (0-255),
- * node_index (1-4 for landmarks, 0 otherwise) and label (at most 37 printable ASCII
+ * node_index (1-4 for landmarks, 0 otherwise), marker_id (-1 none, or the printed AprilTag
+ * 36h11 marker 0-586) and label (at most 37 printable ASCII
  * characters) are optional with TagDescription's defaults. Unknown keys are errors
  * (p.finish()). The result always encodes with encodeTagMemory(). Throws ConfigError
  * "<file>: key '<prefix><key>' <reason>".
