@@ -34,7 +34,8 @@ double median(std::vector<double> v)
 
 double worst(const std::vector<double>& v)
 {
-  return v.empty() ? std::numeric_limits<double>::quiet_NaN() : *std::max_element(v.begin(), v.end());
+  return v.empty() ? std::numeric_limits<double>::quiet_NaN()
+                   : *std::max_element(v.begin(), v.end());
 }
 
 PinholeIntrinsics bumblebee()
@@ -118,7 +119,8 @@ Synthetic syntheticImage(const std::vector<int>& ids, std::uint32_t seed)
     cv::perspectiveTransform(square, mapped, hom);
     std::array<cv::Point2d, 4> truth;
     for (std::size_t k = 0; k < 4; ++k) {
-      truth[k] = cv::Point2d((mapped[k].x + 0.5) / kScale - 0.5, (mapped[k].y + 0.5) / kScale - 0.5);
+      truth[k] =
+          cv::Point2d((mapped[k].x + 0.5) / kScale - 0.5, (mapped[k].y + 0.5) / kScale - 0.5);
     }
     out.ids.push_back(ids[i]);
     out.corners.push_back(truth);
@@ -145,7 +147,8 @@ TEST(LandmarkDetector, SyntheticMarkersUnderPerspective)
   std::vector<double> corner_err, bearing_err;
   int missed = 0, wrong = 0;
   for (std::uint32_t seed = 1; seed <= 20; ++seed) {
-    const std::vector<int> ids{static_cast<int>(seed * 13 % 587), static_cast<int>(seed * 29 % 587 + 1)};
+    const std::vector<int> ids{static_cast<int>(seed * 13 % 587),
+                               static_cast<int>(seed * 29 % 587 + 1)};
     const Synthetic s = syntheticImage(ids, seed);
     const MarkerDetections d = detectMarkers(s.image, nullptr, k, LandmarkDetectorParams{});
     for (std::size_t i = 0; i < s.ids.size(); ++i) {
@@ -158,7 +161,8 @@ TEST(LandmarkDetector, SyntheticMarkersUnderPerspective)
       }
       for (std::size_t c = 0; c < 4; ++c) {
         corner_err.push_back(cv::norm(m->corners_px[c] - s.corners[i][c]));
-        EXPECT_LT(corner_err.back(), 0.5) << "seed " << seed << " marker " << s.ids[i] << " corner " << c;
+        EXPECT_LT(corner_err.back(), 0.5)
+            << "seed " << seed << " marker " << s.ids[i] << " corner " << c;
       }
       const double truth = bearingOf(markerCentre(s.corners[i]), k);
       bearing_err.push_back(std::abs(m->bearing_rad - truth));
@@ -197,7 +201,8 @@ TEST(LandmarkDetector, ExpectedIdsFilterAndCount)
 TEST(LandmarkDetector, NoMarkersGiveNothing)
 {
   const Synthetic s = syntheticImage({}, 3);
-  const MarkerDetections d = detectMarkers(s.image, &s.image, bumblebee(), LandmarkDetectorParams{});
+  const MarkerDetections d =
+      detectMarkers(s.image, &s.image, bumblebee(), LandmarkDetectorParams{});
   EXPECT_TRUE(d.markers.empty());
   EXPECT_EQ(d.rejected_behind_camera + d.rejected_not_expected + d.without_stereo_match, 0);
 }
@@ -293,7 +298,9 @@ TEST(LandmarkDetector, RenderedCorridorMarkersFoundWithBearingAndRange)
   std::vector<Pose> poses;
   for (const double side : {-1.0, 1.0}) {
     for (const double x : {-0.9, -0.5}) poses.push_back({x, 0.85 * side, 1.0, -1.165 * side});
-    for (const double x : {-0.5, 0.0, 0.5, 1.0}) poses.push_back({x, 0.85 * side, 4.0, -1.165 * side});
+    for (const double x : {-0.5, 0.0, 0.5, 1.0}) {
+      poses.push_back({x, 0.85 * side, 4.0, -1.165 * side});
+    }
   }
   std::vector<double> bearing_err, range_err;
   int visible = 0, found_visible = 0, wrong = 0, ranged = 0;

@@ -187,7 +187,8 @@ TEST(StereoRenderer, PrintedMarkersAreReadByAruco)
   for (const double d : {2.0, 3.0, 4.0}) {
     World w = wallAt(d, "plaster");
     // Two prints on the wall facing the camera (towards -x), and a tag without a print.
-    for (const auto& [y, id] : std::vector<std::pair<double, int>>{{0.4, 7}, {-0.3, 586}, {0.0, -1}}) {
+    const std::vector<std::pair<double, int>> prints{{0.4, 7}, {-0.3, 586}, {0.0, -1}};
+    for (const auto& [y, id] : prints) {
       WorldLandmarkTag l;
       l.tag_id = "01" + std::to_string(id + 10);
       l.x_m = d;

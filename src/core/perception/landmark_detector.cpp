@@ -90,7 +90,9 @@ std::vector<Found> find(const cv::Mat& image, const LandmarkDetectorParams& para
   std::vector<Found> out;
   for (std::size_t i = 0; i < ids.size(); ++i) {
     Found f{ids[i], {}};
-    for (std::size_t k = 0; k < 4; ++k) f.corners[k] = cv::Point2d(corners[i][k].x, corners[i][k].y);
+    for (std::size_t k = 0; k < 4; ++k) {
+      f.corners[k] = cv::Point2d(corners[i][k].x, corners[i][k].y);
+    }
     // Two candidates of one print (see above) that both decode: keep the larger, the outer.
     const auto same = std::find_if(out.begin(), out.end(), [&](const Found& o) {
       return o.id == f.id && cv::norm(markerCentre(o.corners) - markerCentre(f.corners)) <

@@ -315,10 +315,10 @@ void StereoRenderer::shade(const Scene& scene, const Eigen::Isometry3d& optical_
         const V3 p = r * V3((static_cast<float>(x) - cx) * inv_fx * z, ray_y * z, z) + t;
         // Two-sided Lambert under a light from above, plus ambient.
         const float lambert = std::abs(tri.normal.dot(light));
-        const V3 surface = tri.material == Material::kTag && tri.marker_id >= 0
-                               ? markerPixel(tri, r, t, static_cast<float>(x), static_cast<float>(y),
-                                             inv_fx, inv_fy, cx, cy)
-                               : surfaceColour(tri, p);
+        const bool marker = tri.material == Material::kTag && tri.marker_id >= 0;
+        const V3 surface = marker ? markerPixel(tri, r, t, static_cast<float>(x),
+                                                static_cast<float>(y), inv_fx, inv_fy, cx, cy)
+                                  : surfaceColour(tri, p);
         c = surface * (0.55f + 0.45f * lambert);
       }
       for (int ch = 0; ch < 3; ++ch) {
