@@ -25,31 +25,33 @@ nodes:
   - {id: F, number: 6}
   - {id: E, number: 5}
 landmarks:  # per node: tags 1-2 on the left wall, 3-4 on the right wall;
-  # marker_id: the printed AprilTag 36h11 marker beside each tag (node number * 10 + index)
-  - {tag_id: "10000101", x_m: 0.415, y_m: 1.165, z_m: 1.20, node: A, index: 1, marker_id: 11}
-  - {tag_id: "10000102", x_m: 1.585, y_m: 1.165, z_m: 1.20, node: A, index: 2, marker_id: 12}
-  - {tag_id: "10000103", x_m: 0.415, y_m: -1.165, z_m: 1.20, node: A, index: 3, marker_id: 13}
-  - {tag_id: "10000104", x_m: 1.585, y_m: -1.165, z_m: 1.20, node: A, index: 4, marker_id: 14}
-  - {tag_id: "10000201", x_m: 3.415, y_m: 1.165, z_m: 1.20, node: B, index: 1, marker_id: 21}
-  - {tag_id: "10000202", x_m: 4.585, y_m: 1.165, z_m: 1.20, node: B, index: 2, marker_id: 22}
-  - {tag_id: "10000203", x_m: 3.415, y_m: -1.165, z_m: 1.20, node: B, index: 3, marker_id: 23}
-  - {tag_id: "10000204", x_m: 4.585, y_m: -1.165, z_m: 1.20, node: B, index: 4, marker_id: 24}
-  - {tag_id: "10000301", x_m: 8.715, y_m: 1.165, z_m: 1.20, node: C, index: 1, marker_id: 31}
-  - {tag_id: "10000302", x_m: 9.885, y_m: 1.165, z_m: 1.20, node: C, index: 2, marker_id: 32}
-  - {tag_id: "10000303", x_m: 8.715, y_m: -1.165, z_m: 1.20, node: C, index: 3, marker_id: 33}
-  - {tag_id: "10000304", x_m: 9.885, y_m: -1.165, z_m: 1.20, node: C, index: 4, marker_id: 34}
-  - {tag_id: "10000401", x_m: 11.415, y_m: 1.165, z_m: 1.20, node: D, index: 1, marker_id: 41}
-  - {tag_id: "10000402", x_m: 12.585, y_m: 1.165, z_m: 1.20, node: D, index: 2, marker_id: 42}
-  - {tag_id: "10000403", x_m: 11.415, y_m: -1.165, z_m: 1.20, node: D, index: 3, marker_id: 43}
-  - {tag_id: "10000404", x_m: 12.585, y_m: -1.165, z_m: 1.20, node: D, index: 4, marker_id: 44}
-  - {tag_id: "10000601", x_m: 14.215, y_m: 1.165, z_m: 1.20, node: F, index: 1, marker_id: 61}
-  - {tag_id: "10000602", x_m: 15.385, y_m: 1.165, z_m: 1.20, node: F, index: 2, marker_id: 62}
-  - {tag_id: "10000603", x_m: 14.215, y_m: -1.165, z_m: 1.20, node: F, index: 3, marker_id: 63}
-  - {tag_id: "10000604", x_m: 15.385, y_m: -1.165, z_m: 1.20, node: F, index: 4, marker_id: 64}
-  - {tag_id: "10000501", x_m: 6.000, y_m: 3.415, z_m: 1.20, node: E, index: 1, marker_id: 51}
-  - {tag_id: "10000502", x_m: 6.000, y_m: 4.585, z_m: 1.20, node: E, index: 2, marker_id: 52}
-  - {tag_id: "10000503", x_m: 8.000, y_m: 3.415, z_m: 1.20, node: E, index: 3, marker_id: 53}
-  - {tag_id: "10000504", x_m: 8.000, y_m: 4.585, z_m: 1.20, node: E, index: 4, marker_id: 54}
+  # marker_id: the printed AprilTag 36h11 marker beside each tag (node number * 10 + index).
+  # Tag and print hang on a bracket 9 cm off the wall as a blade sign facing the way the robot
+  # comes from A (marker_facing_rad): flat on the side walls they would be seen too obliquely.
+  - {tag_id: "10000101", x_m: 0.415, y_m: 1.075, z_m: 1.20, node: A, index: 1, marker_id: 11, marker_facing_rad: 3.141593}
+  - {tag_id: "10000102", x_m: 1.585, y_m: 1.075, z_m: 1.20, node: A, index: 2, marker_id: 12, marker_facing_rad: 3.141593}
+  - {tag_id: "10000103", x_m: 0.415, y_m: -1.075, z_m: 1.20, node: A, index: 3, marker_id: 13, marker_facing_rad: 3.141593}
+  - {tag_id: "10000104", x_m: 1.585, y_m: -1.075, z_m: 1.20, node: A, index: 4, marker_id: 14, marker_facing_rad: 3.141593}
+  - {tag_id: "10000201", x_m: 3.415, y_m: 1.075, z_m: 1.20, node: B, index: 1, marker_id: 21, marker_facing_rad: 3.141593}
+  - {tag_id: "10000202", x_m: 4.585, y_m: 1.075, z_m: 1.20, node: B, index: 2, marker_id: 22, marker_facing_rad: 3.141593}
+  - {tag_id: "10000203", x_m: 3.415, y_m: -1.075, z_m: 1.20, node: B, index: 3, marker_id: 23, marker_facing_rad: 3.141593}
+  - {tag_id: "10000204", x_m: 4.585, y_m: -1.075, z_m: 1.20, node: B, index: 4, marker_id: 24, marker_facing_rad: 3.141593}
+  - {tag_id: "10000301", x_m: 8.715, y_m: 1.075, z_m: 1.20, node: C, index: 1, marker_id: 31, marker_facing_rad: 3.141593}
+  - {tag_id: "10000302", x_m: 9.885, y_m: 1.075, z_m: 1.20, node: C, index: 2, marker_id: 32, marker_facing_rad: 3.141593}
+  - {tag_id: "10000303", x_m: 8.715, y_m: -1.075, z_m: 1.20, node: C, index: 3, marker_id: 33, marker_facing_rad: 3.141593}
+  - {tag_id: "10000304", x_m: 9.885, y_m: -1.075, z_m: 1.20, node: C, index: 4, marker_id: 34, marker_facing_rad: 3.141593}
+  - {tag_id: "10000401", x_m: 11.415, y_m: 1.075, z_m: 1.20, node: D, index: 1, marker_id: 41, marker_facing_rad: 3.141593}
+  - {tag_id: "10000402", x_m: 12.585, y_m: 1.075, z_m: 1.20, node: D, index: 2, marker_id: 42, marker_facing_rad: 3.141593}
+  - {tag_id: "10000403", x_m: 11.415, y_m: -1.075, z_m: 1.20, node: D, index: 3, marker_id: 43, marker_facing_rad: 3.141593}
+  - {tag_id: "10000404", x_m: 12.585, y_m: -1.075, z_m: 1.20, node: D, index: 4, marker_id: 44, marker_facing_rad: 3.141593}
+  - {tag_id: "10000601", x_m: 14.215, y_m: 1.075, z_m: 1.20, node: F, index: 1, marker_id: 61, marker_facing_rad: 3.141593}
+  - {tag_id: "10000602", x_m: 15.385, y_m: 1.075, z_m: 1.20, node: F, index: 2, marker_id: 62, marker_facing_rad: 3.141593}
+  - {tag_id: "10000603", x_m: 14.215, y_m: -1.075, z_m: 1.20, node: F, index: 3, marker_id: 63, marker_facing_rad: 3.141593}
+  - {tag_id: "10000604", x_m: 15.385, y_m: -1.075, z_m: 1.20, node: F, index: 4, marker_id: 64, marker_facing_rad: 3.141593}
+  - {tag_id: "10000501", x_m: 6.090, y_m: 3.415, z_m: 1.20, node: E, index: 1, marker_id: 51, marker_facing_rad: -1.570796}
+  - {tag_id: "10000502", x_m: 6.090, y_m: 4.585, z_m: 1.20, node: E, index: 2, marker_id: 52, marker_facing_rad: -1.570796}
+  - {tag_id: "10000503", x_m: 7.910, y_m: 3.415, z_m: 1.20, node: E, index: 3, marker_id: 53, marker_facing_rad: -1.570796}
+  - {tag_id: "10000504", x_m: 7.910, y_m: 4.585, z_m: 1.20, node: E, index: 4, marker_id: 54, marker_facing_rad: -1.570796}
 obstacles:
   - id: red_chair
     tag_id: "20000001"

@@ -69,7 +69,7 @@ TEST(RfidScene, SignalStrengthFallsWithDistance)
     return 0.0;
   };
   const double near = rssiOf(mrpt::math::TPose2D(1.3, 0.6, M_PI / 4));
-  const double far = rssiOf(mrpt::math::TPose2D(-0.5, -0.5, M_PI / 4));
+  const double far = rssiOf(mrpt::math::TPose2D(0.0, 0.0, M_PI / 4));
   ASSERT_LT(near, 0.0);
   ASSERT_LT(far, 0.0);
   EXPECT_GT(near, far + 5.0);

@@ -167,13 +167,15 @@ Scene buildScene(const World& world, double time_s)
          V3(0, 0, 0), -1);
 
   for (const WorldLandmarkTag& l : world.landmarks) {
-    const V3 n(static_cast<float>(std::cos(l.facing_rad)),
-               static_cast<float>(std::sin(l.facing_rad)), 0);
+    // Flat on the wall (just in front of it), or a blade sign across the wall at the tag.
+    const bool blade = std::isfinite(l.marker_facing_rad);
+    const double facing = blade ? l.marker_facing_rad : l.facing_rad;
+    const V3 n(static_cast<float>(std::cos(facing)), static_cast<float>(std::sin(facing)), 0);
     const V3 u =
-        V3(0, 0, 1).cross(n).normalized();  // along the wall, left to right seen from the front
+        V3(0, 0, 1).cross(n).normalized();  // left to right, seen from the front
     const V3 centre =
         V3(static_cast<float>(l.x_m), static_cast<float>(l.y_m), static_cast<float>(l.z_m)) +
-        0.003f * n;
+        (blade ? 0.0f : 0.003f) * n;
     const float h = kTagSquareM / 2;
     const V3 origin = centre - h * u - h * V3(0, 0, 1);
     const std::size_t first = scene.triangles.size();

@@ -158,14 +158,22 @@ World loadWorld(const std::string& path)
           e.fail("marker_id", std::to_string(l.marker_id) + " is used twice");
         }
       }
+      if (e.has("marker_facing_rad")) {
+        e.require("marker_facing_rad", l.marker_facing_rad);
+        if (l.marker_id < 0) e.fail("marker_facing_rad", "only a tag with a marker_id has a print");
+        if (!std::isfinite(l.marker_facing_rad)) e.fail("marker_facing_rad", "must be finite");
+      }
       e.finish();
       uniqueTag(e, l.tag_id);
       if (!w.node(l.node)) e.fail("node", "'" + l.node + "' is not a node");
       if (l.index < 1 || l.index > 4) e.fail("index", "must be 1-4");
       if (!indices[l.node].insert(l.index).second) e.fail("index", "is used twice in its node");
       const WorldWall* wall = nullptr;
-      if (nearestWall(Point2{l.x_m, l.y_m}, w.walls, &wall) > 0.05) {
-        e.fail("x_m", "the tag is not on a wall (more than 5 cm from every wall)");
+      // A blade sign's bracket holds the tag and print off the wall.
+      const bool blade = std::isfinite(l.marker_facing_rad);
+      if (nearestWall(Point2{l.x_m, l.y_m}, w.walls, &wall) > (blade ? 0.15 : 0.05)) {
+        e.fail("x_m", blade ? "the tag is not on a bracket (more than 15 cm from every wall)"
+                            : "the tag is not on a wall (more than 5 cm from every wall)");
       }
       w.landmarks.push_back(l);
     }

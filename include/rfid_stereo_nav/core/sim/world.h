@@ -4,6 +4,7 @@
 
 #include "rfid_stereo_nav/core/drivers/tag_memory.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,11 @@ struct WorldLandmarkTag
   /// Printed AprilTag 36h11 marker beside the tag (0-586, unique), -1 for none; written into
   /// the tag's memory and drawn by the renderer.
   int marker_id = -1;
+  /// The way the print faces [rad, map]. NaN: flat on the wall (facing_rad). Otherwise it is
+  /// a blade sign on a bracket across the wall, centred on the tag's position (up to 15 cm
+  /// from the wall): flat prints on a corridor's side walls are seen 70 deg or more off their
+  /// normal from where all four tags of a node are in view, too oblique to read.
+  double marker_facing_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// A landmark node: four wall tags; its position is the centre of the four (the paper's).
