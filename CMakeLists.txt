@@ -152,6 +152,17 @@ add_library(rfid_stereo_nav_core_nav
 target_link_libraries(rfid_stereo_nav_core_nav PUBLIC rfid_stereo_nav_core_base mrpt::math)
 rsn_strict(rfid_stereo_nav_core_nav)
 
+# Local obstacle avoidance (issue 6): the only core library that needs OMPL.
+find_package(ompl REQUIRED)
+add_library(rfid_stereo_nav_core_planning
+  src/core/planning/avoidance_geometry.cpp
+  src/core/planning/dubins_segment.cpp
+  src/core/planning/local_planner.cpp)
+target_include_directories(rfid_stereo_nav_core_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(rfid_stereo_nav_core_planning PUBLIC rfid_stereo_nav_core_nav
+  ${OMPL_LIBRARIES})
+rsn_strict(rfid_stereo_nav_core_planning)
+
 # ---------------------------------------------------------------- ros tier
 add_library(rfid_stereo_nav_ros
   src/ros/conversions.cpp
@@ -217,6 +228,10 @@ if(benchmark_FOUND)
   target_compile_definitions(perception_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rsn_strict(perception_bench)
   rsn_strict(rfid_bench)
+  # The lead folds bench/avoidance_bench.cpp into navigation_bench; it has no BENCHMARK_MAIN.
+  add_executable(avoidance_bench bench/avoidance_bench.cpp)
+  target_link_libraries(avoidance_bench rfid_stereo_nav_core_planning benchmark::benchmark_main)
+  rsn_strict(avoidance_bench)
 endif()
 
 # ---------------------------------------------------------------- tests
@@ -260,6 +275,12 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(${t}_test rfid_stereo_nav_core_perception rfid_stereo_nav_core_render
       ${GTEST_MAIN_LIBRARIES})
     target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    rsn_strict(${t}_test)
+  endforeach()
+
+  foreach(t avoidance_geometry local_planner)
+    catkin_add_gtest(${t}_test test/unit/${t}_test.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${t}_test rfid_stereo_nav_core_planning ${GTEST_MAIN_LIBRARIES})
     rsn_strict(${t}_test)
   endforeach()
 

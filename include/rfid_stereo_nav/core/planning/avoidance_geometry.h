@@ -1,0 +1,120 @@
+// Free space for local obstacle avoidance (paper section 5): corridor strips the robot may use
+// and circular obstacles it must keep out of, with the avoidance radius R = r + r_err. All
+// coordinates in the map frame (REP 103: x forward along the corridor, y left) [m]; times [s]
+// from the moment the obstacles were observed. ROS-free.
+#pragma once
+
+#include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rfid_stereo_nav::core
+{
+
+/// An obstacle localized by RFID and stereo (a chair), or a walking person.
+struct CircularObstacle
+{
+  std::string id;
+  double x_m = 0.0, y_m = 0.0;  ///< centre at time 0 [m]
+  double radius_m = 0.0;        ///< circumscribed radius r [m]
+  double position_error_m = 0.0;  ///< position error r_err of the localization [m]
+  double vx_mps = 0.0, vy_mps = 0.0;  ///< constant velocity (people; 0 for furniture) [m/s]
+
+  /// R = r + r_err: the circle the robot's disc must stay out of [m].
+  double avoidanceRadius() const { return radius_m + position_error_m; }
+  bool moving() const { return vx_mps != 0.0 || vy_mps != 0.0; }
+  /// Centre predicted at @p time_s with the constant velocity [m].
+  PathPoint centreAt(double time_s) const
+  {
+    return PathPoint{x_m + vx_mps * time_s, y_m + vy_mps * time_s};
+  }
+};
+
+/**
+ * A stretch of corridor: the rectangle of points within half_width_m of the centre line from-to
+ * that project onto it is free; its four edges are walls (the ends too: let strips overlap to
+ * join corridors). The free space is the union of the strips.
+ */
+struct CorridorStrip
+{
+  PathPoint from, to;          ///< centre line [m]
+  double half_width_m = 0.0;   ///< distance from the centre line to the walls [m]
+};
+
+/// Empty when the strips and obstacles are usable, else what is wrong with which element.
+std::string checkFreeSpace(const std::vector<CorridorStrip>& strips,
+                           const std::vector<CircularObstacle>& obstacles);
+
+/**
+ * How far (x, y) lies inside the strips [m]: the largest over the strips of the distance to the
+ * strip's nearest edge; negative outside all of them. Where strips overlap this underestimates
+ * the distance to the union's boundary, which errs on the safe side.
+ */
+double wallClearance(double x_m, double y_m, const std::vector<CorridorStrip>& strips);
+
+/// Signed distance from (x, y) to @p obstacle's avoidance circle at @p time_s [m].
+double obstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s);
+
+/**
+ * Signed distance from (x, y) to every avoidance circle @p obstacle covers while it moves from
+ * time @p from_s to @p to_s (a capsule) [m]; equals obstacleClearance for one that stands.
+ */
+double sweptObstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle,
+                              double from_s, double to_s);
+
+/**
+ * Signed distance from the point (x, y) to the nearest wall or avoidance circle, the obstacles
+ * predicted at @p time_s [m]. The robot's disc of radius r fits where this is >= r.
+ */
+double clearance(double x_m, double y_m, const std::vector<CorridorStrip>& strips,
+                 const std::vector<CircularObstacle>& obstacles, double time_s = 0.0);
+
+/// How a polyline is swept by the robot's disc.
+struct SweepParams
+{
+  double robot_radius_m = 0.25;
+  double clearance_margin_m = 0.05;  ///< extra distance kept beyond the disc [m]
+  double step_m = 0.01;              ///< sampling along the polyline [m]
+  /// The robot reaches a point at start_time_s + (arc length to it) / nominal_speed_mps; moving
+  /// obstacles are checked where they are predicted at that time.
+  double nominal_speed_mps = 0.4;
+  double start_time_s = 0.0;
+
+  /// robot_radius_m + clearance_margin_m: the clearance every point must keep [m].
+  double required() const { return robot_radius_m + clearance_margin_m; }
+  /// Throws ConfigError for non-positive radius, step or speed or a negative margin.
+  void validate() const;
+};
+
+/// Result of sweeping the disc along a polyline.
+struct PathCheck
+{
+  bool passes = true;  ///< every sample keeps the required clearance
+  /// The first obstacle (along the path) that comes too close; empty when none does.
+  std::optional<std::size_t> blocking_obstacle;
+  /// A wall comes too close (or the path leaves the strips) somewhere.
+  bool too_close_to_wall = false;
+  double first_violation_arc_m = -1.0;  ///< arc length of the first violation; -1 if none [m]
+  double min_clearance_m = 0.0;         ///< smallest clearance() over the samples [m]
+};
+
+/// Sweeps the disc along @p path (map frame); an empty path passes. Throws ConfigError for bad
+/// @p sweep.
+PathCheck checkPath(const std::vector<PathPoint>& path, const std::vector<CorridorStrip>& strips,
+                    const std::vector<CircularObstacle>& obstacles, const SweepParams& sweep);
+
+/// Index (into @p obstacles) of the first obstacle along @p path closer than sweep.required().
+std::optional<std::size_t> firstBlockingObstacle(const std::vector<PathPoint>& path,
+                                                 const std::vector<CorridorStrip>& strips,
+                                                 const std::vector<CircularObstacle>& obstacles,
+                                                 const SweepParams& sweep);
+
+/// The disc passes along @p path keeping sweep.required() from every wall and obstacle.
+bool pathPassesDirectly(const std::vector<PathPoint>& path,
+                        const std::vector<CorridorStrip>& strips,
+                        const std::vector<CircularObstacle>& obstacles, const SweepParams& sweep);
+
+}  // namespace rfid_stereo_nav::core

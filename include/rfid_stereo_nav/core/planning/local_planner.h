@@ -1,0 +1,104 @@
+// Local avoidance (paper section 5): if the route does not pass an obstacle's avoidance circle
+// (R = r + r_err) directly, plan a route around it for the non-holonomic robot with OMPL
+// (Dubins curves: forward only, bounded curvature), rejoin the global route beyond it, and
+// never hand out a path that collides. Map frame (REP 103) [m, rad]; times [s] from the moment
+// the obstacles were observed. ROS-free.
+#pragma once
+
+#include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
+#include "rfid_stereo_nav/core/planning/avoidance_geometry.h"
+
+#include <mrpt/math/TPose2D.h>
+
+#include <string>
+#include <vector>
+
+namespace rfid_stereo_nav::core
+{
+
+struct LocalPlannerParams
+{
+  double robot_radius_m = 0.25;      ///< the robot's disc [m]
+  double clearance_margin_m = 0.05;  ///< kept beyond the disc from walls and circles [m]
+  double turning_radius_m = 0.3;     ///< smallest radius of the Dubins curves [m]
+  /// Wall-clock budget of one local plan (search plus shortening) [s].
+  double planning_time_s = 0.04;
+  /// The local route rejoins the global one this far past the avoidance circle [m].
+  double rejoin_distance_m = 1.0;
+  double interpolation_step_m = 0.05;  ///< spacing of the returned local poses [m]
+  /// Speed assumed to predict when the robot reaches a point (moving obstacles) [m/s].
+  double nominal_speed_mps = 0.4;
+  /**
+   * While planning, a moving obstacle is kept out of the whole capsule it sweeps from the
+   * earliest time the robot can reach the state (straight-line distance / nominal speed) to
+   * that time plus this slack [s]; the result is then verified at its exact arrival times.
+   */
+  double prediction_slack_s = 2.0;
+  /**
+   * Seed of OMPL's random numbers. OMPL allows one global seed per process: the first plan
+   * sets it (ompl::RNG::setSeed) and later values are ignored for that; the planner's own
+   * sampler is seeded with this value on every call, so a plan is reproducible given the seed
+   * as long as the search ends before planning_time_s.
+   */
+  unsigned seed = 1;
+
+  /// Throws ConfigError naming the bad field (non-positive sizes, times, speeds, step).
+  void validate() const;
+  /// The sweep (radius, margin, speed) these parameters imply, sampled every @p step_m.
+  SweepParams sweep(double step_m = 0.01) const;
+};
+
+struct LocalPlanResult
+{
+  enum Status
+  {
+    kDirect,            ///< the route passes every obstacle: path is the route itself
+    kPlanned,           ///< path goes around the blocking obstacle(s) and rejoins the route
+    kNoRoute,           ///< no safe route found in time: stop (path empty)
+    kStartInCollision,  ///< the start pose lacks the required clearance (path empty)
+    kGoalInCollision,   ///< the route's end lacks the required clearance (path empty)
+    kBadInput,          ///< empty route, non-finite values, bad strips or obstacles (path empty)
+  };
+  Status status = kBadInput;
+  /**
+   * Poses to follow from the start (map frame; phi along the direction of travel): the local
+   * route every interpolation_step_m, then the global route's vertices after the rejoin point.
+   * Every point of it keeps robot_radius_m + clearance_margin_m from walls and obstacles
+   * (moving ones where predicted when the robot gets there at nominal_speed_mps).
+   */
+  std::vector<mrpt::math::TPose2D> path;
+  double min_clearance_m = 0.0;  ///< smallest clearance() along path (see avoidance_geometry.h)
+  double planning_time_s = 0.0;  ///< wall-clock time spent [s]
+  std::string detail;            ///< why, for a status other than kDirect / kPlanned
+};
+
+/// "direct", "planned", "no_route", "start_in_collision", "goal_in_collision", "bad_input".
+const char* toString(LocalPlanResult::Status status);
+
+/**
+ * The path from @p start along @p route (the global route from the current position on, map
+ * frame) that keeps clear of @p obstacles inside @p strips. The route is followed directly when
+ * it passes; otherwise around each blocking obstacle in turn a Dubins route is planned (OMPL
+ * RRTConnect, shortened, time-bounded) to a rejoin point rejoin_distance_m past its avoidance
+ * circle (moved further along while that point is blocked). Call again with new obstacle
+ * positions to replan (people walk). Throws ConfigError for bad @p params only.
+ */
+LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
+                                    const std::vector<PathPoint>& route,
+                                    const std::vector<CorridorStrip>& strips,
+                                    const std::vector<CircularObstacle>& obstacles,
+                                    const LocalPlannerParams& params);
+
+/**
+ * Whether @p remaining_path (the part of a plan still ahead, its first pose where the robot is
+ * now) still keeps the required clearance from @p obstacles as now observed; false means
+ * replan. Throws ConfigError for bad @p params.
+ */
+bool stillValid(const std::vector<mrpt::math::TPose2D>& remaining_path,
+                const std::vector<CircularObstacle>& obstacles,
+                const std::vector<CorridorStrip>& strips, const LocalPlannerParams& params);
+
+/// The positions of @p poses, for WaypointTracker.
+std::vector<PathPoint> toPathPoints(const std::vector<mrpt::math::TPose2D>& poses);
+
+}  // namespace rfid_stereo_nav::core

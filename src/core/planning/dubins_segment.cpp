@@ -1,0 +1,198 @@
+#include "rfid_stereo_nav/core/planning/dubins_segment.h"
+
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <mutex>
+
+namespace rfid_stereo_nav::core
+{
+
+namespace
+{
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+/// OMPL checks a motion at discrete states; demanding this much more than the requirement keeps
+/// the chords between them (and between the returned poses) clear too [m].
+constexpr double kDiscretisationPad_m = 0.01;
+/// Spacing of the validity checks along a motion [m].
+constexpr double kCheckStep_m = 0.02;
+/// Longest tree extension of RRTConnect [m].
+constexpr double kRange_m = 1.0;
+
+/// OMPL's global seed may be set only once and before any random generator exists; its log
+/// output goes to the console: both are process-wide, so both are set once here.
+void initOmplOnce(unsigned seed)
+{
+  static std::once_flag once;
+  std::call_once(once, [seed] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(seed);
+  });
+}
+
+/// Uniform SE(2) samples from a generator seeded per plan, so that the search does not depend
+/// on how many plans ran before in the process.
+class SeededSe2Sampler : public ob::StateSampler
+{
+ public:
+  SeededSe2Sampler(const ob::StateSpace* space, unsigned seed) : ob::StateSampler(space)
+  {
+    rng_.setLocalSeed(seed);
+  }
+
+  void sampleUniform(ob::State* state) override
+  {
+    const ob::RealVectorBounds& b = space_->as<ob::SE2StateSpace>()->getBounds();
+    auto* s = state->as<ob::SE2StateSpace::StateType>();
+    s->setXY(rng_.uniformReal(b.low[0], b.high[0]), rng_.uniformReal(b.low[1], b.high[1]));
+    s->setYaw(rng_.uniformReal(-M_PI, M_PI));
+  }
+
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override
+  {
+    const auto* n = near->as<ob::SE2StateSpace::StateType>();
+    auto* s = state->as<ob::SE2StateSpace::StateType>();
+    s->setXY(n->getX() + rng_.uniformReal(-distance, distance),
+             n->getY() + rng_.uniformReal(-distance, distance));
+    s->setYaw(rng_.uniformReal(-M_PI, M_PI));
+    space_->enforceBounds(state);
+  }
+
+  void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override
+  {
+    const auto* m = mean->as<ob::SE2StateSpace::StateType>();
+    auto* s = state->as<ob::SE2StateSpace::StateType>();
+    s->setXY(rng_.gaussian(m->getX(), std_dev), rng_.gaussian(m->getY(), std_dev));
+    s->setYaw(rng_.uniformReal(-M_PI, M_PI));
+    space_->enforceBounds(state);
+  }
+};
+
+class ClearanceChecker : public ob::StateValidityChecker
+{
+ public:
+  ClearanceChecker(const ob::SpaceInformationPtr& si, const mrpt::math::TPose2D& from,
+                   double start_time_s, const std::vector<CorridorStrip>& strips,
+                   const std::vector<CircularObstacle>& obstacles,
+                   const LocalPlannerParams& params)
+      : ob::StateValidityChecker(si),
+        from_(from),
+        start_time_s_(start_time_s),
+        strips_(strips),
+        obstacles_(obstacles),
+        params_(params),
+        required_m_(params.robot_radius_m + params.clearance_margin_m + kDiscretisationPad_m)
+  {
+  }
+
+  bool isValid(const ob::State* state) const override
+  {
+    return si_->satisfiesBounds(state) && clearance(state) >= required_m_;
+  }
+
+  double clearance(const ob::State* state) const override
+  {
+    const auto* s = state->as<ob::SE2StateSpace::StateType>();
+    const double x = s->getX(), y = s->getY();
+    double best = wallClearance(x, y, strips_);
+    const double earliest_s =
+        start_time_s_ + std::hypot(x - from_.x, y - from_.y) / params_.nominal_speed_mps;
+    for (const CircularObstacle& o : obstacles_) {
+      best = std::min(best, o.moving() ? sweptObstacleClearance(x, y, o, earliest_s,
+                                                                earliest_s +
+                                                                    params_.prediction_slack_s)
+                                       : obstacleClearance(x, y, o, 0.0));
+    }
+    return best;
+  }
+
+ private:
+  mrpt::math::TPose2D from_;
+  double start_time_s_;
+  const std::vector<CorridorStrip>& strips_;
+  const std::vector<CircularObstacle>& obstacles_;
+  LocalPlannerParams params_;
+  double required_m_;
+};
+
+double seconds(std::chrono::steady_clock::duration d)
+{
+  return std::chrono::duration<double>(d).count();
+}
+
+}  // namespace
+
+DubinsSegment planDubinsSegment(const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to,
+                                double start_time_s, double time_budget_s,
+                                const PlanningBox& box, const std::vector<CorridorStrip>& strips,
+                                const std::vector<CircularObstacle>& obstacles,
+                                const LocalPlannerParams& params)
+{
+  initOmplOnce(params.seed);
+  const auto t0 = std::chrono::steady_clock::now();
+  DubinsSegment out;
+
+  auto space = std::make_shared<ob::DubinsStateSpace>(params.turning_radius_m);
+  ob::RealVectorBounds bounds(2);
+  bounds.low[0] = box.min_x_m;
+  bounds.low[1] = box.min_y_m;
+  bounds.high[0] = box.max_x_m;
+  bounds.high[1] = box.max_y_m;
+  space->setBounds(bounds);
+  const unsigned seed = params.seed;
+  space->setStateSamplerAllocator([seed](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<SeededSe2Sampler>(s, seed);
+  });
+
+  og::SimpleSetup setup(space);
+  const ob::SpaceInformationPtr& si = setup.getSpaceInformation();
+  setup.setStateValidityChecker(
+      std::make_shared<ClearanceChecker>(si, from, start_time_s, strips, obstacles, params));
+  si->setStateValidityCheckingResolution(kCheckStep_m / space->getMaximumExtent());
+  auto planner = std::make_shared<og::RRTConnect>(si);
+  // Long extensions rarely fit a corridor a few robot widths wide: keep them short.
+  planner->setRange(kRange_m);
+  setup.setPlanner(planner);
+
+  ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+  start->setXY(from.x, from.y);
+  start->setYaw(from.phi);
+  goal->setXY(to.x, to.y);
+  goal->setYaw(to.phi);
+  setup.setStartAndGoalStates(start, goal);
+
+  const ob::PlannerStatus status = setup.solve(time_budget_s);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    out.detail = std::string("OMPL found no exact solution (") + status.asString() + ")";
+    return out;
+  }
+  const double left_s = time_budget_s - seconds(std::chrono::steady_clock::now() - t0);
+  if (left_s > 0.0) setup.simplifySolution(left_s);
+
+  og::PathGeometric path = setup.getSolutionPath();
+  const unsigned count = static_cast<unsigned>(
+      std::max(2.0, std::ceil(path.length() / params.interpolation_step_m) + 1.0));
+  path.interpolate(count);
+  out.poses.reserve(path.getStateCount());
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    const auto* s = path.getState(i)->as<ob::SE2StateSpace::StateType>();
+    out.poses.emplace_back(s->getX(), s->getY(), s->getYaw());
+  }
+  out.found = true;
+  return out;
+}
+
+}  // namespace rfid_stereo_nav::core

@@ -1,0 +1,273 @@
+// Local avoidance in the paper's corridor: around a chair on the route (paper Fig. 21) for many
+// seeds, with clearance, curvature and the rejoin checked from the returned poses by the
+// test's own geometry; a blocked corridor, a start or goal inside an obstacle, bad parameters;
+// a walking person, and stillValid once the person steps onto the plan.
+#include "rfid_stereo_nav/core/planning/local_planner.h"
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+using namespace rfid_stereo_nav::core;
+using mrpt::math::TPose2D;
+
+namespace
+{
+
+constexpr double kHalfWidth_m = 1.165;  // maps/corridor.world.yaml
+const std::vector<CorridorStrip> kCorridor{
+    {PathPoint{-1.0, 0.0}, PathPoint{16.0, 0.0}, kHalfWidth_m}};
+const std::vector<PathPoint> kRoute{{0.0, 0.0}, {10.0, 0.0}};
+const TPose2D kStart(0.0, 0.0, 0.0);
+
+CircularObstacle chair(double x, double y, double r_err)
+{
+  CircularObstacle c;
+  c.id = "chair";
+  c.x_m = x;
+  c.y_m = y;
+  c.radius_m = 0.32;
+  c.position_error_m = r_err;
+  return c;
+}
+
+double wrap(double a)
+{
+  return std::atan2(std::sin(a), std::cos(a));
+}
+
+/**
+ * Smallest clearance along the polyline through @p path, sampled every 5 mm: to the corridor's
+ * long walls (its ends are far from the route) and to each obstacle where it is when the robot
+ * gets there at @p speed_mps. Written independently of the library's geometry.
+ */
+double sampledClearance(const std::vector<TPose2D>& path,
+                        const std::vector<CircularObstacle>& obstacles, double speed_mps)
+{
+  double best = 1e9, arc = 0.0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double dx = path[i + 1].x - path[i].x, dy = path[i + 1].y - path[i].y;
+    const double len = std::hypot(dx, dy);
+    const int n = std::max(1, static_cast<int>(std::ceil(len / 0.005)));
+    for (int k = 0; k <= n; ++k) {
+      const double f = static_cast<double>(k) / n;
+      const double x = path[i].x + f * dx, y = path[i].y + f * dy;
+      const double t = (arc + f * len) / speed_mps;
+      best = std::min(best, kHalfWidth_m - std::abs(y));
+      if (x < -1.0 || x > 16.0) best = -1.0;
+      for (const CircularObstacle& o : obstacles) {
+        const double ox = o.x_m + o.vx_mps * t, oy = o.y_m + o.vy_mps * t;
+        best = std::min(best, std::hypot(x - ox, y - oy) - o.radius_m - o.position_error_m);
+      }
+    }
+    arc += len;
+  }
+  return best;
+}
+
+/// Largest |dphi / ds| between consecutive poses [1/m], and the largest angle between a pose's
+/// heading and the direction to the next pose [rad] (forward driving, no jumps).
+struct Shape
+{
+  double max_curvature = 0.0;
+  double max_heading_offset_rad = 0.0;
+};
+
+Shape shapeOf(const std::vector<TPose2D>& path)
+{
+  Shape s;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+    const double dx = path[i + 1].x - path[i].x, dy = path[i + 1].y - path[i].y;
+    const double ds = std::hypot(dx, dy);
+    if (ds < 1e-9) continue;
+    s.max_curvature = std::max(s.max_curvature, std::abs(wrap(path[i + 1].phi - path[i].phi)) / ds);
+    s.max_heading_offset_rad =
+        std::max(s.max_heading_offset_rad, std::abs(wrap(std::atan2(dy, dx) - path[i].phi)));
+  }
+  return s;
+}
+
+/// Index of the first pose from which the path stays on the route (y = 0) to its end.
+std::size_t rejoinIndex(const std::vector<TPose2D>& path)
+{
+  std::size_t i = path.size();
+  while (i > 0 && std::abs(path[i - 1].y) < 1e-6) --i;
+  return i;
+}
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+TEST(LocalPlanner, ChairWellOffTheRoutePassesDirectly)
+{
+  const LocalPlannerParams params;
+  const LocalPlanResult r =
+      planAroundObstacles(kStart, kRoute, kCorridor, {chair(5.0, 0.9, 0.02)}, params);
+  ASSERT_EQ(r.status, LocalPlanResult::kDirect) << r.detail;
+  ASSERT_EQ(r.path.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.path.back().x, 10.0);
+  EXPECT_GE(sampledClearance(r.path, {chair(5.0, 0.9, 0.02)}, params.nominal_speed_mps), 0.3);
+}
+
+TEST(LocalPlanner, PlansAroundAChairOnTheRouteForEverySeed)
+{
+  LocalPlannerParams params;
+  const double required = params.robot_radius_m + params.clearance_margin_m;
+  const double max_curvature = 1.0 / params.turning_radius_m;
+  std::vector<double> times_ms;
+  double worst_clearance = 1e9, worst_curvature = 0.0;
+  for (const double y_c : {0.0, 0.3, -0.3}) {
+    for (const double r_err : {0.02, 0.08, 0.15}) {
+      const std::vector<CircularObstacle> obstacles{chair(5.0, y_c, r_err)};
+      const double R = 0.32 + r_err;
+      for (unsigned seed = 1; seed <= 20; ++seed) {
+        params.seed = seed;
+        const LocalPlanResult r = planAroundObstacles(kStart, kRoute, kCorridor, obstacles, params);
+        SCOPED_TRACE("y_c " + std::to_string(y_c) + " r_err " + std::to_string(r_err) +
+                     " seed " + std::to_string(seed));
+        ASSERT_EQ(r.status, LocalPlanResult::kPlanned) << toString(r.status) << ": " << r.detail;
+        times_ms.push_back(1e3 * r.planning_time_s);
+        ASSERT_GE(r.path.size(), 3u);
+        EXPECT_NEAR(r.path.front().x, 0.0, 1e-9);
+        EXPECT_NEAR(r.path.back().x, 10.0, 1e-9);
+        EXPECT_NEAR(r.path.back().y, 0.0, 1e-9);
+        const double c = sampledClearance(r.path, obstacles, params.nominal_speed_mps);
+        EXPECT_GE(c, required);
+        worst_clearance = std::min(worst_clearance, c);
+        const Shape shape = shapeOf(r.path);
+        // Chords of 5 cm on a 0.3 m arc: finite differences overestimate by < 1 %.
+        EXPECT_LE(shape.max_curvature, 1.02 * max_curvature);
+        EXPECT_LT(shape.max_heading_offset_rad, 0.15);
+        worst_curvature = std::max(worst_curvature, shape.max_curvature);
+        // Back on the route past the chair's circle, and it leaves the route before it.
+        const std::size_t rejoin = rejoinIndex(r.path);
+        ASSERT_LT(rejoin, r.path.size());
+        EXPECT_GT(r.path[rejoin].x, 5.0 + R);
+        EXPECT_GT(rejoin, 1u);
+      }
+    }
+  }
+  std::cout << "[ local plans ] " << times_ms.size() << " plans, median planning time "
+            << median(times_ms) << " ms, worst clearance " << worst_clearance
+            << " m, worst curvature " << worst_curvature << " 1/m\n";
+}
+
+TEST(LocalPlanner, TwoChairsOnTheRoute)
+{
+  LocalPlannerParams params;
+  const std::vector<CircularObstacle> obstacles{chair(3.0, 0.3, 0.05), chair(7.0, -0.3, 0.05)};
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    params.seed = seed;
+    const LocalPlanResult r = planAroundObstacles(kStart, kRoute, kCorridor, obstacles, params);
+    ASSERT_EQ(r.status, LocalPlanResult::kPlanned) << r.detail;
+    EXPECT_GE(sampledClearance(r.path, obstacles, params.nominal_speed_mps), 0.3);
+    EXPECT_NEAR(r.path.back().x, 10.0, 1e-9);
+  }
+}
+
+TEST(LocalPlanner, BlockedCorridorStopsWithoutAPath)
+{
+  // R = 1.0 + 0.1 leaves 0.065 m at either wall: no room for a 0.25 m robot.
+  CircularObstacle wide = chair(5.0, 0.0, 0.1);
+  wide.radius_m = 1.0;
+  const LocalPlanResult r =
+      planAroundObstacles(kStart, kRoute, kCorridor, {wide}, LocalPlannerParams{});
+  EXPECT_EQ(r.status, LocalPlanResult::kNoRoute);
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_NE(r.detail.find("chair"), std::string::npos) << r.detail;
+}
+
+TEST(LocalPlanner, StartOrGoalInsideAnObstacle)
+{
+  const LocalPlannerParams params;
+  LocalPlanResult r =
+      planAroundObstacles(kStart, kRoute, kCorridor, {chair(0.1, 0.0, 0.05)}, params);
+  EXPECT_EQ(r.status, LocalPlanResult::kStartInCollision);
+  EXPECT_TRUE(r.path.empty());
+  r = planAroundObstacles(kStart, kRoute, kCorridor, {chair(10.2, 0.0, 0.05)}, params);
+  EXPECT_EQ(r.status, LocalPlanResult::kGoalInCollision);
+  EXPECT_TRUE(r.path.empty());
+  // Outside the corridor is a collision with the wall.
+  r = planAroundObstacles(TPose2D(3.0, 1.1, 0.0), kRoute, kCorridor, {}, params);
+  EXPECT_EQ(r.status, LocalPlanResult::kStartInCollision);
+}
+
+TEST(LocalPlanner, BadParametersAndInput)
+{
+  LocalPlannerParams params;
+  params.robot_radius_m = 0.0;
+  EXPECT_THROW(params.validate(), ConfigError);
+  params = LocalPlannerParams{};
+  params.turning_radius_m = std::nan("");
+  EXPECT_THROW(planAroundObstacles(kStart, kRoute, kCorridor, {}, params), ConfigError);
+  params = LocalPlannerParams{};
+  params.planning_time_s = -0.1;
+  EXPECT_THROW(planAroundObstacles(kStart, kRoute, kCorridor, {}, params), ConfigError);
+  params = LocalPlannerParams{};
+  params.clearance_margin_m = -0.01;
+  EXPECT_THROW(stillValid({kStart}, {}, kCorridor, params), ConfigError);
+
+  params = LocalPlannerParams{};
+  EXPECT_EQ(planAroundObstacles(kStart, {}, kCorridor, {}, params).status,
+            LocalPlanResult::kBadInput);
+  EXPECT_EQ(planAroundObstacles(kStart, kRoute, {}, {}, params).status,
+            LocalPlanResult::kBadInput);
+  EXPECT_EQ(planAroundObstacles(kStart, kRoute, kCorridor, {chair(5, 0, -1.0)}, params).status,
+            LocalPlanResult::kBadInput);
+  const LocalPlanResult r =
+      planAroundObstacles(kStart, {{1.0, 0.0}, {std::nan(""), 0.0}}, kCorridor, {}, params);
+  EXPECT_EQ(r.status, LocalPlanResult::kBadInput);
+  EXPECT_NE(r.detail.find("route point 1"), std::string::npos);
+}
+
+TEST(LocalPlanner, WalkingPersonCrossingTheRoute)
+{
+  // The person crosses at x = 4 and is on the route (y = 0) at 10 s, just when the robot
+  // (0.4 m/s) would get there.
+  CircularObstacle person;
+  person.id = "person";
+  person.x_m = 4.0;
+  person.y_m = -1.0;
+  person.vy_mps = 0.1;
+  person.radius_m = 0.25;
+  person.position_error_m = 0.05;
+  LocalPlannerParams params;
+  ASSERT_FALSE(pathPassesDirectly(kRoute, kCorridor, {person}, params.sweep()));
+
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    params.seed = seed;
+    const LocalPlanResult r = planAroundObstacles(kStart, kRoute, kCorridor, {person}, params);
+    ASSERT_EQ(r.status, LocalPlanResult::kPlanned) << "seed " << seed << ": " << r.detail;
+    EXPECT_GE(sampledClearance(r.path, {person}, params.nominal_speed_mps), 0.3) << seed;
+    ASSERT_TRUE(stillValid(r.path, {person}, kCorridor, params));
+
+    // Later the person is seen standing on the local route ahead of the robot: replan.
+    const std::size_t here = r.path.size() / 8;
+    const std::vector<TPose2D> remaining(r.path.begin() + here, r.path.end());
+    const std::size_t ahead = rejoinIndex(r.path) / 2;
+    ASSERT_GT(ahead, here);
+    CircularObstacle on_path = person;
+    on_path.x_m = r.path[ahead].x;
+    on_path.y_m = r.path[ahead].y;
+    on_path.vy_mps = 0.0;
+    EXPECT_FALSE(stillValid(remaining, {on_path}, kCorridor, params)) << seed;
+    // ... or still walking, so that it gets there just when the robot does.
+    double arc_m = 0.0;
+    for (std::size_t i = here + 1; i <= ahead; ++i) {
+      arc_m += std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y);
+    }
+    CircularObstacle walking = on_path;
+    walking.vx_mps = -0.3;
+    walking.x_m = on_path.x_m + 0.3 * arc_m / params.nominal_speed_mps;
+    EXPECT_FALSE(stillValid(remaining, {walking}, kCorridor, params)) << seed;
+  }
+}
