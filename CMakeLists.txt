@@ -156,6 +156,7 @@ rsn_strict(rfid_stereo_nav_core_nav)
 find_package(ompl REQUIRED)
 add_library(rfid_stereo_nav_core_planning
   src/core/planning/avoidance_geometry.cpp
+  src/core/planning/dubins_curve.cpp
   src/core/planning/dubins_segment.cpp
   src/core/planning/local_planner.cpp)
 target_include_directories(rfid_stereo_nav_core_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
@@ -278,7 +279,7 @@ if(CATKIN_ENABLE_TESTING)
     rsn_strict(${t}_test)
   endforeach()
 
-  foreach(t avoidance_geometry local_planner)
+  foreach(t avoidance_geometry dubins_curve local_planner)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_planning ${GTEST_MAIN_LIBRARIES})
     rsn_strict(${t}_test)

@@ -1,8 +1,10 @@
 #include "rfid_stereo_nav/core/planning/dubins_segment.h"
 
+#include "rfid_stereo_nav/core/planning/dubins_curve.h"
+
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/StateValidityChecker.h>
-#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/util/Console.h>
@@ -42,6 +44,57 @@ void initOmplOnce(unsigned seed)
     ompl::RNG::setSeed(seed);
   });
 }
+
+mrpt::math::TPose2D poseOf(const ob::State* state)
+{
+  const auto* s = state->as<ob::SE2StateSpace::StateType>();
+  return {s->getX(), s->getY(), s->getYaw()};
+}
+
+/// SE(2) where the way from one state to another is the shortest Dubins curve (forward only,
+/// curvature <= 1 / turning radius). ompl::base::DubinsStateSpace does the same, but its
+/// Debian build aborts on an internal assertion for nearly aligned states far apart.
+class ForwardDubinsSpace : public ob::SE2StateSpace
+{
+ public:
+  explicit ForwardDubinsSpace(double turning_radius_m) : turning_radius_m_(turning_radius_m)
+  {
+    setName("ForwardDubins" + getName());
+  }
+
+  bool isMetricSpace() const override { return false; }
+  bool hasSymmetricDistance() const override { return false; }
+  bool hasSymmetricInterpolate() const override { return false; }
+
+  double distance(const ob::State* a, const ob::State* b) const override
+  {
+    return shortestDubinsCurve(poseOf(a), poseOf(b), turning_radius_m_).length_m();
+  }
+
+  void interpolate(const ob::State* from, const ob::State* to, double t,
+                   ob::State* state) const override
+  {
+    if (t >= 1.0) {
+      copyState(state, to);
+      return;
+    }
+    const mrpt::math::TPose2D a = poseOf(from);
+    const DubinsCurve curve = shortestDubinsCurve(a, poseOf(to), turning_radius_m_);
+    const mrpt::math::TPose2D p = dubinsPoseAt(a, curve, t * curve.length_m());
+    auto* s = state->as<ob::SE2StateSpace::StateType>();
+    s->setXY(p.x, p.y);
+    s->setYaw(p.phi);
+  }
+
+  /// Checks along the curve every kCheckStep_m, not along the straight line and the angle.
+  unsigned int validSegmentCount(const ob::State* a, const ob::State* b) const override
+  {
+    return std::max(1u, static_cast<unsigned int>(std::ceil(distance(a, b) / kCheckStep_m)));
+  }
+
+ private:
+  double turning_radius_m_;
+};
 
 /// Uniform SE(2) samples from a generator seeded per plan, so that the search does not depend
 /// on how many plans ran before in the process.
@@ -145,7 +198,7 @@ DubinsSegment planDubinsSegment(const mrpt::math::TPose2D& from, const mrpt::mat
   const auto t0 = std::chrono::steady_clock::now();
   DubinsSegment out;
 
-  auto space = std::make_shared<ob::DubinsStateSpace>(params.turning_radius_m);
+  auto space = std::make_shared<ForwardDubinsSpace>(params.turning_radius_m);
   ob::RealVectorBounds bounds(2);
   bounds.low[0] = box.min_x_m;
   bounds.low[1] = box.min_y_m;

@@ -35,10 +35,11 @@ struct LocalPlannerParams
    */
   double prediction_slack_s = 2.0;
   /**
-   * Seed of OMPL's random numbers. OMPL allows one global seed per process: the first plan
-   * sets it (ompl::RNG::setSeed) and later values are ignored for that; the planner's own
-   * sampler is seeded with this value on every call, so a plan is reproducible given the seed
-   * as long as the search ends before planning_time_s.
+   * Seed of the search's random samples, used on every call. OMPL's process-wide generator
+   * (which the path shortening draws from) accepts one seed per process, before any generator
+   * exists: the first plan sets it to this value (ompl::RNG::setSeed, once) and later values
+   * are ignored there. So plans repeat exactly only for the same sequence of calls in a fresh
+   * process, and only when no time limit cuts the search or the shortening short.
    */
   unsigned seed = 1;
 
