@@ -6,7 +6,7 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -31,8 +31,12 @@ namespace og = ompl::geometric;
 constexpr double kDiscretisationPad_m = 0.01;
 /// Spacing of the validity checks along a motion [m].
 constexpr double kCheckStep_m = 0.02;
-/// Longest tree extension of RRTConnect [m].
+/// Longest tree extension [m].
 constexpr double kRange_m = 1.0;
+/// Share of extensions towards the goal. A single forward tree (RRT) rather than RRTConnect:
+/// with Dubins curves RRTConnect's connect step can advance forever without checking the
+/// time limit (the distance to its target need not shrink along a curve).
+constexpr double kGoalBias = 0.2;
 
 /// OMPL's global seed may be set only once and before any random generator exists; its log
 /// output goes to the console: both are process-wide, so both are set once here.
@@ -215,7 +219,8 @@ DubinsSegment planDubinsSegment(const mrpt::math::TPose2D& from, const mrpt::mat
   setup.setStateValidityChecker(
       std::make_shared<ClearanceChecker>(si, from, start_time_s, strips, obstacles, params));
   si->setStateValidityCheckingResolution(kCheckStep_m / space->getMaximumExtent());
-  auto planner = std::make_shared<og::RRTConnect>(si);
+  auto planner = std::make_shared<og::RRT>(si);
+  planner->setGoalBias(kGoalBias);
   // Long extensions rarely fit a corridor a few robot widths wide: keep them short.
   planner->setRange(kRange_m);
   setup.setPlanner(planner);

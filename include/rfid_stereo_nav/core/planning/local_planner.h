@@ -80,7 +80,7 @@ const char* toString(LocalPlanResult::Status status);
  * The path from @p start along @p route (the global route from the current position on, map
  * frame) that keeps clear of @p obstacles inside @p strips. The route is followed directly when
  * it passes; otherwise around each blocking obstacle in turn a Dubins route is planned (OMPL
- * RRTConnect, shortened, time-bounded) to a rejoin point rejoin_distance_m past its avoidance
+ * RRT, shortened, time-bounded) to a rejoin point rejoin_distance_m past its avoidance
  * circle (moved further along while that point is blocked). Call again with new obstacle
  * positions to replan (people walk). Throws ConfigError for bad @p params only.
  */
