@@ -33,8 +33,8 @@ struct DubinsSegment
  * shortens the path, all within @p time_budget_s of wall-clock time. A state is valid when its
  * clearance (walls, obstacles) is at least robot_radius_m + clearance_margin_m plus a small pad
  * for the checks' discretisation; a moving obstacle counts with the capsule it sweeps over
- * [t, t + prediction_slack_s], t the earliest time the robot can be there (@p start_time_s + straight-line distance / nominal_speed_mps).
- * The caller verifies the result.
+ * [t, t + prediction_slack_s], t the earliest time the robot can be there (@p start_time_s +
+ * straight-line distance / nominal_speed_mps). The caller verifies the result.
  */
 DubinsSegment planDubinsSegment(const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to,
                                 double start_time_s, double time_budget_s,
