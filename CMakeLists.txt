@@ -161,6 +161,18 @@ add_library(rfid_stereo_nav_core_nav
 target_link_libraries(rfid_stereo_nav_core_nav PUBLIC rfid_stereo_nav_core_base mrpt::math)
 rsn_strict(rfid_stereo_nav_core_nav)
 
+# Local obstacle avoidance (issue 6): the only core library that needs OMPL.
+find_package(ompl REQUIRED)
+add_library(rfid_stereo_nav_core_planning
+  src/core/planning/avoidance_geometry.cpp
+  src/core/planning/dubins_curve.cpp
+  src/core/planning/dubins_segment.cpp
+  src/core/planning/local_planner.cpp)
+target_include_directories(rfid_stereo_nav_core_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(rfid_stereo_nav_core_planning PUBLIC rfid_stereo_nav_core_nav
+  ${OMPL_LIBRARIES})
+rsn_strict(rfid_stereo_nav_core_planning)
+
 # ---------------------------------------------------------------- ros tier
 add_library(rfid_stereo_nav_ros
   src/ros/conversions.cpp
@@ -232,13 +244,9 @@ if(benchmark_FOUND)
   rsn_strict(perception_bench)
   rsn_strict(rfid_bench)
   # Navigation: one executable from several files (routes, poses, avoidance).
-  add_executable(navigation_bench bench/route_bench.cpp bench/pose_bench.cpp)
-  if(TARGET benchmark::benchmark_main)
-    target_link_libraries(navigation_bench rfid_stereo_nav_core_nav benchmark::benchmark_main)
-  else()
-    target_link_libraries(navigation_bench rfid_stereo_nav_core_nav benchmark::benchmark)
-    target_compile_definitions(navigation_bench PRIVATE RSN_BENCHMARK_OWN_MAIN)
-  endif()
+  add_executable(navigation_bench bench/route_bench.cpp bench/pose_bench.cpp
+    bench/avoidance_bench.cpp)
+  target_link_libraries(navigation_bench rfid_stereo_nav_core_planning benchmark::benchmark_main)
   target_compile_definitions(navigation_bench PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rsn_strict(navigation_bench)
 endif()
@@ -291,6 +299,12 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(landmark_detector_test landmark_detect)
   target_compile_definitions(landmark_detector_test PRIVATE
     RSN_LANDMARK_DETECT="$<TARGET_FILE:landmark_detect>")
+
+  foreach(t avoidance_geometry dubins_curve local_planner)
+    catkin_add_gtest(${t}_test test/unit/${t}_test.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    target_link_libraries(${t}_test rfid_stereo_nav_core_planning ${GTEST_MAIN_LIBRARIES})
+    rsn_strict(${t}_test)
+  endforeach()
 
   # Real data, fetched into the build folder by scripts/fetch_middlebury.
   catkin_add_gtest(middlebury_test test/unit/middlebury_test.cpp)
