@@ -144,6 +144,7 @@ add_library(rfid_stereo_nav_core_perception
   src/core/perception/person_detector.cpp
   src/core/perception/region_of_interest.cpp
   src/core/perception/roi_depth.cpp
+  src/core/perception/search_region.cpp
   src/core/perception/stereo_matcher.cpp)
 target_include_directories(rfid_stereo_nav_core_perception SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(rfid_stereo_nav_core_perception PUBLIC rfid_stereo_nav_core_drivers
@@ -167,11 +168,28 @@ add_library(rfid_stereo_nav_core_planning
   src/core/planning/avoidance_geometry.cpp
   src/core/planning/dubins_curve.cpp
   src/core/planning/dubins_segment.cpp
-  src/core/planning/local_planner.cpp)
+  src/core/planning/local_planner.cpp
+  src/core/planning/navigator_config.cpp)
 target_include_directories(rfid_stereo_nav_core_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(rfid_stereo_nav_core_planning PUBLIC rfid_stereo_nav_core_nav
   ${OMPL_LIBRARIES})
 rsn_strict(rfid_stereo_nav_core_planning)
+
+# Landmark localization: markers (perception) into poses (nav), fused with odometry.
+add_library(rfid_stereo_nav_core_localization
+  src/core/localization/landmark_localizer.cpp
+  src/core/localization/landmark_localizer_config.cpp
+  src/core/localization/landmark_observations.cpp)
+target_link_libraries(rfid_stereo_nav_core_localization PUBLIC rfid_stereo_nav_core_perception
+  rfid_stereo_nav_core_nav)
+rsn_strict(rfid_stereo_nav_core_localization)
+
+# The closed-loop navigation trial (issue 6's evaluation): everything together, in simulation.
+add_library(rfid_stereo_nav_core_eval_navigation src/core/eval/navigation_trial.cpp)
+target_link_libraries(rfid_stereo_nav_core_eval_navigation PUBLIC
+  rfid_stereo_nav_core_localization rfid_stereo_nav_core_planning rfid_stereo_nav_core_render
+  rfid_stereo_nav_core_eval)
+rsn_strict(rfid_stereo_nav_core_eval_navigation)
 
 # ---------------------------------------------------------------- ros tier
 add_library(rfid_stereo_nav_ros
@@ -197,6 +215,7 @@ add_library(rfid_stereo_nav_nodelets
   src/nodelets/tag_localizer_nodelet.cpp
   src/nodelets/waypoint_follower_nodelet.cpp)
 target_link_libraries(rfid_stereo_nav_nodelets PUBLIC rfid_stereo_nav_ros rfid_stereo_nav_core_nav
+  rfid_stereo_nav_core_planning rfid_stereo_nav_core_localization
   ${catkin_LIBRARIES})
 rsn_strict(rfid_stereo_nav_nodelets)
 
@@ -220,6 +239,7 @@ rsn_tool(eval_perception rfid_stereo_nav_core_perception rfid_stereo_nav_core_re
 rsn_tool(train_person_model rfid_stereo_nav_core_perception rfid_stereo_nav_core_render)
 rsn_tool(evaluator rfid_stereo_nav_core_eval rfid_stereo_nav_ros)
 rsn_tool(go_to_node rfid_stereo_nav_ros)
+rsn_tool(eval_navigation rfid_stereo_nav_core_eval_navigation)
 add_dependencies(go_to_node ${PROJECT_NAME}_generate_messages_cpp)
 add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -267,7 +287,8 @@ if(CATKIN_ENABLE_TESTING)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_sim rfid_stereo_nav_core_base
       rfid_stereo_nav_core_eval rfid_stereo_nav_core_render rfid_stereo_nav_core_nav
-      rfid_stereo_nav_core_perception ${GTEST_MAIN_LIBRARIES})
+      rfid_stereo_nav_core_perception rfid_stereo_nav_core_eval_navigation
+      ${GTEST_MAIN_LIBRARIES})
     target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rsn_strict(${t}_test)
     list(APPEND RSN_CORE_TEST_TARGETS ${t}_test)
@@ -303,6 +324,13 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t avoidance_geometry dubins_curve local_planner)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_planning ${GTEST_MAIN_LIBRARIES})
+    rsn_strict(${t}_test)
+  endforeach()
+
+  foreach(t landmark_localizer navigation_trial)
+    catkin_add_gtest(${t}_test test/unit/${t}_test.cpp)
+    target_link_libraries(${t}_test rfid_stereo_nav_core_eval_navigation ${GTEST_MAIN_LIBRARIES})
+    target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rsn_strict(${t}_test)
   endforeach()
 

@@ -1,11 +1,36 @@
-# The navigator nodelet (src/nodelets/navigator_nodelet.cpp): the go_to_node action.
+# navigator: the go_to_node action (src/nodelets/navigator_nodelet.cpp, core/planning/
+# navigator_config.h); scripts/eval navigation runs the same file. Units are in the key names.
+# Every key is optional; an unknown key is an error (typos fail loudly).
+
 rate_hz: 20.0               # control rate [Hz]
-speed_mps: 0.4              # cruising speed [m/s]
-lookahead_m: 0.6            # pure pursuit: distance to the pursued point along the path [m]
-goal_tolerance_m: 0.15      # arrived within this of the goal node [m]
-max_angular_radps: 1.0      # [rad/s]
-max_start_distance_m: 3.0   # a route starts from the nearest node, at most this far [m]
-node_pass_distance_m: 1.5   # a node is passed when crossed at most this far from it [m]
+planning_rate_hz: 5.0       # the path ahead checked against the known obstacles [Hz]
 pose_timeout_s: 1.0         # stop when the map -> base_link pose is older than this [s]
+obstacle_timeout_s: 30.0    # an obstacle not re-estimated for this long is forgotten [s]
+person_timeout_s: 3.0       # a person is predicted on from their last sighting this long [s]
+max_blocked_s: 30.0         # abort when no safe route exists this long (stopped meanwhile) [s]
+max_obstacle_area_m2: 2.0   # obstacles with a larger 90% credible region are not yet avoided [m^2]
 frame: map
 base_frame: base_link
+
+route:                      # following the route through the nodes (pure pursuit)
+  speed_mps: 0.4            # cruising speed [m/s]
+  lookahead_m: 0.6          # distance to the pursued point along the path [m]
+  goal_tolerance_m: 0.15    # arrived within this of the goal node [m]
+  max_angular_radps: 1.0    # [rad/s]
+  slow_down_distance_m: 0.8 # speed falls to 0 over the last metres [m]
+  turn_in_place_rad: 1.2    # turn on the spot when the pursued point is further off [rad]
+  max_start_distance_m: 3.0 # a route starts from the nearest node, at most this far [m]
+  node_pass_distance_m: 1.5 # a node is passed when crossed at most this far from it [m]
+
+avoidance:                  # paper section 5: R = r + r_err, local routes with OMPL
+  robot_radius_m: 0.30      # the robot's disc (launch/config/simulator.yaml: robot_radius_m) [m]
+  # Kept beyond the disc from walls and avoidance circles [m]: more than the 5 cm the
+  # evaluation asks for, because pure pursuit cuts corners and the pose is off by centimetres.
+  clearance_margin_m: 0.10
+  turning_radius_m: 0.3     # smallest radius of the Dubins curves [m]
+  planning_time_s: 0.05     # wall-clock budget of one local plan [s]
+  rejoin_distance_m: 1.0    # the local route rejoins the route this far past the circle [m]
+  interpolation_step_m: 0.05 # spacing of the local route's poses [m]
+  nominal_speed_mps: 0.4    # to predict where walking people are when the robot gets there [m/s]
+  prediction_slack_s: 2.0   # a person is kept out of where they walk this long after [s]
+  seed: 1                   # OMPL's random numbers

@@ -6,6 +6,6 @@
   <node pkg="nodelet" type="nodelet" name="navigator"
         args="load rfid_stereo_nav/navigator $(arg manager)" required="true">
     <param name="map_file" value="$(find rfid_stereo_nav)/maps/$(arg map).topo.yaml"/>
-    <rosparam command="load" file="$(find rfid_stereo_nav)/launch/config/navigator.yaml"/>
+    <param name="config_file" value="$(find rfid_stereo_nav)/launch/config/navigator.yaml"/>
   </node>
 </launch>

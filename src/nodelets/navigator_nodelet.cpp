@@ -8,16 +8,13 @@
 //             navigation/graph (visualization_msgs/MarkerArray, latched: nodes, edges, the
 //             route's edges in green)
 // Reads TF:   ~frame -> ~base_frame (default map -> base_link)
-// Parameters: ~map_file (maps/*.topo.yaml, required), ~rate_hz (control rate, 20 Hz),
-//             ~speed_mps (0.4), ~lookahead_m (0.6), ~goal_tolerance_m (0.15),
-//             ~max_angular_radps (1.0), ~max_start_distance_m (nearest node at most this far
-//             from the robot to start a route, 3.0 m), ~node_pass_distance_m (1.5 m),
-//             ~pose_timeout_s (stop when the pose is older than this, 1.0 s),
-//             ~frame (map), ~base_frame (base_link)
+// Parameters: ~map_file (maps/*.topo.yaml, required), ~config_file (launch/config/
+//             navigator.yaml's format, required: rates, frames, route following)
 
 #include "rfid_stereo_nav/GoToNodeAction.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/nav/route_navigator.h"
+#include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/navigation_conversions.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
@@ -48,25 +45,18 @@ class NavigatorNodelet : public nodelet::Nodelet
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     const std::string map_file =
         requireStringParam(pnh, getName(), "map_file", "the topological map (maps/*.topo.yaml)");
-    core::RouteNavigatorParams p;
-    pnh.param("speed_mps", p.tracker.speed_mps, p.tracker.speed_mps);
-    pnh.param("lookahead_m", p.tracker.lookahead_m, p.tracker.lookahead_m);
-    pnh.param("goal_tolerance_m", p.tracker.goal_tolerance_m, p.tracker.goal_tolerance_m);
-    pnh.param("max_angular_radps", p.tracker.max_angular_radps, p.tracker.max_angular_radps);
-    pnh.param("max_start_distance_m", p.max_start_distance_m, p.max_start_distance_m);
-    pnh.param("node_pass_distance_m", p.node_pass_distance_m, p.node_pass_distance_m);
-    double rate_hz = 20.0;
-    pnh.param("rate_hz", rate_hz, rate_hz);
-    pnh.param("pose_timeout_s", pose_timeout_s_, 1.0);
-    pnh.param<std::string>("frame", frame_, "map");
-    pnh.param<std::string>("base_frame", base_frame_, "base_link");
+    const std::string config_file =
+        requireStringParam(pnh, getName(), "config_file", "give a navigator.yaml");
     try {
-      if (!(rate_hz > 0.0)) throw core::ConfigError("~rate_hz must be > 0");
-      if (!(pose_timeout_s_ > 0.0)) throw core::ConfigError("~pose_timeout_s must be > 0");
-      navigator_ = std::make_unique<core::RouteNavigator>(core::loadTopologicalMap(map_file), p);
+      config_ = core::loadNavigatorConfig(config_file);
+      navigator_ =
+          std::make_unique<core::RouteNavigator>(core::loadTopologicalMap(map_file), config_.route);
     } catch (const core::ConfigError& e) {
       failStartup(getName(), e.what());
     }
+    frame_ = config_.frame;
+    base_frame_ = config_.base_frame;
+    pose_timeout_s_ = config_.pose_timeout_s;
 
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     route_pub_ = nh.advertise<nav_msgs::Path>("navigation/route", 1, true);
@@ -77,7 +67,8 @@ class NavigatorNodelet : public nodelet::Nodelet
     server_->registerGoalCallback([this] { onGoal(); });
     server_->registerPreemptCallback([this] { onPreempt(); });
     server_->start();
-    timer_ = nh.createTimer(ros::Duration(1.0 / rate_hz), &NavigatorNodelet::onTimer, this);
+    timer_ =
+        nh.createTimer(ros::Duration(1.0 / config_.rate_hz), &NavigatorNodelet::onTimer, this);
   }
 
   /// The robot's pose in the map, or nothing (and a warning) when TF has none or a stale one.
@@ -195,6 +186,7 @@ class NavigatorNodelet : public nodelet::Nodelet
     return text;
   }
 
+  core::NavigatorConfig config_;
   std::unique_ptr<core::RouteNavigator> navigator_;
   std::unique_ptr<Server> server_;
   std::string frame_, base_frame_;

@@ -42,7 +42,8 @@ int main(int argc, char** argv)
 
   actionlib::SimpleActionClient<rfid_stereo_nav::GoToNodeAction> client("go_to_node", true);
   if (!client.waitForServer(ros::Duration(30.0))) {
-    std::fprintf(stderr, "go_to_node: no action server go_to_node after 30 s (is the navigator running?)\n");
+    std::fprintf(stderr,
+                 "go_to_node: no action server go_to_node after 30 s (is the navigator running?)\n");
     return 1;
   }
   rfid_stereo_nav::GoToNodeGoal goal;
@@ -54,7 +55,8 @@ int main(int argc, char** argv)
       [&last](const rfid_stereo_nav::GoToNodeFeedbackConstPtr& f) {
         std::string ahead;
         for (const std::string& n : f->remaining_route) ahead += " " + n;
-        const std::string line = "at " + f->current_node + ", ahead:" + ahead + " (" + f->state + ")";
+        const std::string line =
+            "at " + f->current_node + ", ahead:" + ahead + " (" + f->state + ")";
         if (line != last) std::printf("%s, %.1f m to go\n", line.c_str(), f->distance_remaining_m);
         std::fflush(stdout);
         last = line;

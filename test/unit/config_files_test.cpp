@@ -2,9 +2,12 @@
 #include "rfid_stereo_nav/core/base/base_driver_config.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/drivers/rfid_reader_config.h"
+#include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
 #include "rfid_stereo_nav/core/perception/perception_config.h"
 #include "rfid_stereo_nav/core/perception/person_detector.h"
+#include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
+#include "rfid_stereo_nav/core/sim/scene.h"
 #include "rfid_stereo_nav/core/sim/simulator_config.h"
 
 #include "test_helpers.h"
@@ -78,6 +81,18 @@ TEST(ConfigFiles, EveryShippedConfigLoads)
                 driver.left.amplifier.protocol.encoder_counter_param);
       EXPECT_EQ(c.robot.base.nominal.gear_ratio, driver.controller.drive.gear_ratio);
       EXPECT_EQ(c.robot.reader.fitted_antennas.size(), c.antennas.size());
+    } else if (name == "navigator.yaml") {
+      NavigatorConfig c;
+      ASSERT_NO_THROW(c = loadNavigatorConfig(f)) << f;
+      // The avoidance keeps clear of the disc the simulator and the evaluation measure.
+      const SimulatorConfig sim =
+          loadSimulatorConfig(std::string(RSN_SOURCE_DIR) + "/launch/config/simulator.yaml");
+      EXPECT_DOUBLE_EQ(c.planner.robot_radius_m, sim.robot_radius_m) << f;
+    } else if (name == "landmark_localizer.yaml") {
+      LandmarkLocalizerConfig c;
+      ASSERT_NO_THROW(c = loadLandmarkLocalizerConfig(f)) << f;
+      // The printed markers are the renderer's: 8 of the 10 cells of the tag square.
+      EXPECT_NEAR(c.localizer.markers.marker_size_m, 0.8 * kTagSquareM, 1e-6) << f;
     } else if (name == "person_model.yaml") {
       PersonModel m;
       ASSERT_NO_THROW(m = loadPersonModel(f)) << f;

@@ -119,7 +119,7 @@ TEST(ClosedFormPose, ExactBearingsRecoverThePoseBeforeTheNode)
     ASSERT_EQ(r.status, PoseStatus::kOk) << r.detail << " at " << robot.asString();
     EXPECT_LT(positionError(r.pose, robot), 1e-6) << robot.asString();
     EXPECT_LT(yawError(r.pose, robot), 1e-6) << robot.asString();
-    EXPECT_NEAR(r.corridor_width_m, 2.33, 1e-9);
+    EXPECT_NEAR(r.corridor_width_m, 2.15, 1e-9);  // the brackets hold the tags 9 cm off each wall
     EXPECT_NEAR(r.tag_spacing_m, 1.17, 1e-9);
     // The camera approaches from the side of tag 1: the root below the node's middle.
     EXPECT_LT(r.local_y_m, 0.0);
@@ -164,9 +164,9 @@ TEST(ClosedFormPose, PaperAnglesMatchTheGeometry)
   const auto dir = [&](double x, double y) { return std::atan2(y - camera.y, x - camera.x); };
   const ClosedFormResult r = closedFormPose(observe(nodeTags(), robot, mount), mount);
   ASSERT_EQ(r.status, PoseStatus::kOk);
-  EXPECT_NEAR(r.alpha_rad, dir(0.415, 1.165) - dir(1.585, 1.165), 1e-12);
-  EXPECT_NEAR(r.beta_rad, dir(1.585, -1.165) - dir(0.415, -1.165), 1e-12);
-  EXPECT_NEAR(r.delta_rad, dir(0.415, 1.165) - camera.phi, 1e-12);
+  EXPECT_NEAR(r.alpha_rad, dir(0.415, 1.075) - dir(1.585, 1.075), 1e-12);
+  EXPECT_NEAR(r.beta_rad, dir(1.585, -1.075) - dir(0.415, -1.075), 1e-12);
+  EXPECT_NEAR(r.delta_rad, dir(0.415, 1.075) - camera.phi, 1e-12);
 }
 
 TEST(ClosedFormPose, NoisyBearingsOverManySeeds)
@@ -216,7 +216,7 @@ TEST(ClosedFormPose, CameraOnTheCircleThroughAllFourTagsIsDegenerate)
 {
   // Then both inscribed-angle circles are that circle: concentric, no unique intersection.
   const CameraMount2D mount;
-  const double radius = 0.5 * std::hypot(2.33, 1.17);
+  const double radius = 0.5 * std::hypot(2.15, 1.17);
   const TPose2D camera{1.0 - radius, 0.0, 0.0};  // node A's centre is (1.0, 0)
   const TPose2D robot = composePose(camera, inversePose(mount.pose()));
   const ClosedFormResult r = closedFormPose(observe(nodeTags(), robot, mount), mount);

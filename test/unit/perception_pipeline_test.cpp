@@ -4,8 +4,12 @@
 // without one; regions behind the camera, too large posteriors and views without depth give
 // no detection and say why.
 #include "rfid_stereo_nav/core/perception/perception_pipeline.h"
+#include "rfid_stereo_nav/core/perception/roi_depth.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/sim/camera_mount.h"
 #include "rfid_stereo_nav/core/sim/perception_scenes.h"
+#include "rfid_stereo_nav/core/sim/scene.h"
+#include "rfid_stereo_nav/core/sim/world.h"
 #include "rfid_stereo_nav/core/sim/stereo_renderer.h"
 
 #include <gtest/gtest.h>
@@ -265,4 +269,28 @@ TEST(PerceptionPipeline, AnObjectFarFromItsTagsPosteriorIsSomethingElse)
   tag.posterior.mean_m = Eigen::Vector2d(v.chair.x_m + 0.1, v.chair.y_m);
   const PerceptionResult near = PerceptionPipeline(PerceptionParams{}).process(v.input, {tag});
   EXPECT_EQ(near.obstacles.size(), 1u) << toString(near.tags[0].outcome);
+}
+
+TEST(PerceptionPipeline, DisparitiesBeyondTheImagesWidthGiveNoDepthNotAThrow)
+{
+  // Something 0.17 m from the camera: disparities of about 570 px, which a 640 px image (or
+  // its half) cannot search with the search range above them. No depth there, no exception.
+  const World world = loadWorld(std::string(RSN_SOURCE_DIR) + "/maps/corridor.world.yaml");
+  StereoCameraModel cam;
+  StereoRenderer renderer(cam, RenderOptions{});
+  StereoFrame frame;
+  renderer.render(buildScene(world, 0.0), leftOpticalInMap(5.0, 0.0, 0.0), frame);
+  const PinholeCamera pinhole{cam.fx(), cam.fy(), cam.cx(), cam.cy()};
+  for (const int downscale : {1, 2}) {
+    RoiDepth d;
+    ASSERT_NO_THROW(d = depthInRoi(frame.left, frame.right, cv::Rect(200, 100, 240, 200), pinhole,
+                                   cam.baseline_m, DisparityRange{560, 128}, StereoMatcherParams{},
+                                   downscale))
+        << downscale;
+    EXPECT_EQ(cv::countNonZero(d.depth_m == d.depth_m), 0) << downscale;  // all NaN
+    // A search that fits still gives depth.
+    d = depthInRoi(frame.left, frame.right, cv::Rect(200, 100, 240, 200), pinhole,
+                   cam.baseline_m, DisparityRange{0, 64}, StereoMatcherParams{}, downscale);
+    EXPECT_GT(cv::countNonZero(d.depth_m == d.depth_m), 1000) << downscale;
+  }
 }

@@ -244,7 +244,14 @@ PerceptionResult PerceptionPipeline::process(const StereoInput& input,
   if (params_.obstacle_downscale == 1) {
     StereoMatcherParams sp = params_.stereo;
     sp.min_disparity = result.disparity_range.min_disparity;
-    sp.num_disparities = result.disparity_range.num_disparities;
+    // A region reaching very near the camera: search what the image's width allows (as
+    // depthInRoi() does); nearer points get no depth.
+    const int room = size.width - sp.block_size - 1 - sp.min_disparity;
+    if (room < 16) {
+      for (const Candidate& c : candidates) result.tags[c.index].outcome = TagOutcome::kNoDepth;
+      return result;
+    }
+    sp.num_disparities = std::min(result.disparity_range.num_disparities, room / 16 * 16);
     result.disparity_px =
         StereoMatcher(sp).computeInRoi(input.left_bgr, input.right_bgr, result.stereo_roi);
     result.depth_m = depthFromDisparity(result.disparity_px, input.camera.fx, input.baseline_m);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rfid_stereo_nav::core
@@ -45,6 +46,14 @@ RoiDepth depthInRoi(const cv::Mat& left, const cv::Mat& right, const cv::Rect& r
     cv::resize(right, r, cv::Size(), 1.0 / downscale, 1.0 / downscale, cv::INTER_AREA);
   }
   out.roi = scaledRoi(roi, downscale) & cv::Rect(0, 0, l.cols, l.rows);
+  // A region reaching very near the camera asks for disparities the image is too narrow to
+  // search: search what fits; nearer points get no depth (NaN), as outside the region.
+  const int room = l.cols - p.block_size - 1 - p.min_disparity;
+  if (room < 16) {
+    out.depth_m = cv::Mat(l.size(), CV_32FC1, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+    return out;
+  }
+  p.num_disparities = std::min(p.num_disparities, room / 16 * 16);
   const cv::Mat disparity = StereoMatcher(p).computeInRoi(l, r, out.roi);
   out.depth_m = depthFromDisparity(disparity, out.camera.fx, baseline_m);
   return out;

@@ -39,12 +39,15 @@ constexpr double kRange_m = 1.0;
 constexpr double kGoalBias = 0.2;
 
 /// OMPL's global seed may be set only once and before any random generator exists; its log
-/// output goes to the console: both are process-wide, so both are set once here.
+/// output goes to the console: both are process-wide, so both are set once here. OMPL's own
+/// messages are silenced: every failure it reports ("no valid initial states", time-outs)
+/// comes back as a LocalPlanResult status with its reason, and the console of a robot
+/// stopped in front of a person would otherwise fill with the same error five times a second.
 void initOmplOnce(unsigned seed)
 {
   static std::once_flag once;
   std::call_once(once, [seed] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     ompl::RNG::setSeed(seed);
   });
 }

@@ -339,6 +339,45 @@ LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
   return result;
 }
 
+MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
+                                       const std::vector<PathPoint>& route,
+                                       const std::vector<CorridorStrip>& strips,
+                                       const std::vector<CircularObstacle>& obstacles,
+                                       const LocalPlannerParams& params,
+                                       const std::vector<double>& fractions)
+{
+  MarginPlanResult r;
+  r.plan = planAroundObstacles(start, route, strips, obstacles, params);
+  for (const double f : fractions) {
+    if (r.plan.status != LocalPlanResult::kNoRoute &&
+        r.plan.status != LocalPlanResult::kGoalInCollision &&
+        r.plan.status != LocalPlanResult::kStartInCollision)
+      break;
+    std::vector<CircularObstacle> shrunk = obstacles;
+    for (CircularObstacle& o : shrunk) o.position_error_m *= f;
+    r.plan = planAroundObstacles(start, route, strips, shrunk, params);
+    r.error_fraction = f;
+  }
+  if (r.plan.status == LocalPlanResult::kStartInCollision &&
+      wallClearance(start.x, start.y, strips) >= params.sweep().required()) {
+    // The robot stands where it is, so no obstacle can be there: an estimate that says so is
+    // off. Each circle around the start shrinks until the start just has its clearance.
+    std::vector<CircularObstacle> shrunk = obstacles;
+    for (CircularObstacle& o : shrunk) {
+      o.position_error_m = 0.0;
+      const double d = std::hypot(start.x - o.x_m, start.y - o.y_m);
+      const double room = d - params.sweep().required() - 0.02;
+      if (room < o.radius_m) {
+        o.radius_m = std::max(0.0, room);
+        r.shrunk_at_start.push_back(o.id);
+      }
+    }
+    r.plan = planAroundObstacles(start, route, strips, shrunk, params);
+    r.error_fraction = 0.0;
+  }
+  return r;
+}
+
 bool stillValid(const std::vector<mrpt::math::TPose2D>& remaining_path,
                 const std::vector<CircularObstacle>& obstacles,
                 const std::vector<CorridorStrip>& strips, const LocalPlannerParams& params)

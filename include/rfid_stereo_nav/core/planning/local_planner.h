@@ -90,6 +90,34 @@ LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
                                     const std::vector<CircularObstacle>& obstacles,
                                     const LocalPlannerParams& params);
 
+/// A plan, and how much of the obstacles' position errors it keeps clear of.
+struct MarginPlanResult
+{
+  LocalPlanResult plan;
+  /// The fraction of each obstacle's r_err the plan respects: 1 = R = r + r_err as the paper,
+  /// less when the full circles close the corridor (0: r alone) [-].
+  double error_fraction = 1.0;
+  /// Obstacles whose circle held the robot's own position even at r alone, shrunk to leave
+  /// it its clearance (their estimate is off: the robot stands there).
+  std::vector<std::string> shrunk_at_start;
+};
+
+/**
+ * planAroundObstacles() with R = r + r_err; when that finds no route, again with r_err scaled
+ * by each of @p fractions in turn (descending, e.g. 0.75 0.5 0.25 0): a Bayes posterior right
+ * after the first reads is wide, and its 2-sigma circle can close a corridor the obstacle
+ * itself leaves open (or hold the robot or the route's end). Then the robot passes where the
+ * estimate leaves most room. A start still inside a circle at r alone shrinks that circle to
+ * leave it its clearance. Bad input is returned at once.
+ */
+MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
+                                       const std::vector<PathPoint>& route,
+                                       const std::vector<CorridorStrip>& strips,
+                                       const std::vector<CircularObstacle>& obstacles,
+                                       const LocalPlannerParams& params,
+                                       const std::vector<double>& fractions = {0.75, 0.5, 0.25,
+                                                                               0.0});
+
 /**
  * Whether @p remaining_path (the part of a plan still ahead, its first pose where the robot is
  * now) still keeps the required clearance from @p obstacles as now observed; false means

@@ -1,0 +1,95 @@
+// One closed-loop run of the whole method in the simulated world, without ROS and in simulated
+// time (issue 6's evaluation): the robot drives to a goal node of the topological map while
+//  - its true motion (core::SimBase: wheels that are not what the driver believes, slip) is
+//    measured only by encoder odometry;
+//  - the reader reads tags through issue 2's truth model (not the filter's sensor model);
+//  - obstacle and person tags are localized by the Bayes posterior grids (core::TagTracker)
+//    and refined by the stereo perception (core::PerceptionPipeline) on rendered frames;
+//  - landmark markers are found in the rendered frames (core::detectMarkers), the pose is
+//    computed by least squares (and, for comparison, by the paper's closed form) and fused
+//    with odometry (core::LandmarkLocalizer, as the landmark_localizer nodelet does);
+//  - the route is followed and obstacles avoided (core::RouteNavigator, planAroundObstacles).
+// Everything the robot decides on comes from its estimates; collisions and clearances are
+// measured against the truth. ROS-free.
+#pragma once
+
+#include "rfid_stereo_nav/core/perception/search_region.h"
+
+#include <mrpt/math/TPose2D.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rfid_stereo_nav::core
+{
+
+struct NavigationTrialParams
+{
+  std::string world_file;             ///< maps/*.world.yaml
+  std::string topo_file;              ///< maps/*.topo.yaml
+  std::string simulator_config_file;  ///< launch/config/simulator.yaml (robot, camera)
+  std::string localizer_config_file;  ///< launch/config/tag_localizer.yaml (filter, models)
+  std::string perception_config_file; ///< launch/config/perception.yaml
+  std::string navigator_config_file;  ///< launch/config/navigator.yaml (route, avoidance)
+  std::string landmark_config_file;   ///< launch/config/landmark_localizer.yaml
+  std::string goal_node = "F";
+  double reader_rate_hz = 10.0;   ///< inventory cycles [Hz]
+  double camera_rate_hz = 5.0;    ///< frames processed (landmarks and perception) [Hz]
+  double max_time_s = 180.0;      ///< the run fails when the goal is not reached by then [s]
+  /// People are searched for ahead of the robot while their tag was read this recently [s].
+  double person_search_s = 15.0;
+  SearchRegionParams person_search;
+  /// Two sightings implying a faster walk than this are not one person moving [m/s].
+  double max_person_speed_mps = 1.5;
+  /// Use the landmark fixes (false: odometry only, for comparison).
+  bool use_landmarks = true;
+};
+
+/// One landmark pose fix, with the truth at that moment.
+struct LocalizationFix
+{
+  double time_s = 0.0;
+  mrpt::math::TPose2D truth;
+  mrpt::math::TPose2D least_squares;
+  bool least_squares_ok = false;
+  mrpt::math::TPose2D closed_form;
+  bool closed_form_ok = false;  ///< all four tags of one node seen and the closed form valid
+  std::string closed_form_status;
+  int markers = 0;
+  bool accepted = false;  ///< by the EKF's gate
+};
+
+/// The state every 0.5 s, for the figures.
+struct TrackSample
+{
+  double time_s = 0.0;
+  mrpt::math::TPose2D truth, estimate, odometry;  ///< base_link in the map
+};
+
+struct NavigationTrialResult
+{
+  bool success = false;
+  std::string outcome;  ///< "arrived", or why not
+  double time_s = 0.0;
+  /// Episodes in which the robot drove its true disc into a wall, an obstacle or a person.
+  int collisions = 0;
+  /// Episodes in which a walking person reached the robot while it stood or moved away from
+  /// them (from behind: the simulated walkers never step aside).
+  int struck_by_people = 0;
+  /// Smallest distance from the robot's true centre to an obstacle's or person's surface [m].
+  double min_clearance_m = 1e9;
+  std::string min_clearance_to;
+  double min_wall_clearance_m = 1e9;  ///< the same for walls [m]
+  double final_error_m = 0.0;         ///< truth to the goal node at the end [m]
+  int detours = 0, replans = 0, stops = 0;
+  std::vector<LocalizationFix> fixes;
+  std::vector<TrackSample> track;
+  std::vector<std::vector<mrpt::math::TPose2D>> local_plans;  ///< every detour planned
+};
+
+/// Runs one trial with every random process seeded from @p seed. Throws ConfigError for bad
+/// files or parameters.
+NavigationTrialResult runNavigationTrial(const NavigationTrialParams& params, std::uint64_t seed);
+
+}  // namespace rfid_stereo_nav::core

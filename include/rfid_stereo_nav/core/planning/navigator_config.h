@@ -1,0 +1,41 @@
+// The navigator's configuration (launch/config/navigator.yaml): route following, local
+// avoidance and the navigator nodelet's rates and frames. The navigation trial loads the same
+// file, so that the evaluation measures what the robot runs.
+#pragma once
+
+#include "rfid_stereo_nav/core/nav/route_navigator.h"
+#include "rfid_stereo_nav/core/planning/local_planner.h"
+
+#include <string>
+
+namespace rfid_stereo_nav::core
+{
+
+struct NavigatorConfig
+{
+  RouteNavigatorParams route;
+  LocalPlannerParams planner;
+  double rate_hz = 20.0;          ///< control rate [Hz]
+  double planning_rate_hz = 5.0;  ///< the path ahead checked against the obstacles [Hz]
+  double pose_timeout_s = 1.0;    ///< stop when map -> base_link is older than this [s]
+  /// Obstacles not re-estimated for this long are forgotten [s]; people are predicted on
+  /// from their last sighting for person_timeout_s.
+  double obstacle_timeout_s = 30.0;
+  double person_timeout_s = 3.0;
+  /// An obstacle whose 90 % credible region is larger than this is not localized yet (its
+  /// first reads say only that it is near) and is not planned around [m^2].
+  double max_obstacle_area_m2 = 2.0;
+  /// Gives up on a goal (aborts) when no safe route exists for this long; it stops and
+  /// waits meanwhile (a person may step aside) [s].
+  double max_blocked_s = 30.0;
+  std::string frame = "map";
+  std::string base_frame = "base_link";
+
+  /// Throws ConfigError naming the bad field.
+  void validate() const;
+};
+
+/// Loads and validates @p path; every key is optional, an unknown key is an error naming it.
+NavigatorConfig loadNavigatorConfig(const std::string& path);
+
+}  // namespace rfid_stereo_nav::core

@@ -1,0 +1,499 @@
+#include "rfid_stereo_nav/core/eval/navigation_trial.h"
+
+#include "rfid_stereo_nav/core/base/base_driver_config.h"
+#include "rfid_stereo_nav/core/base/odometry.h"
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/eval/clearance.h"
+#include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
+#include "rfid_stereo_nav/core/planning/navigator_config.h"
+#include "rfid_stereo_nav/core/perception/perception_config.h"
+#include "rfid_stereo_nav/core/perception/perception_pipeline.h"
+#include "rfid_stereo_nav/core/perception/search_region.h"
+#include "rfid_stereo_nav/core/rfid/tracker_config.h"
+#include "rfid_stereo_nav/core/sim/camera_mount.h"
+#include "rfid_stereo_nav/core/sim/rfid_scene.h"
+#include "rfid_stereo_nav/core/sim/scene.h"
+#include "rfid_stereo_nav/core/sim/sim_base.h"
+#include "rfid_stereo_nav/core/sim/simulator_config.h"
+#include "rfid_stereo_nav/core/sim/stereo_renderer.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <optional>
+
+namespace rfid_stereo_nav::core
+{
+
+namespace
+{
+
+constexpr double kTrackPeriodS = 0.5;
+/// The antennas' mounts in base_link, as launch/include/robot_frames.launch has them.
+const std::vector<AntennaMount> kAntennas{{0, mrpt::math::TPose2D(0.25, 0.10, M_PI / 4)},
+                                          {1, mrpt::math::TPose2D(0.25, -0.10, -M_PI / 4)}};
+
+mrpt::math::TPose2D toTPose(const OdometryPose& p)
+{
+  return mrpt::math::TPose2D(p.x_m, p.y_m, p.yaw_rad);
+}
+
+/// 2 sqrt of the largest eigenvalue: the paper's r_err from a position covariance [m].
+double radiusError(double xx, double xy, double yy)
+{
+  Eigen::Matrix2d c;
+  c << xx, xy, xy, yy;
+  const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(c).eigenvalues().maxCoeff();
+  return 2.0 * std::sqrt(std::max(0.0, largest));
+}
+
+std::vector<CorridorStrip> stripsOf(const TopologicalMap& map)
+{
+  std::vector<CorridorStrip> strips;
+  for (const TopoCorridor& c : map.corridors())
+    strips.push_back(CorridorStrip{c.from, c.to, c.half_width_m});
+  return strips;
+}
+
+class Trial
+{
+ public:
+  Trial(const NavigationTrialParams& p, std::uint64_t seed)
+      : p_(p),
+        world_(loadWorld(p.world_file)),
+        sim_(loadSimulatorConfig(p.simulator_config_file)),
+        driver_(loadBaseDriverConfig(sim_.base_driver_config_file)),
+        drive_(driver_.controller.drive),
+        odometry_(drive_, driver_.controller.odometry),
+        base_(sim_.robot.base,
+              mrpt::math::TPose2D(world_.start_x_m, world_.start_y_m, world_.start_yaw_rad),
+              seed),
+        rfid_(world_, sim_.robot.rfid, kAntennas, seed + 1),
+        tag_config_(loadTagLocalizerConfig(p.localizer_config_file)),
+        tracker_(tag_config_.tracker, tag_config_.models()),
+        perception_(loadPerceptionConfig(p.perception_config_file)),
+        pipeline_(perception_.pipeline, perception_.person_model),
+        renderer_(sim_.camera.model, renderOptions(seed)),
+        nav_config_(loadNavigatorConfig(p.navigator_config_file)),
+        landmark_config_(loadLandmarkLocalizerConfig(p.landmark_config_file)),
+        navigator_(loadTopologicalMap(p.topo_file), nav_config_.route),
+        localizer_(landmark_config_.localizer, base_.state().pose,
+                   Eigen::Vector3d(std::pow(landmark_config_.initial_sigma_m, 2),
+                                   std::pow(landmark_config_.initial_sigma_m, 2),
+                                   std::pow(landmark_config_.initial_sigma_rad, 2))
+                       .asDiagonal())
+  {
+    if (!(p.reader_rate_hz > 0 && p.camera_rate_hz > 0 && p.max_time_s > 0 &&
+          p.person_search_s > 0 && p.max_person_speed_mps > 0)) {
+      throw ConfigError("navigation trial: rates, times and speeds must be > 0");
+    }
+    p.person_search.validate();
+    planner_ = nav_config_.planner;
+    planner_.seed = static_cast<unsigned>(seed);
+    strips_ = stripsOf(navigator_.map());
+    for (const auto& [tag_id, bytes] : world_.tagMemories()) {
+      TagDescription d;
+      if (decodeTagMemory(std::vector<std::uint8_t>(bytes.begin(), bytes.end()), d) ==
+          TagMemoryStatus::kOk) {
+        memories_[tag_id] = std::vector<std::uint8_t>(bytes.begin(), bytes.end());
+        descriptions_[tag_id] = d;
+      }
+    }
+    odometry_.update(0, 0, 0.0);
+    localizer_.onOdometry(toTPose(odometry_.pose()), 0.0);
+  }
+
+  NavigationTrialResult run()
+  {
+    const double dt = 1.0 / nav_config_.rate_hz;
+    std::string detail;
+    const RouteStatus status = navigator_.start(p_.goal_node, localizer_.pose(), &detail);
+    if (status != RouteStatus::kOk) {
+      result_.outcome = std::string(toString(status)) + ": " + detail;
+      return result_;
+    }
+    double next_reader = 0.0, next_camera = 0.0, next_plan = 0.0, next_track = 0.0;
+    double blocked_since = -1.0;
+    bool in_collision = false;
+    BodyTwist current;
+    double t = 0.0;
+    for (; t < p_.max_time_s && navigator_.active(); t += dt) {
+      if (t >= next_reader) {
+        readerCycle(t);
+        next_reader += 1.0 / p_.reader_rate_hz;
+      }
+      if (t >= next_camera) {
+        cameraFrame(t);
+        next_camera += 1.0 / p_.camera_rate_hz;
+      }
+      bool blocked = false;
+      if (t >= next_plan) {
+        blocked = !plan(t);
+        next_plan += 1.0 / nav_config_.planning_rate_hz;
+        if (blocked && blocked_since < 0) {
+          blocked_since = t;
+          ++result_.stops;
+        }
+        if (!blocked) blocked_since = -1.0;
+      }
+      BodyTwist target = blocked_since >= 0 ? BodyTwist{} : navigator_.step(localizer_.pose());
+      if (blocked_since >= 0 && t - blocked_since > nav_config_.max_blocked_s) {
+        result_.outcome = "no safe route for " + std::to_string(nav_config_.max_blocked_s) +
+                          " s (" + last_block_ + ")";
+        break;
+      }
+      current = drive_.rampTowards(current, drive_.clampVelocity(target), dt);
+      step(current, t, dt);
+      in_collision = measure(t + dt, in_collision);
+      if (t >= next_track) {
+        result_.track.push_back(TrackSample{t, base_.state().pose, localizer_.pose(),
+                                            toTPose(odometry_.pose())});
+        next_track += kTrackPeriodS;
+      }
+    }
+    result_.time_s = t;
+    const TopoNode* goal = navigator_.map().node(p_.goal_node);
+    result_.final_error_m =
+        std::hypot(base_.state().pose.x - goal->x_m, base_.state().pose.y - goal->y_m);
+    if (navigator_.arrived()) {
+      // Arrived by the robot's own estimate; the truth must agree within the tolerance the
+      // evaluator allows (odometry between fixes drifts).
+      result_.success = result_.final_error_m <= 0.3;
+      result_.outcome = result_.success ? "arrived"
+                                        : "arrived by its estimate, " +
+                                              std::to_string(result_.final_error_m) +
+                                              " m from the goal in truth";
+    } else if (result_.outcome.empty()) {
+      result_.outcome = "time out after " + std::to_string(p_.max_time_s) + " s";
+    }
+    return result_;
+  }
+
+ private:
+  static RenderOptions renderOptions(std::uint64_t seed)
+  {
+    RenderOptions o;
+    o.seed = static_cast<std::uint32_t>(seed);
+    return o;
+  }
+
+  /// Drives the true base with @p twist for @p dt_s; the encoders see the motors' turns.
+  void step(const BodyTwist& twist, double t, double dt_s)
+  {
+    const MotorRpm rpm = drive_.toMotorRpm(twist);
+    base_.step(dt_s, rpm.left_rpm, rpm.right_rpm);
+    const double counts_per_s = drive_.params().encoder_counts_per_rev / 60.0;
+    left_counts_ += rpm.left_rpm * counts_per_s * dt_s;
+    right_counts_ += rpm.right_rpm * counts_per_s * dt_s;
+    odometry_.update(static_cast<std::int32_t>(std::llround(left_counts_)),
+                     static_cast<std::int32_t>(std::llround(right_counts_)), t + dt_s);
+    localizer_.onOdometry(toTPose(odometry_.pose()), t + dt_s);
+  }
+
+  /// One inventory cycle at the true pose; the filter gets the antennas where the robot
+  /// believes they are.
+  void readerCycle(double t)
+  {
+    InventoryCycle cycle;
+    cycle.stamp_s = t;
+    for (const AntennaMount& a : kAntennas) {
+      cycle.antennas.push_back(CycleAntenna{a.antenna, localizer_.pose() + a.pose});
+      for (const RfidSighting& s : rfid_.sight(a.antenna, base_.state().pose, t)) {
+        TagRead r;
+        r.tag_id = s.tag_id;
+        r.antenna = a.antenna;
+        const auto m = memories_.find(s.tag_id);
+        if (m != memories_.end()) r.memory = m->second;
+        cycle.reads.push_back(r);
+        const auto d = descriptions_.find(s.tag_id);
+        if (d != descriptions_.end()) localizer_.onTagRead(s.tag_id, d->second, t);
+      }
+    }
+    tracker_.process(cycle);
+    estimates_ = tracker_.estimates(t);
+  }
+
+  /// A rendered frame at the true camera pose: the landmark markers the reader said are near,
+  /// and the perception of the tracked obstacles and people.
+  void cameraFrame(double t)
+  {
+    const bool landmarks = p_.use_landmarks && !localizer_.expectedMarkers(t).empty();
+    std::vector<TrackedTag> tags;
+    for (const TagEstimate& e : estimates_) {
+      if (!e.has_description || e.state == TagState::kLost) continue;
+      const TagKind k = e.description.kind;
+      if (k == TagKind::kPerson) {
+        // A walker's grid lags behind them: while their tag is being read, search ahead.
+        const mrpt::math::TPose2D me = localizer_.pose();
+        if (t - e.last_seen_s <= p_.person_search_s)
+          tags.push_back(
+              searchAhead(e.tag_id, e.description, me.x, me.y, me.phi, p_.person_search));
+        continue;
+      }
+      if (k != TagKind::kObstacle) continue;
+      TrackedTag tag;
+      tag.tag_id = e.tag_id;
+      tag.description = e.description;
+      tag.posterior.mean_m = Eigen::Vector2d(e.x_m, e.y_m);
+      tag.posterior.cov_m2 << e.posterior.cov_xx_m2, e.posterior.cov_xy_m2, e.posterior.cov_xy_m2,
+          e.posterior.cov_yy_m2;
+      tag.region_area_m2 = e.posterior.credible_area_m2;
+      tags.push_back(tag);
+    }
+    if (!landmarks && tags.empty()) return;
+    const mrpt::math::TPose2D truth = base_.state().pose;
+    const Scene scene = buildScene(world_, t);
+    StereoFrame frame;
+    renderer_.render(scene, leftOpticalInMap(truth.x, truth.y, truth.phi), frame);
+    const StereoCameraModel& cam = sim_.camera.model;
+    if (landmarks) localize(t, frame, truth);
+    if (!tags.empty()) {
+      // The robot knows its camera only where it believes itself to be.
+      const mrpt::math::TPose2D believed = localizer_.pose();
+      StereoInput input{frame.left, frame.right,
+                        PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()}, cam.baseline_m,
+                        leftOpticalInMap(believed.x, believed.y, believed.phi)};
+      const PerceptionResult r = pipeline_.process(input, tags);
+      for (const ObstacleDetection& d : r.obstacles) {
+        if (!consistentWithPosterior(d, tags)) continue;
+        seen_[d.tag_id] = CircularObstacle{d.tag_id, d.fused.mean_m.x(), d.fused.mean_m.y(),
+                                           d.radius_m, d.radius_err_m, 0.0, 0.0};
+        seen_at_[d.tag_id] = t;
+      }
+      for (const ObstacleDetection& d : r.people) updatePerson(d, t);
+    }
+  }
+
+  /// Whether stereo found the obstacle where its posterior allows (chi-square, 2 dof, 99 %):
+  /// a blob of the tag's colour elsewhere (a red brick wall for a red chair) is something else.
+  static bool consistentWithPosterior(const ObstacleDetection& d,
+                                      const std::vector<TrackedTag>& tags)
+  {
+    for (const TrackedTag& tag : tags) {
+      if (tag.tag_id != d.tag_id) continue;
+      const Eigen::Vector2d e = d.stereo.mean_m - tag.posterior.mean_m;
+      const Eigen::Matrix2d s = tag.posterior.cov_m2 + d.stereo.cov_m2;
+      return e.dot(s.ldlt().solve(e)) <= 9.21;
+    }
+    return false;
+  }
+
+  void updatePerson(const ObstacleDetection& d, double t)
+  {
+    // Nobody stands inside a wall: what the detector found there is something else.
+    if (wallClearance(d.stereo.mean_m.x(), d.stereo.mean_m.y(), strips_) <= 0.0) return;
+    // Stereo alone: the search region's "posterior" is no information worth fusing.
+    const PlanarGaussian& g = d.stereo;
+    CircularObstacle o{d.tag_id, g.mean_m.x(), g.mean_m.y(), std::max(0.25, 0.5 * d.width_m),
+                       radiusError(g.cov_m2(0, 0), g.cov_m2(0, 1), g.cov_m2(1, 1)), 0.0, 0.0};
+    const auto last = seen_.find(d.tag_id);
+    const auto at = seen_at_.find(d.tag_id);
+    if (last != seen_.end() && at != seen_at_.end() && t - at->second > 0.2 &&
+        t - at->second < 2.0) {
+      // Velocity from two detections, smoothed: a walking person's pace changes slowly.
+      const double k = 0.5, dt = t - at->second;
+      const double vx = (o.x_m - last->second.x_m) / dt, vy = (o.y_m - last->second.y_m) / dt;
+      // Faster than a brisk walk: two different things, not one that moved.
+      if (std::hypot(vx, vy) <= p_.max_person_speed_mps) {
+        o.vx_mps = (1 - k) * last->second.vx_mps + k * vx;
+        o.vy_mps = (1 - k) * last->second.vy_mps + k * vy;
+      }
+    }
+    seen_[d.tag_id] = o;
+    seen_at_[d.tag_id] = t;
+  }
+
+  void localize(double t, const StereoFrame& frame, const mrpt::math::TPose2D& truth)
+  {
+    const StereoCameraModel& cam = sim_.camera.model;
+    const PinholeIntrinsics k{cam.fx(), cam.fy(), cam.cx(), cam.cy(), cam.baseline_m};
+    const CameraMount2D mount{CameraMount{}.x_m, CameraMount{}.half_baseline_m, 0.0};
+    const LandmarkFix f =
+        localizer_.onStereo(frame.left, &frame.right, k, mount, toTPose(odometry_.pose()), t);
+    if (f.measured.observations.size() < 2) return;
+    LocalizationFix fix;
+    fix.time_s = t;
+    fix.truth = truth;
+    fix.markers = static_cast<int>(f.measured.observations.size());
+    fix.least_squares = f.least_squares.pose;
+    fix.least_squares_ok = f.least_squares.status == PoseStatus::kOk;
+    if (f.closed_form) {
+      fix.closed_form = f.closed_form->pose;
+      fix.closed_form_ok = f.closed_form->status == PoseStatus::kOk;
+      fix.closed_form_status = toString(f.closed_form->status);
+    }
+    fix.accepted = f.used;
+    result_.fixes.push_back(fix);
+  }
+
+  /// What the robot knows to avoid now: obstacles localized well enough, people seen lately.
+  std::vector<CircularObstacle> obstacles(double t) const
+  {
+    std::vector<CircularObstacle> out;
+    for (const TagEstimate& e : estimates_) {
+      if (!e.has_description || e.description.kind != TagKind::kObstacle ||
+          e.state == TagState::kLost)
+        continue;
+      const auto seen = seen_.find(e.tag_id);
+      if (seen != seen_.end()) {
+        out.push_back(seen->second);
+        continue;
+      }
+      // A first read says only that the tag is near: not yet where to avoid.
+      if (e.posterior.credible_area_m2 > nav_config_.max_obstacle_area_m2) continue;
+      const double r_err =
+          radiusError(e.posterior.cov_xx_m2, e.posterior.cov_xy_m2, e.posterior.cov_yy_m2);
+      out.push_back(
+          CircularObstacle{e.tag_id, e.x_m, e.y_m, e.description.radius_m, r_err, 0.0, 0.0});
+    }
+    for (const auto& [id, o] : seen_) {
+      const auto d = descriptions_.find(id);
+      const auto at = seen_at_.find(id);
+      if (d == descriptions_.end() || d->second.kind != TagKind::kPerson) continue;
+      if (at == seen_at_.end() || t - at->second > nav_config_.person_timeout_s) continue;
+      // Predicted to now, and the circle grows with the time since it was seen.
+      CircularObstacle now = o;
+      const double age = t - at->second;
+      now.x_m += o.vx_mps * age;
+      now.y_m += o.vy_mps * age;
+      now.position_error_m += 0.3 * age;
+      out.push_back(now);
+    }
+    return out;
+  }
+
+  /// Checks the path ahead; plans around what blocks it. False: no safe route now (stop).
+  bool plan(double t)
+  {
+    const std::vector<CircularObstacle> obs = obstacles(t);
+    const mrpt::math::TPose2D pose = localizer_.pose();
+    if (navigator_.onDetour()) {
+      std::vector<mrpt::math::TPose2D> ahead{pose};
+      for (const PathPoint& q : navigator_.remainingPath(pose)) ahead.push_back({q.x_m, q.y_m, 0});
+      if (stillValid(ahead, scaled(obs, error_fraction_), strips_, planner_)) return true;
+      ++result_.replans;
+    }
+    const MarginPlanResult m =
+        planWithLargestMargin(pose, navigator_.remainingRoute(pose), strips_, obs, planner_);
+    const LocalPlanResult& r = m.plan;
+    error_fraction_ = m.error_fraction;
+    if (r.status == LocalPlanResult::kDirect) {
+      if (navigator_.onDetour()) navigator_.followRoute(pose);
+      return true;
+    }
+    if (r.status != LocalPlanResult::kPlanned) {
+      last_block_ = std::string(toString(r.status)) + (r.detail.empty() ? "" : ": " + r.detail);
+      return false;
+    }
+    navigator_.followDetour(toPathPoints(r.path));
+    ++result_.detours;
+    result_.local_plans.push_back(r.path);
+    return true;
+  }
+
+  /// A contact the robot did not drive into: a walking person reached a robot that was
+  /// standing or moving away from them (the forward camera cannot see who comes from behind,
+  /// and the simulated walkers never step aside).
+  bool struckByPerson(const std::string& thing_id, double wall, double thing, double t) const
+  {
+    if (wall < thing) return false;
+    for (const WorldPerson& person : world_.people) {
+      if (person.id != thing_id) continue;
+      const SimBaseState& b = base_.state();
+      const Point2 q = personPosition(person, t);
+      const double towards =
+          b.linear_mps * (std::cos(b.pose.phi) * (q.x_m - b.pose.x) +
+                          std::sin(b.pose.phi) * (q.y_m - b.pose.y)) /
+          std::max(1e-6, std::hypot(q.x_m - b.pose.x, q.y_m - b.pose.y));
+      return towards <= 0.05;
+    }
+    return false;
+  }
+
+  static std::vector<CircularObstacle> scaled(std::vector<CircularObstacle> obstacles,
+                                              double error_fraction)
+  {
+    for (CircularObstacle& o : obstacles) o.position_error_m *= error_fraction;
+    return obstacles;
+  }
+
+  /// Truth: clearances and collisions of the robot's disc. Returns whether it overlaps now.
+  bool measure(double t, bool was_in_collision)
+  {
+    const mrpt::math::TPose2D pose = base_.state().pose;
+    const Point2 p{pose.x, pose.y};
+    double wall = 1e9, thing = 1e9;
+    std::string thing_id;
+    for (std::size_t i = 0; i < world_.walls.size(); ++i)
+      wall = std::min(wall, pointSegmentDistance(p, world_.walls[i].from, world_.walls[i].to));
+    for (const WorldObstacle& o : world_.obstacles) {
+      const double d = obstacleDistance(p, o);
+      if (d < thing) {
+        thing = d;
+        thing_id = o.id;
+      }
+    }
+    for (const WorldPerson& person : world_.people) {
+      const double d = pointCircleDistance(p, personPosition(person, t), 0.25 * person.width_scale);
+      if (d < thing) {
+        thing = d;
+        thing_id = person.id;
+      }
+    }
+    result_.min_wall_clearance_m = std::min(result_.min_wall_clearance_m, wall);
+    if (thing < result_.min_clearance_m) {
+      result_.min_clearance_m = thing;
+      result_.min_clearance_to = thing_id;
+    }
+    const bool overlap = std::min(wall, thing) < sim_.robot_radius_m;
+    if (overlap && !was_in_collision) {
+      if (struckByPerson(thing_id, wall, thing, t)) {
+        ++result_.struck_by_people;
+      } else {
+        ++result_.collisions;
+      }
+    }
+    return overlap;
+  }
+
+  NavigationTrialParams p_;
+  World world_;
+  SimulatorConfig sim_;
+  BaseDriverConfig driver_;
+  DiffDrive drive_;
+  Odometry odometry_;
+  double left_counts_ = 0.0, right_counts_ = 0.0;
+  SimBase base_;
+  RfidScene rfid_;
+  TagLocalizerConfig tag_config_;
+  TagTracker tracker_;
+  PerceptionConfig perception_;
+  PerceptionPipeline pipeline_;
+  StereoRenderer renderer_;
+  NavigatorConfig nav_config_;
+  LandmarkLocalizerConfig landmark_config_;
+  LocalPlannerParams planner_;
+  RouteNavigator navigator_;
+  LandmarkLocalizer localizer_;
+  std::vector<CorridorStrip> strips_;
+  std::map<std::string, std::vector<std::uint8_t>> memories_;
+  std::map<std::string, TagDescription> descriptions_;
+  std::vector<TagEstimate> estimates_;
+  std::map<std::string, CircularObstacle> seen_;  // by stereo: obstacles and people
+  std::map<std::string, double> seen_at_;
+  double error_fraction_ = 1.0;  // of r_err the current plan keeps clear of
+  std::string last_block_;       // why the last plan failed
+  NavigationTrialResult result_;
+};
+
+}  // namespace
+
+NavigationTrialResult runNavigationTrial(const NavigationTrialParams& params, std::uint64_t seed)
+{
+  Trial trial(params, seed);
+  return trial.run();
+}
+
+}  // namespace rfid_stereo_nav::core

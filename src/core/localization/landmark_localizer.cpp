@@ -1,0 +1,129 @@
+#include "rfid_stereo_nav/core/localization/landmark_localizer.h"
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/nav/pose2d_ops.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <limits>
+
+namespace rfid_stereo_nav::core
+{
+
+void LandmarkLocalizerParams::validate() const
+{
+  markers.validate();
+  least_squares.validate();
+  ekf.validate();
+  if (!(noise.corner_sigma_px > 0.0)) throw ConfigError("noise.corner_sigma_px must be > 0");
+  if (!(noise.disparity_sigma_px > 0.0)) throw ConfigError("noise.disparity_sigma_px must be > 0");
+  if (!(landmark_timeout_s > 0.0)) throw ConfigError("landmark_timeout_s must be > 0");
+  if (min_markers < 2) throw ConfigError("min_markers must be >= 2");
+  if (!(max_fix_sigma_m > 0.0)) throw ConfigError("max_fix_sigma_m must be > 0");
+}
+
+LandmarkLocalizer::LandmarkLocalizer(const LandmarkLocalizerParams& params,
+                                     const mrpt::math::TPose2D& pose,
+                                     const Eigen::Matrix3d& covariance)
+    : params_(params), ekf_(params.ekf), odom_stamp_s_(std::numeric_limits<double>::quiet_NaN())
+{
+  params_.validate();
+  ekf_.initialise(pose, covariance);
+}
+
+void LandmarkLocalizer::reset(const mrpt::math::TPose2D& pose, const Eigen::Matrix3d& covariance)
+{
+  ekf_.initialise(pose, covariance);
+}
+
+bool LandmarkLocalizer::onTagRead(const std::string& tag_id, const TagDescription& description,
+                                  double stamp_s)
+{
+  if (description.kind != TagKind::kLandmark || description.marker_id < 0) return false;
+  Remembered& r = landmarks_[tag_id];
+  r.description = description;
+  r.last_read_s = std::max(r.last_read_s, stamp_s);
+  return true;
+}
+
+std::vector<int> LandmarkLocalizer::expectedMarkers(double now_s) const
+{
+  std::vector<int> ids;
+  for (const auto& [id, r] : landmarks_) {
+    if (now_s - r.last_read_s <= params_.landmark_timeout_s) ids.push_back(r.description.marker_id);
+  }
+  return ids;
+}
+
+bool LandmarkLocalizer::onOdometry(const mrpt::math::TPose2D& odom_to_base, double stamp_s)
+{
+  if (odom_ && !(stamp_s > odom_stamp_s_)) return false;
+  if (odom_) ekf_.predict(*odom_, odom_to_base);
+  odom_ = odom_to_base;
+  odom_stamp_s_ = stamp_s;
+  return true;
+}
+
+mrpt::math::TPose2D LandmarkLocalizer::mapToOdom() const
+{
+  return core::mapToOdom(ekf_.pose(), odom_.value_or(mrpt::math::TPose2D(0, 0, 0)));
+}
+
+LandmarkFix LandmarkLocalizer::onStereo(const cv::Mat& left, const cv::Mat* right,
+                                        const PinholeIntrinsics& intrinsics,
+                                        const CameraMount2D& mount,
+                                        const mrpt::math::TPose2D& odom_at_image, double stamp_s)
+{
+  LandmarkFix fix;
+  fix.stamp_s = stamp_s;
+  const std::vector<int> expected = expectedMarkers(stamp_s);
+  if (expected.empty()) {
+    fix.why_unused = "no landmark with a marker read in the last " +
+                     std::to_string(params_.landmark_timeout_s) + " s";
+    return fix;
+  }
+  fix.found = detectMarkers(left, right, intrinsics, params_.markers, &expected);
+  std::vector<KnownLandmark> known;
+  for (const auto& [id, r] : landmarks_) known.push_back(KnownLandmark{id, r.description});
+  fix.measured = landmarkObservations(fix.found, known, params_.noise, intrinsics);
+  const std::vector<LandmarkObservation>& obs = fix.measured.observations;
+  if (static_cast<int>(obs.size()) < params_.min_markers) {
+    fix.why_unused = std::to_string(obs.size()) + " of " + std::to_string(expected.size()) +
+                     " expected markers found, fewer than min_markers " +
+                     std::to_string(params_.min_markers);
+    return fix;
+  }
+  // The image is older than the estimate: compare them at the image's stamp, through the
+  // odometry between the two.
+  const mrpt::math::TPose2D image_to_now =
+      odom_ ? composePose(inversePose(odom_at_image), *odom_) : mrpt::math::TPose2D(0, 0, 0);
+  const mrpt::math::TPose2D prior = composePose(ekf_.pose(), inversePose(image_to_now));
+  fix.least_squares =
+      localizeFromLandmarks(obs, mount, prior, params_.least_squares, params_.closed_form);
+  if (const auto quad = nodeQuad(fix.measured))
+    fix.closed_form = closedFormPose(*quad, mount, params_.closed_form);
+  const PoseEstimate& ls = fix.least_squares;
+  if (ls.status != PoseStatus::kOk) {
+    fix.why_unused = std::string("least squares: ") + toString(ls.status) +
+                     (ls.detail.empty() ? "" : " (" + ls.detail + ")");
+    return fix;
+  }
+  const double sigma_m = std::sqrt(std::max(
+      0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(ls.covariance.topLeftCorner<2, 2>())
+               .eigenvalues()
+               .maxCoeff()));
+  if (!(sigma_m <= params_.max_fix_sigma_m)) {
+    fix.why_unused = "position sigma " + std::to_string(sigma_m) + " m above max_fix_sigma_m";
+    return fix;
+  }
+  fix.ekf = ekf_.update(composePose(ls.pose, image_to_now), ls.covariance);
+  fix.used = fix.ekf.accepted;
+  if (!fix.used) {
+    fix.why_unused = "rejected by the EKF's gate (Mahalanobis^2 " +
+                     std::to_string(fix.ekf.mahalanobis2) + ")";
+  }
+  return fix;
+}
+
+}  // namespace rfid_stereo_nav::core

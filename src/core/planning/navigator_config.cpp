@@ -1,0 +1,76 @@
+#include "rfid_stereo_nav/core/planning/navigator_config.h"
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+
+namespace rfid_stereo_nav::core
+{
+
+void NavigatorConfig::validate() const
+{
+  route.validate();
+  planner.validate();
+  auto bad = [](const std::string& what) { throw ConfigError("navigator: " + what); };
+  if (!(rate_hz > 0.0)) bad("rate_hz must be > 0");
+  if (!(planning_rate_hz > 0.0)) bad("planning_rate_hz must be > 0");
+  if (!(pose_timeout_s > 0.0)) bad("pose_timeout_s must be > 0");
+  if (!(obstacle_timeout_s > 0.0)) bad("obstacle_timeout_s must be > 0");
+  if (!(person_timeout_s > 0.0)) bad("person_timeout_s must be > 0");
+  if (!(max_blocked_s > 0.0)) bad("max_blocked_s must be > 0");
+  if (!(max_obstacle_area_m2 > 0.0)) bad("max_obstacle_area_m2 must be > 0");
+  if (frame.empty() || base_frame.empty()) bad("frame and base_frame must not be empty");
+}
+
+NavigatorConfig loadNavigatorConfig(const std::string& path)
+{
+  NavigatorConfig c;
+  const YamlParams y = YamlParams::loadFile(path);
+  y.get("rate_hz", c.rate_hz);
+  y.get("planning_rate_hz", c.planning_rate_hz);
+  y.get("pose_timeout_s", c.pose_timeout_s);
+  y.get("obstacle_timeout_s", c.obstacle_timeout_s);
+  y.get("person_timeout_s", c.person_timeout_s);
+  y.get("max_obstacle_area_m2", c.max_obstacle_area_m2);
+  y.get("max_blocked_s", c.max_blocked_s);
+  y.get("frame", c.frame);
+  y.get("base_frame", c.base_frame);
+  if (y.has("route")) {
+    const YamlParams r = y.child("route");
+    WaypointTrackerParams& t = c.route.tracker;
+    r.get("speed_mps", t.speed_mps);
+    r.get("lookahead_m", t.lookahead_m);
+    r.get("goal_tolerance_m", t.goal_tolerance_m);
+    r.get("max_angular_radps", t.max_angular_radps);
+    r.get("slow_down_distance_m", t.slow_down_distance_m);
+    r.get("turn_in_place_rad", t.turn_in_place_rad);
+    r.get("max_start_distance_m", c.route.max_start_distance_m);
+    r.get("node_pass_distance_m", c.route.node_pass_distance_m);
+    r.finish();
+  }
+  if (y.has("avoidance")) {
+    const YamlParams a = y.child("avoidance");
+    LocalPlannerParams& p = c.planner;
+    a.get("robot_radius_m", p.robot_radius_m);
+    a.get("clearance_margin_m", p.clearance_margin_m);
+    a.get("turning_radius_m", p.turning_radius_m);
+    a.get("planning_time_s", p.planning_time_s);
+    a.get("rejoin_distance_m", p.rejoin_distance_m);
+    a.get("interpolation_step_m", p.interpolation_step_m);
+    a.get("nominal_speed_mps", p.nominal_speed_mps);
+    a.get("prediction_slack_s", p.prediction_slack_s);
+    int seed = static_cast<int>(p.seed);
+    if (a.get("seed", seed)) {
+      if (seed < 0) a.fail("seed", "must be >= 0");
+      p.seed = static_cast<unsigned>(seed);
+    }
+    a.finish();
+  }
+  y.finish();
+  try {
+    c.validate();
+  } catch (const ConfigError& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+  return c;
+}
+
+}  // namespace rfid_stereo_nav::core

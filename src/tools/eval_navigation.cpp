@@ -1,0 +1,216 @@
+// eval_navigation: the whole task in the simulated corridor (core/eval/navigation_trial.h),
+// one closed-loop run per seed: route to the goal node, landmark localization, obstacle and
+// people avoidance. Prints a line per seed and, as its last line, one JSON object of figures.
+//
+//   eval_navigation --root DIR [--seeds 20] [--first-seed 1] [--goal F] [--out-dir DIR]
+//                   [--no-landmarks]
+// DIR is the package's source folder (maps/ and launch/config/ are read from it). --out-dir
+// writes per seed track_<seed>.csv (time, truth, estimate, odometry), fixes_<seed>.csv and
+// plans_<seed>.csv (every local route planned) for scripts/plot_navigation.py.
+
+#include "rfid_stereo_nav/core/common/json.h"
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/eval/navigation_trial.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace rfid_stereo_nav::core;
+
+namespace
+{
+
+[[noreturn]] void usage(const std::string& why)
+{
+  std::cerr << "eval_navigation: " << why
+            << "\nusage: eval_navigation --root DIR [--seeds N] [--first-seed S] [--goal NODE]"
+               " [--out-dir DIR] [--no-landmarks]\n";
+  std::exit(2);
+}
+
+double wrap(double a)
+{
+  return std::atan2(std::sin(a), std::cos(a));
+}
+
+double median(std::vector<double> v)
+{
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double mean(const std::vector<double>& v)
+{
+  if (v.empty()) return NAN;
+  double s = 0.0;
+  for (const double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+double worst(const std::vector<double>& v)
+{
+  return v.empty() ? NAN : *std::max_element(v.begin(), v.end());
+}
+
+struct Errors
+{
+  std::vector<double> position_m, heading_deg;
+  void add(const mrpt::math::TPose2D& estimate, const mrpt::math::TPose2D& truth)
+  {
+    position_m.push_back(std::hypot(estimate.x - truth.x, estimate.y - truth.y));
+    heading_deg.push_back(std::abs(wrap(estimate.phi - truth.phi)) * 180.0 / M_PI);
+  }
+};
+
+void writeCsv(const std::string& dir, std::uint64_t seed, const NavigationTrialResult& r)
+{
+  const std::string s = std::to_string(seed);
+  std::ofstream track(dir + "/track_" + s + ".csv");
+  track << "time_s,truth_x,truth_y,truth_yaw,est_x,est_y,est_yaw,odom_x,odom_y,odom_yaw\n";
+  for (const TrackSample& t : r.track) {
+    track << t.time_s << ',' << t.truth.x << ',' << t.truth.y << ',' << t.truth.phi << ','
+          << t.estimate.x << ',' << t.estimate.y << ',' << t.estimate.phi << ',' << t.odometry.x
+          << ',' << t.odometry.y << ',' << t.odometry.phi << '\n';
+  }
+  std::ofstream fixes(dir + "/fixes_" + s + ".csv");
+  fixes << "time_s,markers,truth_x,truth_y,truth_yaw,ls_ok,ls_x,ls_y,ls_yaw,cf_ok,cf_x,cf_y,"
+           "cf_yaw,accepted\n";
+  for (const LocalizationFix& f : r.fixes) {
+    fixes << f.time_s << ',' << f.markers << ',' << f.truth.x << ',' << f.truth.y << ','
+          << f.truth.phi << ',' << f.least_squares_ok << ',' << f.least_squares.x << ','
+          << f.least_squares.y << ',' << f.least_squares.phi << ',' << f.closed_form_ok << ','
+          << f.closed_form.x << ',' << f.closed_form.y << ',' << f.closed_form.phi << ','
+          << f.accepted << '\n';
+  }
+  std::ofstream plans(dir + "/plans_" + s + ".csv");
+  plans << "plan,x,y\n";
+  for (std::size_t i = 0; i < r.local_plans.size(); ++i) {
+    for (const mrpt::math::TPose2D& p : r.local_plans[i])
+      plans << i << ',' << p.x << ',' << p.y << '\n';
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  std::string root, out_dir;
+  int seeds = 20;
+  std::uint64_t first_seed = 1;
+  NavigationTrialParams params;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--root") {
+      root = value();
+    } else if (a == "--seeds") {
+      seeds = std::atoi(value().c_str());
+    } else if (a == "--first-seed") {
+      first_seed = std::strtoull(value().c_str(), nullptr, 10);
+    } else if (a == "--goal") {
+      params.goal_node = value();
+    } else if (a == "--out-dir") {
+      out_dir = value();
+    } else if (a == "--no-landmarks") {
+      params.use_landmarks = false;
+    } else {
+      usage("unknown argument " + a);
+    }
+  }
+  if (root.empty()) usage("--root is required");
+  if (seeds < 1) usage("--seeds must be >= 1");
+  params.world_file = root + "/maps/corridor.world.yaml";
+  params.topo_file = root + "/maps/corridor.topo.yaml";
+  params.simulator_config_file = root + "/launch/config/simulator.yaml";
+  params.localizer_config_file = root + "/launch/config/tag_localizer.yaml";
+  params.perception_config_file = root + "/launch/config/perception.yaml";
+  params.navigator_config_file = root + "/launch/config/navigator.yaml";
+  params.landmark_config_file = root + "/launch/config/landmark_localizer.yaml";
+
+  int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0;
+  double min_clearance = 1e9, min_wall = 1e9;
+  std::vector<double> times, clearances;
+  Errors ls, cf, ekf;
+  int fixes = 0, cf_fixes = 0, rejected = 0;
+  for (int k = 0; k < seeds; ++k) {
+    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
+    NavigationTrialResult r;
+    try {
+      r = runNavigationTrial(params, seed);
+    } catch (const ConfigError& e) {
+      std::cerr << "eval_navigation: " << e.what() << "\n";
+      return 1;
+    }
+    successes += r.success;
+    collisions += r.collisions;
+    struck += r.struck_by_people;
+    detours += r.detours;
+    replans += r.replans;
+    stops += r.stops;
+    min_clearance = std::min(min_clearance, r.min_clearance_m);
+    min_wall = std::min(min_wall, r.min_wall_clearance_m);
+    clearances.push_back(r.min_clearance_m);
+    times.push_back(r.time_s);
+    Errors seed_ls;
+    for (const LocalizationFix& f : r.fixes) {
+      if (f.least_squares_ok) {
+        ls.add(f.least_squares, f.truth);
+        seed_ls.add(f.least_squares, f.truth);
+        ++fixes;
+        rejected += !f.accepted;
+      }
+      if (f.closed_form_ok) {
+        cf.add(f.closed_form, f.truth);
+        ++cf_fixes;
+      }
+    }
+    for (const TrackSample& t : r.track) ekf.add(t.estimate, t.truth);
+    std::printf(
+        "seed %3llu: %-8s %5.1f s  collisions %d (struck %d)  clearance %.2f m (%s)  walls %.2f m  "
+        "detours %d  replans %d  stops %d  fixes %zu  fix error %.3f m  goal error %.2f m%s%s\n",
+        static_cast<unsigned long long>(seed), r.success ? "arrived" : "FAILED", r.time_s,
+        r.collisions, r.struck_by_people, r.min_clearance_m, r.min_clearance_to.c_str(),
+        r.min_wall_clearance_m,
+        r.detours, r.replans, r.stops, r.fixes.size(), mean(seed_ls.position_m), r.final_error_m,
+        r.success ? "" : "  ", r.success ? "" : r.outcome.c_str());
+    std::fflush(stdout);
+    if (!out_dir.empty()) writeCsv(out_dir, seed, r);
+  }
+  JsonObject j;
+  j.add("seeds", seeds);
+  j.add("success_rate", static_cast<double>(successes) / seeds);
+  j.add("collisions", collisions);
+  j.add("struck_by_people", struck);
+  j.add("min_clearance_m", min_clearance);
+  j.add("median_min_clearance_m", median(clearances));
+  j.add("min_wall_clearance_m", min_wall);
+  j.add("loc_mean_error_m", mean(ls.position_m));
+  j.add("loc_mean_heading_deg", mean(ls.heading_deg));
+  j.add("loc_median_error_m", median(ls.position_m));
+  j.add("loc_worst_error_m", worst(ls.position_m));
+  j.add("loc_fixes", fixes);
+  j.add("loc_fixes_rejected_by_gate", rejected);
+  j.add("closed_form_mean_error_m", mean(cf.position_m));
+  j.add("closed_form_mean_heading_deg", mean(cf.heading_deg));
+  j.add("closed_form_median_error_m", median(cf.position_m));
+  j.add("closed_form_fixes", cf_fixes);
+  j.add("track_mean_error_m", mean(ekf.position_m));
+  j.add("track_worst_error_m", worst(ekf.position_m));
+  j.add("median_time_s", median(times));
+  j.add("detours", detours);
+  j.add("replans", replans);
+  j.add("stops", stops);
+  std::cout << j.str() << std::endl;
+  return 0;
+}

@@ -1,0 +1,187 @@
+// The landmark localizer on rendered corridor frames (the renderer is the truth model: its own
+// geometry, supersampled prints, image noise): it looks only for the markers of landmarks the
+// reader read, fixes the pose within centimetres from a prior decimetres off, moves fixes taken
+// at an older image stamp forward by the odometry, and says why a frame gave no fix.
+#include "rfid_stereo_nav/core/localization/landmark_localizer.h"
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/nav/pose2d_ops.h"
+#include "rfid_stereo_nav/core/sim/camera_mount.h"
+#include "rfid_stereo_nav/core/sim/scene.h"
+#include "rfid_stereo_nav/core/sim/stereo_renderer.h"
+#include "rfid_stereo_nav/core/sim/world.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+using namespace rfid_stereo_nav::core;
+
+namespace
+{
+
+const World& corridor()
+{
+  static const World w = loadWorld(std::string(RSN_SOURCE_DIR) + "/maps/corridor.world.yaml");
+  return w;
+}
+
+const CameraMount2D kMount{CameraMount{}.x_m, CameraMount{}.half_baseline_m, 0.0};
+
+Eigen::Matrix3d covariance(double sigma_m, double sigma_rad)
+{
+  return Eigen::Vector3d(sigma_m * sigma_m, sigma_m * sigma_m, sigma_rad * sigma_rad).asDiagonal();
+}
+
+/// The tags of every landmark of @p nodes, as the reader would report them.
+void readNodes(LandmarkLocalizer& loc, const std::vector<std::string>& nodes, double stamp_s)
+{
+  for (const auto& [tag_id, bytes] : corridor().tagMemories()) {
+    TagDescription d;
+    ASSERT_EQ(decodeTagMemory(std::vector<std::uint8_t>(bytes.begin(), bytes.end()), d),
+              TagMemoryStatus::kOk);
+    for (const WorldLandmarkTag& l : corridor().landmarks) {
+      if (l.tag_id == tag_id && std::find(nodes.begin(), nodes.end(), l.node) != nodes.end())
+        loc.onTagRead(tag_id, d, stamp_s);
+    }
+  }
+}
+
+struct Camera
+{
+  StereoCameraModel model;
+  StereoRenderer renderer{model, RenderOptions{}};
+  Scene scene = buildScene(corridor(), 0.0);
+  PinholeIntrinsics intrinsics() const
+  {
+    return PinholeIntrinsics{model.fx(), model.fy(), model.cx(), model.cy(), model.baseline_m};
+  }
+  StereoFrame at(const mrpt::math::TPose2D& robot)
+  {
+    StereoFrame f;
+    renderer.render(scene, leftOpticalInMap(robot.x, robot.y, robot.phi), f);
+    return f;
+  }
+};
+
+double positionError(const mrpt::math::TPose2D& a, const mrpt::math::TPose2D& b)
+{
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
+
+}  // namespace
+
+TEST(LandmarkLocalizer, FixesThePoseFromRenderedMarkers)
+{
+  Camera camera;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> lateral(-0.4, 0.4), yaw(-0.12, 0.12), x(4.6, 5.8);
+  std::normal_distribution<double> off_m(0.0, 0.15), off_rad(0.0, 0.04);
+  std::vector<double> errors_m, errors_deg, cf_errors_m;
+  for (int i = 0; i < 12; ++i) {
+    const mrpt::math::TPose2D truth(x(rng), lateral(rng), yaw(rng));
+    const mrpt::math::TPose2D prior(truth.x + off_m(rng), truth.y + off_m(rng),
+                                    truth.phi + off_rad(rng));
+    LandmarkLocalizer loc(LandmarkLocalizerParams{}, prior, covariance(0.3, 0.1));
+    readNodes(loc, {"C", "D"}, 0.0);
+    loc.onOdometry(mrpt::math::TPose2D(0, 0, 0), 0.0);
+    const StereoFrame f = camera.at(truth);
+    const LandmarkFix fix =
+        loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, {0, 0, 0}, 0.0);
+    ASSERT_TRUE(fix.used) << i << ": " << fix.why_unused;
+    EXPECT_GE(fix.measured.observations.size(), 3u);
+    errors_m.push_back(positionError(fix.least_squares.pose, truth));
+    errors_deg.push_back(std::abs(wrapAngle(fix.least_squares.pose.phi - truth.phi)) * 180 / M_PI);
+    if (fix.closed_form && fix.closed_form->status == PoseStatus::kOk)
+      cf_errors_m.push_back(positionError(fix.closed_form->pose, truth));
+    // The fused estimate is much nearer the truth than the prior was.
+    EXPECT_LT(positionError(loc.pose(), truth), 0.5 * positionError(prior, truth) + 0.02) << i;
+  }
+  std::sort(errors_m.begin(), errors_m.end());
+  std::sort(errors_deg.begin(), errors_deg.end());
+  std::printf("least squares: median %.4f m, worst %.4f m, median %.3f deg; closed form in %zu of "
+              "12 frames\n",
+              errors_m[6], errors_m.back(), errors_deg[6], cf_errors_m.size());
+  EXPECT_LT(errors_m[6], 0.02);
+  EXPECT_LT(errors_m.back(), 0.06);
+  EXPECT_LT(errors_deg[6], 0.5);
+}
+
+TEST(LandmarkLocalizer, LooksOnlyForMarkersTheReaderRead)
+{
+  Camera camera;
+  const mrpt::math::TPose2D truth(5.2, 0.1, 0.05);
+  LandmarkLocalizer loc(LandmarkLocalizerParams{}, truth, covariance(0.1, 0.05));
+  const StereoFrame f = camera.at(truth);
+  LandmarkFix fix = loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, {0, 0, 0}, 0.0);
+  EXPECT_FALSE(fix.used);
+  EXPECT_NE(fix.why_unused.find("no landmark"), std::string::npos) << fix.why_unused;
+
+  // An obstacle's tag is not a landmark.
+  TagDescription chair;
+  chair.kind = TagKind::kObstacle;
+  chair.marker_id = 5;
+  EXPECT_FALSE(loc.onTagRead("20000001", chair, 0.0));
+  readNodes(loc, {"D"}, 0.0);
+  const std::vector<int> expected = loc.expectedMarkers(1.0);
+  EXPECT_EQ(expected, (std::vector<int>{41, 42, 43, 44}));
+  fix = loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, {0, 0, 0}, 1.0);
+  for (const LandmarkObservation& o : fix.measured.observations)
+    EXPECT_EQ(o.tag_id.substr(0, 6), "100004") << "a marker of node C was used";
+  EXPECT_GT(fix.found.rejected_not_expected, 0) << "C's markers are in view too";
+  // Read long ago: no longer looked for.
+  EXPECT_TRUE(loc.expectedMarkers(10.0).empty());
+}
+
+TEST(LandmarkLocalizer, MovesAnOlderFixForwardByTheOdometry)
+{
+  Camera camera;
+  // The robot at 5.0 when the image was taken; it has driven 0.5 m on since (odometry).
+  const mrpt::math::TPose2D at_image(5.0, 0.0, 0.0), now(5.5, 0.0, 0.0);
+  LandmarkLocalizer loc(LandmarkLocalizerParams{}, mrpt::math::TPose2D(4.8, 0.2, 0.03),
+                        covariance(0.3, 0.1));
+  readNodes(loc, {"C"}, 0.0);
+  loc.onOdometry(mrpt::math::TPose2D(10.0, 0.0, 0.0), 0.0);
+  EXPECT_TRUE(loc.onOdometry(mrpt::math::TPose2D(10.5, 0.0, 0.0), 1.0));
+  EXPECT_FALSE(loc.onOdometry(mrpt::math::TPose2D(11.0, 0.0, 0.0), 0.5));  // back in time
+  const StereoFrame f = camera.at(at_image);
+  const LandmarkFix fix = loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount,
+                                       mrpt::math::TPose2D(10.0, 0.0, 0.0), 0.0);
+  ASSERT_TRUE(fix.used) << fix.why_unused;
+  EXPECT_LT(positionError(fix.least_squares.pose, at_image), 0.03);
+  EXPECT_LT(positionError(loc.pose(), now), 0.05);
+  // REP 105: map -> odom composed with odom -> base_link is the estimate.
+  const mrpt::math::TPose2D composed =
+      composePose(loc.mapToOdom(), mrpt::math::TPose2D(10.5, 0.0, 0.0));
+  EXPECT_NEAR(composed.x, loc.pose().x, 1e-9);
+  EXPECT_NEAR(composed.y, loc.pose().y, 1e-9);
+}
+
+TEST(LandmarkLocalizer, AFarFixIsRejectedByTheGate)
+{
+  Camera camera;
+  const mrpt::math::TPose2D truth(5.2, 0.0, 0.0);
+  // Believes itself 2 m away, very sure of it: the fix disagrees beyond the gate.
+  LandmarkLocalizer loc(LandmarkLocalizerParams{}, mrpt::math::TPose2D(3.2, 0.0, 0.0),
+                        covariance(0.05, 0.02));
+  readNodes(loc, {"C"}, 0.0);
+  const StereoFrame f = camera.at(truth);
+  const LandmarkFix fix =
+      loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, {0, 0, 0}, 0.0);
+  EXPECT_EQ(fix.least_squares.status, PoseStatus::kOk);
+  EXPECT_FALSE(fix.used);
+  EXPECT_NE(fix.why_unused.find("gate"), std::string::npos) << fix.why_unused;
+  EXPECT_NEAR(loc.pose().x, 3.2, 1e-9);
+}
+
+TEST(LandmarkLocalizer, RejectsBadParameters)
+{
+  LandmarkLocalizerParams p;
+  p.min_markers = 1;
+  EXPECT_THROW(LandmarkLocalizer(p, {0, 0, 0}, covariance(0.1, 0.1)), ConfigError);
+  p = LandmarkLocalizerParams{};
+  p.landmark_timeout_s = 0.0;
+  EXPECT_THROW(LandmarkLocalizer(p, {0, 0, 0}, covariance(0.1, 0.1)), ConfigError);
+}

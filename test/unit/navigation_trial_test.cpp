@@ -1,0 +1,64 @@
+// Closed-loop trials of the whole method in the simulated corridor, A to B past the table
+// (shorter than the evaluation's A to F): the robot arrives, goes round the table without
+// touching it and keeps its clearance, on three seeds. The figures over 20 seeds of the whole
+// corridor are scripts/eval navigation's.
+#include "rfid_stereo_nav/core/eval/navigation_trial.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace rfid_stereo_nav::core;
+
+namespace
+{
+
+NavigationTrialParams corridorTrial(const std::string& goal)
+{
+  const std::string root = RSN_SOURCE_DIR;
+  NavigationTrialParams p;
+  p.world_file = root + "/maps/corridor.world.yaml";
+  p.topo_file = root + "/maps/corridor.topo.yaml";
+  p.simulator_config_file = root + "/launch/config/simulator.yaml";
+  p.localizer_config_file = root + "/launch/config/tag_localizer.yaml";
+  p.perception_config_file = root + "/launch/config/perception.yaml";
+  p.navigator_config_file = root + "/launch/config/navigator.yaml";
+  p.landmark_config_file = root + "/launch/config/landmark_localizer.yaml";
+  p.goal_node = goal;
+  return p;
+}
+
+}  // namespace
+
+TEST(NavigationTrial, DrivesToBAroundTheTable)
+{
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    const NavigationTrialResult r = runNavigationTrial(corridorTrial("B"), seed);
+    EXPECT_TRUE(r.success) << seed << ": " << r.outcome;
+    EXPECT_EQ(r.collisions + r.struck_by_people, 0) << seed;
+    // The table's footprint, not its circumscribed circle: the robot's disc plus 5 cm.
+    EXPECT_GE(r.min_clearance_m, 0.30 + 0.05) << seed << ": " << r.min_clearance_to;
+    EXPECT_GE(r.min_wall_clearance_m, 0.30 + 0.05) << seed;
+    // The table stands across the corridor's centre line: the route must bend round it.
+    EXPECT_GE(r.detours, 1) << seed;
+    // Three or more markers fix the pose within centimetres; two (bearing and a stereo range
+    // 4 m away, where a pixel of disparity is 0.16 m) within decimetres.
+    for (const LocalizationFix& f : r.fixes) {
+      if (f.least_squares_ok && f.accepted) {
+        const double error =
+            std::hypot(f.least_squares.x - f.truth.x, f.least_squares.y - f.truth.y);
+        EXPECT_LT(error, f.markers >= 3 ? 0.05 : 0.25) << f.markers << " markers";
+      }
+    }
+    std::printf("seed %d: %s in %.1f s, %d detours, clearance %.2f m (%s), %zu fixes\n",
+                static_cast<int>(seed), r.outcome.c_str(), r.time_s, r.detours,
+                r.min_clearance_m, r.min_clearance_to.c_str(), r.fixes.size());
+  }
+}
+
+TEST(NavigationTrial, AnUnknownGoalFailsWithTheReason)
+{
+  const NavigationTrialResult r = runNavigationTrial(corridorTrial("Z"), 1);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.outcome.find("'Z'"), std::string::npos) << r.outcome;
+}
