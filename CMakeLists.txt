@@ -208,6 +208,7 @@ rsn_strict(rfid_stereo_nav_ros)
 # ---------------------------------------------------------------- nodelets (one plugin library)
 add_library(rfid_stereo_nav_nodelets
   src/nodelets/base_driver_nodelet.cpp
+  src/nodelets/landmark_localizer_nodelet.cpp
   src/nodelets/navigator_nodelet.cpp
   src/nodelets/perception_nodelet.cpp
   src/nodelets/rfid_reader_nodelet.cpp

@@ -50,4 +50,12 @@
       route (nav_msgs/Path), the graph as markers and cmd_vel.
     </description>
   </class>
+  <class name="rfid_stereo_nav/landmark_localizer" type="rfid_stereo_nav::LandmarkLocalizerNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      The robot's pose from the printed markers of the landmark tags the RFID reader reads
+      (least squares over bearings and stereo ranges, the paper's closed form beside it),
+      fused with odometry by an EKF; publishes localization/pose and TF map -> odom.
+    </description>
+  </class>
 </library>

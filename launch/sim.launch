@@ -21,6 +21,7 @@
   <arg name="device_dir" default="/tmp/rsn_sim" doc="where the simulated devices' links are made"/>
   <arg name="perception" default="true" doc="run the stereo perception nodelet (refines the tag posteriors)"/>
   <arg name="navigation" default="true" doc="run the navigator (the go_to_node action)"/>
+  <arg name="localization" default="$(eval world == 'corridor')" doc="run the landmark localizer (map -> odom from the landmark markers; its start pose is the corridor's, launch/config/landmark_localizer.yaml); false: map -> odom fixed at the start"/>
   <arg name="manager" default="sim_manager"/>
   <arg name="world_file" value="$(find rfid_stereo_nav)/maps/$(arg world).world.yaml"/>
   <arg name="scenario_file" value="$(find rfid_stereo_nav)/launch/scenarios/$(arg scenario).yaml"/>
@@ -35,6 +36,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="real_time_factor" value="$(arg rate)"/>
     <param name="device_dir" value="$(arg device_dir)"/>
+    <param name="publish_map_to_odom" value="$(eval not localization)"/>
   </node>
   <include file="$(find rfid_stereo_nav)/launch/include/drivers.launch">
     <arg name="manager" value="$(arg manager)"/>
@@ -47,6 +49,9 @@
     <arg name="manager" value="$(arg manager)"/>
   </include>
   <include if="$(arg perception)" file="$(find rfid_stereo_nav)/launch/include/perception.launch">
+    <arg name="manager" value="$(arg manager)"/>
+  </include>
+  <include if="$(arg localization)" file="$(find rfid_stereo_nav)/launch/include/landmark_localizer.launch">
     <arg name="manager" value="$(arg manager)"/>
   </include>
   <include if="$(arg navigation)" file="$(find rfid_stereo_nav)/launch/include/navigation.launch">

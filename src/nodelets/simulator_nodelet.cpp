@@ -85,6 +85,8 @@ class SimulatorNodelet : public nodelet::Nodelet
       if (!(config_.real_time_factor >= 0.0))
         throw core::ConfigError("~real_time_factor must be >= 0 (0: as fast as possible)");
       pnh.param("device_dir", config_.device_dir, config_.device_dir);
+      // Off when a localization (landmark_localizer) publishes map -> odom instead.
+      pnh.param("publish_map_to_odom", config_.publish_map_to_odom, config_.publish_map_to_odom);
       world_ = core::loadWorld(config_.world_file);
     } catch (const core::ConfigError& e) {
       failStartup(getName(), e.what());

@@ -9,6 +9,7 @@ import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
+from geometry_msgs.msg import PoseWithCovarianceStamped
 from nav_msgs.msg import Odometry, Path
 from rfid_stereo_nav.msg import GoToNodeAction, GoToNodeGoal
 
@@ -22,7 +23,11 @@ class NavigationSim(unittest.TestCase):
         rospy.init_node('navigation_sim_checker')
         cls.truth = None
         cls.route = None
+        cls.fixes = []
+        cls.estimate = None
         rospy.Subscriber('/ground_truth/odom', Odometry, cls.on_truth)
+        rospy.Subscriber('/localization/landmark_pose', PoseWithCovarianceStamped, cls.fixes.append)
+        rospy.Subscriber('/localization/pose', PoseWithCovarianceStamped, cls.on_estimate)
         rospy.Subscriber('/navigation/route', Path, cls.on_route)
         cls.client = actionlib.SimpleActionClient('/go_to_node', GoToNodeAction)
         assert cls.client.wait_for_server(rospy.Duration(60.0)), 'no go_to_node server'
@@ -30,6 +35,10 @@ class NavigationSim(unittest.TestCase):
     @classmethod
     def on_truth(cls, msg):
         cls.truth = msg
+
+    @classmethod
+    def on_estimate(cls, msg):
+        cls.estimate = msg
 
     @classmethod
     def on_route(cls, msg):
@@ -67,6 +76,13 @@ class NavigationSim(unittest.TestCase):
         # The odometry the robot drives on drifts from the truth: 0.3 m, as the evaluator allows.
         self.assertLess(math.hypot(p.x - NODE_B[0], p.y - NODE_B[1]), 0.3,
                         'truth at (%.2f, %.2f)' % (p.x, p.y))
+        # The landmark localizer saw B's markers on the way and agrees with the truth.
+        self.assertGreater(len(self.fixes), 0, 'no landmark fix on the way to B')
+        self.assertIsNotNone(self.estimate)
+        self.assertEqual(self.estimate.header.frame_id, 'map')
+        e = self.estimate.pose.pose.position
+        self.assertLess(math.hypot(e.x - p.x, e.y - p.y), 0.15,
+                        'estimate (%.2f, %.2f), truth (%.2f, %.2f)' % (e.x, e.y, p.x, p.y))
 
     def test_3_cancel_stops_the_robot(self):
         self.client.send_goal(GoToNodeGoal(node_id='F'))

@@ -1,0 +1,355 @@
+// landmark_localizer: the robot's pose from the printed markers of the landmark tags the reader
+// reads (paper section 6), fused with odometry; core::LandmarkLocalizer does the work, this
+// class only feeds it and publishes.
+//
+// Subscribes  rfid/inventory             (rfid_stereo_nav/RfidInventory: which landmarks are
+//                                         near, their memory: map position, node, marker id)
+//             odom                       (nav_msgs/Odometry: odom -> base_link)
+//             initialpose                (geometry_msgs/PoseWithCovarianceStamped, map frame:
+//                                         rviz's "2D Pose Estimate" resets the estimate)
+//             stereo/{left,right}/{image_raw,camera_info}  (synchronised; lazily: only while
+//                                         a landmark with a marker was read lately)
+// Publishes   localization/pose          (PoseWithCovarianceStamped, map: the fused estimate
+//                                         of base_link, after each odometry message)
+//             localization/landmark_pose (PoseWithCovarianceStamped, map: each least-squares
+//                                         fix, at its image's stamp)
+//             localization/closed_form_pose (PoseStamped, map: the paper's closed form, when
+//                                         the four tags of one node were seen)
+//             TF map -> odom (REP 105)   /diagnostics (fixes used, rejected and why)
+// Reads TF:   base_link -> the left optical frame (the camera's mount), odom -> base_link at
+//             each image's stamp
+// Parameter   ~config_file               (launch/config/landmark_localizer.yaml's format)
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
+#include "rfid_stereo_nav/ros/conversions.h"
+#include "rfid_stereo_nav/ros/nodelet_startup.h"
+#include "rfid_stereo_nav/ros/perception_conversions.h"
+#include "rfid_stereo_nav/ros/sim_conversions.h"
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
+#include <message_filters/subscriber.h>
+#include <message_filters/sync_policies/approximate_time.h>
+#include <message_filters/synchronizer.h>
+#include <nav_msgs/Odometry.h>
+#include <nodelet/nodelet.h>
+#include <rfid_stereo_nav/RfidInventory.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <tf2_ros/transform_listener.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+
+namespace rfid_stereo_nav
+{
+
+class LandmarkLocalizerNodelet : public nodelet::Nodelet
+{
+  using Image = sensor_msgs::Image;
+  using Info = sensor_msgs::CameraInfo;
+  using Policy = message_filters::sync_policies::ApproximateTime<Image, Info, Image, Info>;
+  using PoseCov = geometry_msgs::PoseWithCovarianceStamped;
+  static constexpr double kWarnPeriodS = 5.0;
+
+  void onInit() override
+  {
+    ros::NodeHandle& nh = getNodeHandle();
+    const std::string config_file = requireStringParam(getPrivateNodeHandle(), getName(),
+                                                       "config_file", "give a landmark_localizer.yaml");
+    try {
+      config_ = core::loadLandmarkLocalizerConfig(config_file);
+      const double s = config_.initial_sigma_m, r = config_.initial_sigma_rad;
+      localizer_ = std::make_unique<core::LandmarkLocalizer>(
+          config_.localizer,
+          mrpt::math::TPose2D(config_.initial_x_m, config_.initial_y_m, config_.initial_yaw_rad),
+          Eigen::Vector3d(s * s, s * s, r * r).asDiagonal());
+    } catch (const core::ConfigError& e) {
+      failStartup(getName(), e.what());
+    }
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(10.0));
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    pose_pub_ = nh.advertise<PoseCov>("localization/pose", 10);
+    fix_pub_ = nh.advertise<PoseCov>("localization/landmark_pose", 10);
+    closed_form_pub_ = nh.advertise<geometry_msgs::PoseStamped>("localization/closed_form_pose", 10);
+    inventory_sub_ = nh.subscribe("rfid/inventory", 50, &LandmarkLocalizerNodelet::onInventory, this);
+    odom_sub_ = nh.subscribe("odom", 50, &LandmarkLocalizerNodelet::onOdometry, this);
+    initial_sub_ = nh.subscribe("initialpose", 2, &LandmarkLocalizerNodelet::onInitialPose, this);
+    sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(
+        Policy(static_cast<std::uint32_t>(config_.sync_queue_size)), left_image_, left_info_,
+        right_image_, right_info_);
+    sync_->registerCallback(&LandmarkLocalizerNodelet::onStereo, this);
+    tf_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate_hz),
+                               [this](const ros::TimerEvent&) { broadcastMapToOdom(); });
+    timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
+      updateSubscription();
+      diagnostics_.update();
+    });
+    diagnostics_.setHardwareID("landmark_localization");
+    diagnostics_.add("landmark localization", this, &LandmarkLocalizerNodelet::diagnose);
+  }
+
+  void onInventory(const RfidInventory::ConstPtr& msg)
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    for (const RfidReading& r : msg->readings) {
+      core::TagDescription d;
+      if (!r.memory.empty() && core::decodeTagMemory(r.memory, d) == core::TagMemoryStatus::kOk)
+        localizer_->onTagRead(r.tag_id, d, msg->header.stamp.toSec());
+    }
+    updateSubscription();
+  }
+
+  void onOdometry(const nav_msgs::Odometry::ConstPtr& msg)
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    if (!odom_frame_checked_) {
+      odom_frame_checked_ = true;
+      if (msg->header.frame_id != config_.odom_frame || msg->child_frame_id != config_.base_frame)
+        warn("odom is " + msg->header.frame_id + " -> " + msg->child_frame_id + ", configured " +
+             config_.odom_frame + " -> " + config_.base_frame);
+    }
+    const geometry_msgs::Pose& p = msg->pose.pose;
+    const double yaw = 2.0 * std::atan2(p.orientation.z, p.orientation.w);
+    if (!localizer_->onOdometry(mrpt::math::TPose2D(p.position.x, p.position.y, yaw),
+                                msg->header.stamp.toSec())) {
+      ++odometry_out_of_order_;
+      return;
+    }
+    odom_stamp_ = msg->header.stamp;
+    PoseCov out;
+    out.header.stamp = msg->header.stamp;
+    out.header.frame_id = config_.map_frame;
+    out.pose = poseWithCovariance(localizer_->pose(), localizer_->covariance());
+    pose_pub_.publish(out);
+  }
+
+  void onInitialPose(const PoseCov::ConstPtr& msg)
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    if (msg->header.frame_id != config_.map_frame) {
+      warn("initialpose in frame '" + msg->header.frame_id + "' ignored: give it in " +
+           config_.map_frame);
+      return;
+    }
+    const geometry_msgs::Pose& p = msg->pose.pose;
+    const auto& c = msg->pose.covariance;
+    Eigen::Matrix3d cov;
+    cov << c[0], c[1], c[5], c[6], c[7], c[11], c[30], c[31], c[35];
+    try {
+      localizer_->reset(mrpt::math::TPose2D(p.position.x, p.position.y,
+                                            2.0 * std::atan2(p.orientation.z, p.orientation.w)),
+                        cov);
+      NODELET_INFO("pose reset to (%.2f, %.2f) by initialpose", p.position.x, p.position.y);
+    } catch (const std::invalid_argument& e) {
+      warn(std::string("initialpose ignored: ") + e.what());
+    }
+  }
+
+  // Lazy: the camera's 9 MB/s are only taken while a landmark with a marker was read lately.
+  void updateSubscription()
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    const bool wanted = !localizer_->expectedMarkers(ros::Time::now().toSec()).empty();
+    if (wanted == subscribed_) return;
+    subscribed_ = wanted;
+    if (wanted) {
+      ros::NodeHandle& nh = getNodeHandle();
+      left_image_.subscribe(nh, "stereo/left/image_raw", 2);
+      left_info_.subscribe(nh, "stereo/left/camera_info", 2);
+      right_image_.subscribe(nh, "stereo/right/image_raw", 2);
+      right_info_.subscribe(nh, "stereo/right/camera_info", 2);
+    } else {
+      left_image_.unsubscribe();
+      left_info_.unsubscribe();
+      right_image_.unsubscribe();
+      right_info_.unsubscribe();
+    }
+  }
+
+  void onStereo(const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
+                const Info::ConstPtr& rc)
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    const ros::Time stamp = li->header.stamp;
+    if (!last_processed_.isZero() && stamp > last_processed_ &&
+        (stamp - last_processed_).toSec() < 1.0 / config_.max_rate_hz)
+      return;
+    StereoCalibration calib;
+    std::string why = stereoCalibrationFromInfo(*lc, *rc, calib);
+    if (why.empty()) why = checkImageSize(*li, *lc, "left");
+    if (why.empty()) why = checkImageSize(*ri, *rc, "right");
+    cv::Mat left, right;
+    if (why.empty()) why = imageToBgr(*li, left);
+    if (why.empty()) why = imageToBgr(*ri, right);
+    if (why.empty() && calib.needs_rectification) {
+      why = rectifier_.configure(*lc, *rc);
+      if (why.empty()) rectifier_.rectify(left, right);
+    }
+    core::CameraMount2D mount;
+    mrpt::math::TPose2D odom_at_image;
+    if (why.empty()) why = lookupMount(li->header.frame_id, stamp, mount);
+    if (why.empty()) why = lookupOdometry(stamp, odom_at_image);
+    if (!why.empty()) return skip(why);
+    last_processed_ = stamp;
+    const core::PinholeIntrinsics k{calib.camera.fx, calib.camera.fy, calib.camera.cx,
+                                    calib.camera.cy, calib.baseline_m};
+    core::LandmarkFix fix;
+    try {
+      fix = localizer_->onStereo(left, &right, k, mount, odom_at_image, stamp.toSec());
+    } catch (const std::exception& e) {
+      return skip(std::string("landmark localization failed: ") + e.what());
+    }
+    ++frames_;
+    publishFix(fix, stamp);
+  }
+
+  /// The left optical centre and axis in base_link; the camera must be level (the bearings
+  /// are taken in its horizontal plane).
+  std::string lookupMount(const std::string& frame, const ros::Time& stamp,
+                          core::CameraMount2D& mount)
+  {
+    if (frame.empty()) return "left image has no frame_id";
+    Eigen::Isometry3d optical;
+    try {
+      optical = toIsometry(tf_buffer_
+                               ->lookupTransform(config_.base_frame, frame, stamp,
+                                                 ros::Duration(config_.tf_timeout_s))
+                               .transform);
+    } catch (const tf2::TransformException& e) {
+      return "no transform " + config_.base_frame + " <- " + frame + ": " + e.what();
+    }
+    const Eigen::Vector3d axis = optical.linear().col(2);  // optical z: the viewing direction
+    if (std::abs(axis.z()) > std::sin(3.0 * M_PI / 180.0))
+      return "the camera is tilted " +
+             std::to_string(std::asin(std::abs(axis.z())) * 180.0 / M_PI) +
+             " deg: bearings need it level (within 3 deg)";
+    mount.x_m = optical.translation().x();
+    mount.y_m = optical.translation().y();
+    mount.yaw_rad = std::atan2(axis.y(), axis.x());
+    return "";
+  }
+
+  std::string lookupOdometry(const ros::Time& stamp, mrpt::math::TPose2D& odom_to_base)
+  {
+    try {
+      odom_to_base = toPose2D(tf_buffer_
+                                  ->lookupTransform(config_.odom_frame, config_.base_frame, stamp,
+                                                    ros::Duration(config_.tf_timeout_s))
+                                  .transform);
+    } catch (const tf2::TransformException& e) {
+      return "no odometry " + config_.odom_frame + " -> " + config_.base_frame +
+             " at the image's stamp: " + e.what();
+    }
+    return "";
+  }
+
+  void publishFix(const core::LandmarkFix& fix, const ros::Time& stamp)
+  {
+    if (fix.least_squares.status == core::PoseStatus::kOk) {
+      PoseCov out;
+      out.header.stamp = stamp;
+      out.header.frame_id = config_.map_frame;
+      out.pose = poseWithCovariance(fix.least_squares.pose, fix.least_squares.covariance);
+      fix_pub_.publish(out);
+    }
+    if (fix.closed_form && fix.closed_form->status == core::PoseStatus::kOk) {
+      geometry_msgs::PoseStamped out;
+      out.header.stamp = stamp;
+      out.header.frame_id = config_.map_frame;
+      const mrpt::math::TPose2D& p = fix.closed_form->pose;
+      out.pose = toPoseMsg(p.x, p.y, p.phi);
+      closed_form_pub_.publish(out);
+    }
+    if (fix.used) {
+      ++fixes_used_;
+      last_fix_ = stamp;
+    } else if (!fix.measured.observations.empty()) {
+      ++unused_[fix.why_unused.substr(0, fix.why_unused.find_first_of("(0123456789"))];
+    }
+  }
+
+  void broadcastMapToOdom()
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    if (odom_stamp_.isZero()) return;  // no odometry yet: nothing to hang the map on
+    const mrpt::math::TPose2D t = localizer_->mapToOdom();
+    tf_broadcaster_.sendTransform(toTransform(t.x, t.y, 0.0, t.phi, config_.map_frame,
+                                              config_.odom_frame,
+                                              odom_stamp_ + ros::Duration(config_.transform_tolerance_s)));
+  }
+
+  geometry_msgs::PoseWithCovariance poseWithCovariance(const mrpt::math::TPose2D& p,
+                                                       const Eigen::Matrix3d& c) const
+  {
+    geometry_msgs::PoseWithCovariance out;
+    out.pose = toPoseMsg(p.x, p.y, p.phi);
+    out.covariance =
+        planarCovariance({c(0, 0), c(0, 1), c(0, 2), c(1, 0), c(1, 1), c(1, 2), c(2, 0), c(2, 1),
+                          c(2, 2)});
+    return out;
+  }
+
+  void skip(const std::string& why)
+  {
+    ++skipped_[why.substr(0, why.find(':'))];
+    warn("stereo frame skipped: " + why);
+  }
+
+  void warn(const std::string& message)
+  {
+    const ros::WallTime now = ros::WallTime::now();
+    auto it = last_warned_.find(message);
+    if (it != last_warned_.end() && (now - it->second).toSec() < kWarnPeriodS) return;
+    last_warned_[message] = now;
+    NODELET_WARN("%s", message.c_str());
+  }
+
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
+  {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    const double since_fix = last_fix_.isZero() ? -1.0 : (ros::Time::now() - last_fix_).toSec();
+    if (odom_stamp_.isZero()) {
+      status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no odometry yet: no map -> odom");
+    } else {
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK,
+                     subscribed_ ? "looking for landmarks" : "idle (no landmark read lately)");
+    }
+    status.add("frames processed", frames_);
+    status.add("fixes used", fixes_used_);
+    status.add("seconds since the last fix", since_fix);
+    status.add("odometry out of order", odometry_out_of_order_);
+    for (const auto& [why, n] : unused_) status.add("fix not used: " + why, n);
+    for (const auto& [why, n] : skipped_) status.add("frame skipped: " + why, n);
+  }
+
+  core::LandmarkLocalizerConfig config_;
+  std::unique_ptr<core::LandmarkLocalizer> localizer_;
+  std::recursive_mutex mutex_;
+  std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  ros::Publisher pose_pub_, fix_pub_, closed_form_pub_;
+  ros::Subscriber inventory_sub_, odom_sub_, initial_sub_;
+  message_filters::Subscriber<Image> left_image_, right_image_;
+  message_filters::Subscriber<Info> left_info_, right_info_;
+  std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
+  StereoRectifier rectifier_;
+  ros::Timer timer_, tf_timer_;
+  diagnostic_updater::Updater diagnostics_;
+  bool subscribed_ = false;
+  bool odom_frame_checked_ = false;
+  ros::Time odom_stamp_, last_processed_, last_fix_;
+  std::uint64_t frames_ = 0, fixes_used_ = 0, odometry_out_of_order_ = 0;
+  std::map<std::string, std::uint64_t> unused_, skipped_;
+  std::map<std::string, ros::WallTime> last_warned_;
+};
+
+}  // namespace rfid_stereo_nav
+
+PLUGINLIB_EXPORT_CLASS(rfid_stereo_nav::LandmarkLocalizerNodelet, nodelet::Nodelet)
