@@ -166,6 +166,7 @@ rsn_strict(rfid_stereo_nav_core_nav)
 find_package(ompl REQUIRED)
 add_library(rfid_stereo_nav_core_planning
   src/core/planning/avoidance_geometry.cpp
+  src/core/planning/avoidance_supervisor.cpp
   src/core/planning/dubins_curve.cpp
   src/core/planning/dubins_segment.cpp
   src/core/planning/local_planner.cpp

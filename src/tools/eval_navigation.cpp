@@ -93,8 +93,7 @@ void writeCsv(const std::string& dir, std::uint64_t seed, const NavigationTrialR
   std::ofstream plans(dir + "/plans_" + s + ".csv");
   plans << "plan,x,y\n";
   for (std::size_t i = 0; i < r.local_plans.size(); ++i) {
-    for (const mrpt::math::TPose2D& p : r.local_plans[i])
-      plans << i << ',' << p.x << ',' << p.y << '\n';
+    for (const PathPoint& p : r.local_plans[i]) plans << i << ',' << p.x_m << ',' << p.y_m << '\n';
   }
 }
 

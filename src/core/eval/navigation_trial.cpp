@@ -5,6 +5,7 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/eval/clearance.h"
 #include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
+#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/core/perception/perception_config.h"
 #include "rfid_stereo_nav/core/perception/perception_pipeline.h"
@@ -40,21 +41,10 @@ mrpt::math::TPose2D toTPose(const OdometryPose& p)
   return mrpt::math::TPose2D(p.x_m, p.y_m, p.yaw_rad);
 }
 
-/// 2 sqrt of the largest eigenvalue: the paper's r_err from a position covariance [m].
-double radiusError(double xx, double xy, double yy)
+PositionEstimate positionOf(const PlanarGaussian& g)
 {
-  Eigen::Matrix2d c;
-  c << xx, xy, xy, yy;
-  const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(c).eigenvalues().maxCoeff();
-  return 2.0 * std::sqrt(std::max(0.0, largest));
-}
-
-std::vector<CorridorStrip> stripsOf(const TopologicalMap& map)
-{
-  std::vector<CorridorStrip> strips;
-  for (const TopoCorridor& c : map.corridors())
-    strips.push_back(CorridorStrip{c.from, c.to, c.half_width_m});
-  return strips;
+  return PositionEstimate{g.mean_m.x(), g.mean_m.y(), g.cov_m2(0, 0), g.cov_m2(0, 1),
+                          g.cov_m2(1, 1)};
 }
 
 class Trial
@@ -86,13 +76,12 @@ class Trial
                        .asDiagonal())
   {
     if (!(p.reader_rate_hz > 0 && p.camera_rate_hz > 0 && p.max_time_s > 0 &&
-          p.person_search_s > 0 && p.max_person_speed_mps > 0)) {
+          p.person_search_s > 0)) {
       throw ConfigError("navigation trial: rates, times and speeds must be > 0");
     }
     p.person_search.validate();
-    planner_ = nav_config_.planner;
-    planner_.seed = static_cast<unsigned>(seed);
-    strips_ = stripsOf(navigator_.map());
+    nav_config_.planner.seed = static_cast<unsigned>(seed);
+    supervisor_ = std::make_unique<AvoidanceSupervisor>(nav_config_, stripsOf(navigator_.map()));
     for (const auto& [tag_id, bytes] : world_.tagMemories()) {
       TagDescription d;
       if (decodeTagMemory(std::vector<std::uint8_t>(bytes.begin(), bytes.end()), d) ==
@@ -213,6 +202,15 @@ class Trial
     }
     tracker_.process(cycle);
     estimates_ = tracker_.estimates(t);
+    for (const TagEstimate& e : estimates_) {
+      if (!e.has_description || e.description.kind != TagKind::kObstacle ||
+          e.state == TagState::kLost)
+        continue;
+      const PositionEstimate p{e.x_m, e.y_m, e.posterior.cov_xx_m2, e.posterior.cov_xy_m2,
+                               e.posterior.cov_yy_m2};
+      supervisor_->onPosterior(e.tag_id, p, e.posterior.credible_area_m2,
+                               e.description.radius_m, t);
+    }
   }
 
   /// A rendered frame at the true camera pose: the landmark markers the reader said are near,
@@ -257,52 +255,14 @@ class Trial
                         leftOpticalInMap(believed.x, believed.y, believed.phi)};
       const PerceptionResult r = pipeline_.process(input, tags);
       for (const ObstacleDetection& d : r.obstacles) {
-        if (!consistentWithPosterior(d, tags)) continue;
-        seen_[d.tag_id] = CircularObstacle{d.tag_id, d.fused.mean_m.x(), d.fused.mean_m.y(),
-                                           d.radius_m, d.radius_err_m, 0.0, 0.0};
-        seen_at_[d.tag_id] = t;
+        if (agreesWithPosterior(d, tags))
+          supervisor_->onObstacleSeen(d.tag_id, positionOf(d.fused), d.radius_m, t);
       }
-      for (const ObstacleDetection& d : r.people) updatePerson(d, t);
+      // People by stereo alone: the search region's "posterior" is no information to fuse.
+      for (const ObstacleDetection& d : r.people)
+        supervisor_->onPersonSeen(d.tag_id, positionOf(d.stereo), std::max(0.25, 0.5 * d.width_m),
+                                  t);
     }
-  }
-
-  /// Whether stereo found the obstacle where its posterior allows (chi-square, 2 dof, 99 %):
-  /// a blob of the tag's colour elsewhere (a red brick wall for a red chair) is something else.
-  static bool consistentWithPosterior(const ObstacleDetection& d,
-                                      const std::vector<TrackedTag>& tags)
-  {
-    for (const TrackedTag& tag : tags) {
-      if (tag.tag_id != d.tag_id) continue;
-      const Eigen::Vector2d e = d.stereo.mean_m - tag.posterior.mean_m;
-      const Eigen::Matrix2d s = tag.posterior.cov_m2 + d.stereo.cov_m2;
-      return e.dot(s.ldlt().solve(e)) <= 9.21;
-    }
-    return false;
-  }
-
-  void updatePerson(const ObstacleDetection& d, double t)
-  {
-    // Nobody stands inside a wall: what the detector found there is something else.
-    if (wallClearance(d.stereo.mean_m.x(), d.stereo.mean_m.y(), strips_) <= 0.0) return;
-    // Stereo alone: the search region's "posterior" is no information worth fusing.
-    const PlanarGaussian& g = d.stereo;
-    CircularObstacle o{d.tag_id, g.mean_m.x(), g.mean_m.y(), std::max(0.25, 0.5 * d.width_m),
-                       radiusError(g.cov_m2(0, 0), g.cov_m2(0, 1), g.cov_m2(1, 1)), 0.0, 0.0};
-    const auto last = seen_.find(d.tag_id);
-    const auto at = seen_at_.find(d.tag_id);
-    if (last != seen_.end() && at != seen_at_.end() && t - at->second > 0.2 &&
-        t - at->second < 2.0) {
-      // Velocity from two detections, smoothed: a walking person's pace changes slowly.
-      const double k = 0.5, dt = t - at->second;
-      const double vx = (o.x_m - last->second.x_m) / dt, vy = (o.y_m - last->second.y_m) / dt;
-      // Faster than a brisk walk: two different things, not one that moved.
-      if (std::hypot(vx, vy) <= p_.max_person_speed_mps) {
-        o.vx_mps = (1 - k) * last->second.vx_mps + k * vx;
-        o.vy_mps = (1 - k) * last->second.vy_mps + k * vy;
-      }
-    }
-    seen_[d.tag_id] = o;
-    seen_at_[d.tag_id] = t;
   }
 
   void localize(double t, const StereoFrame& frame, const mrpt::math::TPose2D& truth)
@@ -328,68 +288,28 @@ class Trial
     result_.fixes.push_back(fix);
   }
 
-  /// What the robot knows to avoid now: obstacles localized well enough, people seen lately.
-  std::vector<CircularObstacle> obstacles(double t) const
-  {
-    std::vector<CircularObstacle> out;
-    for (const TagEstimate& e : estimates_) {
-      if (!e.has_description || e.description.kind != TagKind::kObstacle ||
-          e.state == TagState::kLost)
-        continue;
-      const auto seen = seen_.find(e.tag_id);
-      if (seen != seen_.end()) {
-        out.push_back(seen->second);
-        continue;
-      }
-      // A first read says only that the tag is near: not yet where to avoid.
-      if (e.posterior.credible_area_m2 > nav_config_.max_obstacle_area_m2) continue;
-      const double r_err =
-          radiusError(e.posterior.cov_xx_m2, e.posterior.cov_xy_m2, e.posterior.cov_yy_m2);
-      out.push_back(
-          CircularObstacle{e.tag_id, e.x_m, e.y_m, e.description.radius_m, r_err, 0.0, 0.0});
-    }
-    for (const auto& [id, o] : seen_) {
-      const auto d = descriptions_.find(id);
-      const auto at = seen_at_.find(id);
-      if (d == descriptions_.end() || d->second.kind != TagKind::kPerson) continue;
-      if (at == seen_at_.end() || t - at->second > nav_config_.person_timeout_s) continue;
-      // Predicted to now, and the circle grows with the time since it was seen.
-      CircularObstacle now = o;
-      const double age = t - at->second;
-      now.x_m += o.vx_mps * age;
-      now.y_m += o.vy_mps * age;
-      now.position_error_m += 0.3 * age;
-      out.push_back(now);
-    }
-    return out;
-  }
-
   /// Checks the path ahead; plans around what blocks it. False: no safe route now (stop).
   bool plan(double t)
   {
-    const std::vector<CircularObstacle> obs = obstacles(t);
     const mrpt::math::TPose2D pose = localizer_.pose();
-    if (navigator_.onDetour()) {
-      std::vector<mrpt::math::TPose2D> ahead{pose};
-      for (const PathPoint& q : navigator_.remainingPath(pose)) ahead.push_back({q.x_m, q.y_m, 0});
-      if (stillValid(ahead, scaled(obs, error_fraction_), strips_, planner_)) return true;
-      ++result_.replans;
+    const bool was_on_detour = navigator_.onDetour();
+    const AvoidanceDecision d = supervisor_->decide(navigator_, pose, t);
+    switch (d.action) {
+      case AvoidanceDecision::kKeep:
+        return true;
+      case AvoidanceDecision::kBackToRoute:
+        navigator_.followRoute(pose);
+        return true;
+      case AvoidanceDecision::kStop:
+        last_block_ = d.why;
+        return false;
+      case AvoidanceDecision::kDetour:
+        if (was_on_detour) ++result_.replans;
+        navigator_.followDetour(d.path);
+        ++result_.detours;
+        result_.local_plans.push_back(d.path);
+        return true;
     }
-    const MarginPlanResult m =
-        planWithLargestMargin(pose, navigator_.remainingRoute(pose), strips_, obs, planner_);
-    const LocalPlanResult& r = m.plan;
-    error_fraction_ = m.error_fraction;
-    if (r.status == LocalPlanResult::kDirect) {
-      if (navigator_.onDetour()) navigator_.followRoute(pose);
-      return true;
-    }
-    if (r.status != LocalPlanResult::kPlanned) {
-      last_block_ = std::string(toString(r.status)) + (r.detail.empty() ? "" : ": " + r.detail);
-      return false;
-    }
-    navigator_.followDetour(toPathPoints(r.path));
-    ++result_.detours;
-    result_.local_plans.push_back(r.path);
     return true;
   }
 
@@ -410,13 +330,6 @@ class Trial
       return towards <= 0.05;
     }
     return false;
-  }
-
-  static std::vector<CircularObstacle> scaled(std::vector<CircularObstacle> obstacles,
-                                              double error_fraction)
-  {
-    for (CircularObstacle& o : obstacles) o.position_error_m *= error_fraction;
-    return obstacles;
   }
 
   /// Truth: clearances and collisions of the robot's disc. Returns whether it overlaps now.
@@ -474,16 +387,12 @@ class Trial
   StereoRenderer renderer_;
   NavigatorConfig nav_config_;
   LandmarkLocalizerConfig landmark_config_;
-  LocalPlannerParams planner_;
   RouteNavigator navigator_;
   LandmarkLocalizer localizer_;
-  std::vector<CorridorStrip> strips_;
+  std::unique_ptr<AvoidanceSupervisor> supervisor_;
   std::map<std::string, std::vector<std::uint8_t>> memories_;
   std::map<std::string, TagDescription> descriptions_;
   std::vector<TagEstimate> estimates_;
-  std::map<std::string, CircularObstacle> seen_;  // by stereo: obstacles and people
-  std::map<std::string, double> seen_at_;
-  double error_fraction_ = 1.0;  // of r_err the current plan keeps clear of
   std::string last_block_;       // why the last plan failed
   NavigationTrialResult result_;
 };

@@ -390,4 +390,16 @@ std::optional<ObstacleDetection> PerceptionPipeline::detectPerson(
   return det;
 }
 
+bool agreesWithPosterior(const ObstacleDetection& detection, const std::vector<TrackedTag>& tags,
+                         double chi2)
+{
+  for (const TrackedTag& tag : tags) {
+    if (tag.tag_id != detection.tag_id) continue;
+    const Eigen::Vector2d e = detection.stereo.mean_m - tag.posterior.mean_m;
+    const Eigen::Matrix2d s = tag.posterior.cov_m2 + detection.stereo.cov_m2;
+    return e.dot(s.ldlt().solve(e)) <= chi2;
+  }
+  return false;
+}
+
 }  // namespace rfid_stereo_nav::core

@@ -13,6 +13,7 @@
 // measured against the truth. ROS-free.
 #pragma once
 
+#include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
 #include "rfid_stereo_nav/core/perception/search_region.h"
 
 #include <mrpt/math/TPose2D.h>
@@ -40,8 +41,6 @@ struct NavigationTrialParams
   /// People are searched for ahead of the robot while their tag was read this recently [s].
   double person_search_s = 15.0;
   SearchRegionParams person_search;
-  /// Two sightings implying a faster walk than this are not one person moving [m/s].
-  double max_person_speed_mps = 1.5;
   /// Use the landmark fixes (false: odometry only, for comparison).
   bool use_landmarks = true;
 };
@@ -85,7 +84,7 @@ struct NavigationTrialResult
   int detours = 0, replans = 0, stops = 0;
   std::vector<LocalizationFix> fixes;
   std::vector<TrackSample> track;
-  std::vector<std::vector<mrpt::math::TPose2D>> local_plans;  ///< every detour planned
+  std::vector<std::vector<PathPoint>> local_plans;  ///< every detour planned
 };
 
 /// Runs one trial with every random process seeded from @p seed. Throws ConfigError for bad

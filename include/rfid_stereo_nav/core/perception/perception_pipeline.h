@@ -189,4 +189,13 @@ class PerceptionPipeline
   std::optional<PersonModel> person_model_;
 };
 
+/**
+ * Whether stereo found @p detection where its tag's posterior (the one of @p tags with its id)
+ * allows: the squared Mahalanobis distance of the two, with both covariances, within
+ * @p chi2 (2 dof; 9.21 = 99 %). A blob of the tag's colour elsewhere (a red brick wall for a
+ * red chair) is something else; false too when no tag has its id.
+ */
+bool agreesWithPosterior(const ObstacleDetection& detection, const std::vector<TrackedTag>& tags,
+                         double chi2 = 9.21);
+
 }  // namespace rfid_stereo_nav::core

@@ -1,0 +1,98 @@
+// What the robot knows it must avoid, and what to do about it (paper section 5): obstacles from
+// their tags' Bayes posteriors (R = r + r_err, once the posterior has narrowed) or from stereo,
+// people from stereo with a velocity from their last two sightings; every planning tick it
+// checks the path ahead and keeps it, plans a detour with OMPL, returns to the route, or
+// stops when no safe route exists. ROS-free; the navigator nodelet and the navigation trial
+// use it alike.
+#pragma once
+
+#include "rfid_stereo_nav/core/nav/route_navigator.h"
+#include "rfid_stereo_nav/core/planning/navigator_config.h"
+
+#include <mrpt/math/TPose2D.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rfid_stereo_nav::core
+{
+
+/// A position and its covariance in the map frame [m, m^2].
+struct PositionEstimate
+{
+  double x_m = 0.0, y_m = 0.0;
+  double cov_xx_m2 = 0.0, cov_xy_m2 = 0.0, cov_yy_m2 = 0.0;
+};
+
+/// 2 sqrt of the largest eigenvalue of the covariance: the paper's r_err [m].
+double radiusError(const PositionEstimate& e);
+
+struct AvoidanceDecision
+{
+  enum Action
+  {
+    kKeep,         ///< the path being followed is still clear
+    kDetour,       ///< follow `path` (a local route around an obstacle, then the route)
+    kBackToRoute,  ///< the route ahead is clear again: leave the detour
+    kStop,         ///< no safe route now: stand still (why says why)
+  };
+  Action action = kKeep;
+  std::vector<PathPoint> path;
+  double error_fraction = 1.0;  ///< of r_err the detour keeps clear of (1: R = r + r_err)
+  std::string why;
+};
+
+class AvoidanceSupervisor
+{
+ public:
+  /// @p strips: the corridors the robot may use (the topological map's).
+  AvoidanceSupervisor(const NavigatorConfig& config, std::vector<CorridorStrip> strips);
+
+  /**
+   * An obstacle tag's posterior at @p time_s: position, covariance and 90 % credible area
+   * [m^2]; @p radius_m is r from its memory. Not planned around while the area exceeds
+   * max_obstacle_area_m2. A stereo sighting of the same tag takes precedence.
+   */
+  void onPosterior(const std::string& tag_id, const PositionEstimate& e, double area90_m2,
+                   double radius_m, double time_s);
+  /// An obstacle measured by stereo (fused with its posterior) at @p time_s.
+  void onObstacleSeen(const std::string& tag_id, const PositionEstimate& e, double radius_m,
+                      double time_s);
+  /// A person seen by stereo at @p time_s (outside the corridors: ignored, returns false);
+  /// their velocity comes from this and the previous sighting.
+  bool onPersonSeen(const std::string& tag_id, const PositionEstimate& e, double radius_m,
+                    double time_s);
+
+  /// What is avoided at @p time_s: obstacles, and people predicted to then (their circle
+  /// growing with the time since they were seen); people unseen for person_timeout_s are not.
+  std::vector<CircularObstacle> obstacles(double time_s) const;
+
+  /// One planning tick for @p navigator (following its route or a detour) at @p pose.
+  AvoidanceDecision decide(const RouteNavigator& navigator, const mrpt::math::TPose2D& pose,
+                           double time_s);
+
+  const std::vector<CorridorStrip>& strips() const { return strips_; }
+  /// The largest speed two sightings of one person may imply [m/s]; beyond, they are taken
+  /// for two different things and the velocity is not updated.
+  static constexpr double kMaxPersonSpeedMps = 1.5;
+
+ private:
+  struct Known
+  {
+    CircularObstacle circle;
+    double seen_s = 0.0;
+    bool by_stereo = false;
+    bool person = false;
+  };
+
+  NavigatorConfig config_;
+  std::vector<CorridorStrip> strips_;
+  std::map<std::string, Known> known_;
+  double error_fraction_ = 1.0;  // of r_err the current detour keeps clear of
+};
+
+/// The topological map's corridors as the planner's strips.
+std::vector<CorridorStrip> stripsOf(const TopologicalMap& map);
+
+}  // namespace rfid_stereo_nav::core
