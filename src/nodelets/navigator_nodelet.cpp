@@ -1,12 +1,18 @@
 // navigator: the go_to_node action. Plans the shortest route on the topological map from the
-// node nearest the robot to the goal node and drives it (pure pursuit through the nodes).
+// node nearest the robot to the goal node and drives it (pure pursuit through the nodes),
+// around the obstacles and people it knows of (core::AvoidanceSupervisor: R = r + r_err,
+// local routes with OMPL); it stops when no safe route exists and gives up after a while.
 //
+// Subscribes: rfid/tag_estimates (rfid_stereo_nav/TagEstimateArray: obstacle posteriors),
+//             rfid/inventory (tag memory: r of each obstacle), perception/obstacles and
+//             perception/people (rfid_stereo_nav/DetectedObjectArray, stereo)
 // Action:     go_to_node (rfid_stereo_nav/GoToNode): goal node id; feedback: the last node
 //             passed, the nodes ahead, the distance left [m]; cancel stops the robot.
 // Publishes:  cmd_vel (geometry_msgs/Twist; zero once when a goal ends),
 //             navigation/route (nav_msgs/Path, latched: the path being followed, map frame),
 //             navigation/graph (visualization_msgs/MarkerArray, latched: nodes, edges, the
-//             route's edges in green)
+//             route's edges in green), navigation/obstacles (MarkerArray: the avoidance
+//             circles R, people where predicted)
 // Reads TF:   ~frame -> ~base_frame (default map -> base_link)
 // Parameters: ~map_file (maps/*.topo.yaml, required), ~config_file (launch/config/
 //             navigator.yaml's format, required: rates, frames, route following)
@@ -14,12 +20,16 @@
 #include "rfid_stereo_nav/GoToNodeAction.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/nav/route_navigator.h"
+#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/navigation_conversions.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 
 #include <actionlib/server/simple_action_server.h>
+#include <rfid_stereo_nav/DetectedObjectArray.h>
+#include <rfid_stereo_nav/RfidInventory.h>
+#include <rfid_stereo_nav/TagEstimateArray.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
@@ -28,6 +38,7 @@
 #include <visualization_msgs/MarkerArray.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -57,6 +68,14 @@ class NavigatorNodelet : public nodelet::Nodelet
     frame_ = config_.frame;
     base_frame_ = config_.base_frame;
     pose_timeout_s_ = config_.pose_timeout_s;
+    supervisor_ = std::make_unique<core::AvoidanceSupervisor>(config_,
+                                                              core::stripsOf(navigator_->map()));
+    estimates_sub_ = nh.subscribe("rfid/tag_estimates", 5, &NavigatorNodelet::onEstimates, this);
+    inventory_sub_ = nh.subscribe("rfid/inventory", 50, &NavigatorNodelet::onInventory, this);
+    obstacles_sub_ = nh.subscribe("perception/obstacles", 5, &NavigatorNodelet::onObstacles, this);
+    people_sub_ = nh.subscribe("perception/people", 5, &NavigatorNodelet::onPeople, this);
+    obstacle_markers_pub_ =
+        nh.advertise<visualization_msgs::MarkerArray>("navigation/obstacles", 1);
 
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     route_pub_ = nh.advertise<nav_msgs::Path>("navigation/route", 1, true);
@@ -69,6 +88,119 @@ class NavigatorNodelet : public nodelet::Nodelet
     server_->start();
     timer_ =
         nh.createTimer(ros::Duration(1.0 / config_.rate_hz), &NavigatorNodelet::onTimer, this);
+    plan_timer_ = nh.createTimer(ros::Duration(1.0 / config_.planning_rate_hz),
+                                 &NavigatorNodelet::onPlanTimer, this);
+  }
+
+  static core::PositionEstimate positionOf(const geometry_msgs::PoseWithCovariance& p)
+  {
+    return core::PositionEstimate{p.pose.position.x, p.pose.position.y, p.covariance[0],
+                                  p.covariance[1], p.covariance[7]};
+  }
+
+  // All callbacks run on this nodelet's single-threaded queue (getNodeHandle()): no locks.
+  void onInventory(const RfidInventory::ConstPtr& msg)
+  {
+    for (const RfidReading& r : msg->readings) {
+      core::TagDescription d;
+      if (!r.memory.empty() && core::decodeTagMemory(r.memory, d) == core::TagMemoryStatus::kOk)
+        descriptions_[r.tag_id] = d;
+    }
+  }
+
+  void onEstimates(const TagEstimateArray::ConstPtr& msg)
+  {
+    for (const TagEstimate& e : msg->estimates) {
+      const auto d = descriptions_.find(e.tag_id);
+      // Without its memory there is no r to avoid: it is only "near".
+      if (e.kind != TagEstimate::KIND_OBSTACLE || e.state == TagEstimate::STATE_LOST ||
+          d == descriptions_.end())
+        continue;
+      supervisor_->onPosterior(e.tag_id, positionOf(e.pose), e.area90_m2, d->second.radius_m,
+                               msg->header.stamp.toSec());
+    }
+  }
+
+  void onObstacles(const DetectedObjectArray::ConstPtr& msg)
+  {
+    for (const DetectedObject& o : msg->objects)
+      supervisor_->onObstacleSeen(o.tag_id, positionOf(o.pose), o.radius_m,
+                                  msg->header.stamp.toSec());
+  }
+
+  void onPeople(const DetectedObjectArray::ConstPtr& msg)
+  {
+    for (const DetectedObject& o : msg->objects) {
+      supervisor_->onPersonSeen(o.tag_id, positionOf(o.stereo_pose),
+                                std::max(0.25, 0.5 * static_cast<double>(o.width_m)),
+                                msg->header.stamp.toSec());
+    }
+  }
+
+  /// The planning tick: the path ahead against what is known; a detour, or a stop.
+  void onPlanTimer(const ros::TimerEvent&)
+  {
+    const double now_s = ros::Time::now().toSec();
+    publishObstacles(now_s);
+    if (!server_->isActive() || !navigator_->active()) return;
+    const std::optional<mrpt::math::TPose2D> now = pose();
+    if (!now) return;
+    const core::AvoidanceDecision d = supervisor_->decide(*navigator_, *now, now_s);
+    switch (d.action) {
+      case core::AvoidanceDecision::kKeep:
+        blocked_since_ = ros::Time();
+        return;
+      case core::AvoidanceDecision::kBackToRoute:
+        blocked_since_ = ros::Time();
+        navigator_->followRoute(*now);
+        publishRoute();
+        return;
+      case core::AvoidanceDecision::kDetour:
+        blocked_since_ = ros::Time();
+        navigator_->followDetour(d.path);
+        if (d.error_fraction < 1.0)
+          NODELET_INFO("detour keeps only %.0f %% of r_err clear: the corridor leaves no more",
+                       100.0 * d.error_fraction);
+        publishRoute();
+        return;
+      case core::AvoidanceDecision::kStop:
+        if (blocked_since_.isZero()) {
+          blocked_since_ = ros::Time::now();
+          NODELET_WARN("no safe route: stopped (%s)", d.why.c_str());
+        }
+        blocked_why_ = d.why;
+        stop();
+        if ((ros::Time::now() - blocked_since_).toSec() > config_.max_blocked_s) {
+          GoToNodeResult result;
+          result.final_node = navigator_->currentNode();
+          result.message = "no safe route for " + std::to_string(config_.max_blocked_s) +
+                           " s: " + d.why;
+          navigator_->cancel();
+          finish(false, result);
+          blocked_since_ = ros::Time();
+        }
+        return;
+    }
+  }
+
+  void publishObstacles(double now_s)
+  {
+    if (obstacle_markers_pub_.getNumSubscribers() == 0) return;
+    using visualization_msgs::Marker;
+    visualization_msgs::MarkerArray out;
+    Marker clear;
+    clear.action = Marker::DELETEALL;
+    out.markers.push_back(clear);
+    int id = 0;
+    for (const core::CircularObstacle& o : supervisor_->obstacles(now_s)) {
+      Marker m = makeMarker("avoidance", id++, Marker::CYLINDER, frame_, ros::Time::now(), 1.0f,
+                            0.5f, 0.0f, 0.3f);
+      m.pose = toPoseMsg(o.x_m, o.y_m, 0.0);
+      m.scale.x = m.scale.y = 2.0 * o.avoidanceRadius();
+      m.scale.z = 0.05;
+      out.markers.push_back(m);
+    }
+    obstacle_markers_pub_.publish(out);
   }
 
   /// The robot's pose in the map, or nothing (and a warning) when TF has none or a stale one.
@@ -94,6 +226,7 @@ class NavigatorNodelet : public nodelet::Nodelet
   void onGoal()
   {
     const std::string goal = server_->acceptNewGoal()->node_id;
+    blocked_since_ = ros::Time();
     GoToNodeResult result;
     const std::optional<mrpt::math::TPose2D> now = pose();
     if (!now) {
@@ -127,9 +260,10 @@ class NavigatorNodelet : public nodelet::Nodelet
   {
     if (!server_->isActive() || !navigator_->active()) return;
     const std::optional<mrpt::math::TPose2D> now = pose();
-    if (!now) {
-      // Without a pose the robot must not drive on an old command.
+    if (!now || !blocked_since_.isZero()) {
+      // Without a pose, or without a safe route, the robot must not drive on an old command.
       stop();
+      if (now) publishFeedback(*now, "stopped: no safe route (" + blocked_why_ + ")");
       return;
     }
     const core::BodyTwist twist = navigator_->step(*now);
@@ -138,12 +272,7 @@ class NavigatorNodelet : public nodelet::Nodelet
     cmd.angular.z = twist.angular_radps;
     cmd_pub_.publish(cmd);
 
-    GoToNodeFeedback feedback;
-    feedback.current_node = navigator_->currentNode();
-    feedback.remaining_route = navigator_->remainingNodes();
-    feedback.distance_remaining_m = static_cast<float>(navigator_->distanceRemaining(*now));
-    feedback.state = navigator_->onDetour() ? "avoiding" : "following route";
-    server_->publishFeedback(feedback);
+    publishFeedback(*now, navigator_->onDetour() ? "avoiding" : "following route");
     if (navigator_->arrived()) {
       GoToNodeResult result;
       result.success = true;
@@ -152,6 +281,16 @@ class NavigatorNodelet : public nodelet::Nodelet
       NODELET_INFO("go_to_node: arrived at %s", result.final_node.c_str());
       finish(true, result);
     }
+  }
+
+  void publishFeedback(const mrpt::math::TPose2D& now, const std::string& state)
+  {
+    GoToNodeFeedback feedback;
+    feedback.current_node = navigator_->currentNode();
+    feedback.remaining_route = navigator_->remainingNodes();
+    feedback.distance_remaining_m = static_cast<float>(navigator_->distanceRemaining(now));
+    feedback.state = state;
+    server_->publishFeedback(feedback);
   }
 
   void finish(bool success, const GoToNodeResult& result)
@@ -188,6 +327,13 @@ class NavigatorNodelet : public nodelet::Nodelet
 
   core::NavigatorConfig config_;
   std::unique_ptr<core::RouteNavigator> navigator_;
+  std::unique_ptr<core::AvoidanceSupervisor> supervisor_;
+  std::map<std::string, core::TagDescription> descriptions_;
+  ros::Subscriber estimates_sub_, inventory_sub_, obstacles_sub_, people_sub_;
+  ros::Publisher obstacle_markers_pub_;
+  ros::Timer plan_timer_;
+  ros::Time blocked_since_;
+  std::string blocked_why_;
   std::unique_ptr<Server> server_;
   std::string frame_, base_frame_;
   double pose_timeout_s_ = 1.0;
