@@ -35,6 +35,15 @@ CircularObstacle chair(double x, double y, double r_err)
   return c;
 }
 
+/// The default parameters with a generous wall-clock budget: whether a plan is found must not
+/// depend on how busy the machine is (the budget's speed is bench/avoidance_bench.cpp's).
+LocalPlannerParams testParams()
+{
+  LocalPlannerParams p;
+  p.planning_time_s = 1.0;
+  return p;
+}
+
 double wrap(double a)
 {
   return std::atan2(std::sin(a), std::cos(a));
@@ -109,7 +118,7 @@ double median(std::vector<double> v)
 
 TEST(LocalPlanner, ChairWellOffTheRoutePassesDirectly)
 {
-  const LocalPlannerParams params;
+  const LocalPlannerParams params = testParams();
   const LocalPlanResult r =
       planAroundObstacles(kStart, kRoute, kCorridor, {chair(5.0, 0.9, 0.02)}, params);
   ASSERT_EQ(r.status, LocalPlanResult::kDirect) << r.detail;
@@ -120,7 +129,7 @@ TEST(LocalPlanner, ChairWellOffTheRoutePassesDirectly)
 
 TEST(LocalPlanner, PlansAroundAChairOnTheRouteForEverySeed)
 {
-  LocalPlannerParams params;
+  LocalPlannerParams params = testParams();
   const double required = params.robot_radius_m + params.clearance_margin_m;
   const double max_curvature = 1.0 / params.turning_radius_m;
   std::vector<double> times_ms;
@@ -163,7 +172,7 @@ TEST(LocalPlanner, PlansAroundAChairOnTheRouteForEverySeed)
 
 TEST(LocalPlanner, TwoChairsOnTheRoute)
 {
-  LocalPlannerParams params;
+  LocalPlannerParams params = testParams();
   const std::vector<CircularObstacle> obstacles{chair(3.0, 0.3, 0.05), chair(7.0, -0.3, 0.05)};
   for (unsigned seed = 1; seed <= 5; ++seed) {
     params.seed = seed;
@@ -180,7 +189,7 @@ TEST(LocalPlanner, BlockedCorridorStopsWithoutAPath)
   CircularObstacle wide = chair(5.0, 0.0, 0.1);
   wide.radius_m = 1.0;
   const LocalPlanResult r =
-      planAroundObstacles(kStart, kRoute, kCorridor, {wide}, LocalPlannerParams{});
+      planAroundObstacles(kStart, kRoute, kCorridor, {wide}, testParams());
   EXPECT_EQ(r.status, LocalPlanResult::kNoRoute);
   EXPECT_TRUE(r.path.empty());
   EXPECT_NE(r.detail.find("chair"), std::string::npos) << r.detail;
@@ -188,7 +197,7 @@ TEST(LocalPlanner, BlockedCorridorStopsWithoutAPath)
 
 TEST(LocalPlanner, StartOrGoalInsideAnObstacle)
 {
-  const LocalPlannerParams params;
+  const LocalPlannerParams params = testParams();
   LocalPlanResult r =
       planAroundObstacles(kStart, kRoute, kCorridor, {chair(0.1, 0.0, 0.05)}, params);
   EXPECT_EQ(r.status, LocalPlanResult::kStartInCollision);
@@ -240,7 +249,7 @@ TEST(LocalPlanner, WalkingPersonCrossingTheRoute)
   person.vy_mps = 0.1;
   person.radius_m = 0.25;
   person.position_error_m = 0.05;
-  LocalPlannerParams params;
+  LocalPlannerParams params = testParams();
   ASSERT_FALSE(pathPassesDirectly(kRoute, kCorridor, {person}, params.sweep()));
 
   for (unsigned seed = 1; seed <= 20; ++seed) {

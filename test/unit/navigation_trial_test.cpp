@@ -25,6 +25,7 @@ NavigationTrialParams corridorTrial(const std::string& goal)
   p.navigator_config_file = root + "/launch/config/navigator.yaml";
   p.landmark_config_file = root + "/launch/config/landmark_localizer.yaml";
   p.goal_node = goal;
+  p.planning_time_s = 0.5;  // not the robot's 50 ms: a busy machine must not change the result
   return p;
 }
 

@@ -81,6 +81,7 @@ class Trial
     }
     p.person_search.validate();
     nav_config_.planner.seed = static_cast<unsigned>(seed);
+    if (p.planning_time_s > 0.0) nav_config_.planner.planning_time_s = p.planning_time_s;
     supervisor_ = std::make_unique<AvoidanceSupervisor>(nav_config_, stripsOf(navigator_.map()));
     for (const auto& [tag_id, bytes] : world_.tagMemories()) {
       TagDescription d;

@@ -41,6 +41,9 @@ struct NavigationTrialParams
   /// People are searched for ahead of the robot while their tag was read this recently [s].
   double person_search_s = 15.0;
   SearchRegionParams person_search;
+  /// The local planner's wall-clock budget [s]; <= 0: navigator.yaml's. Tests give more, so
+  /// that a busy machine cannot change what they check.
+  double planning_time_s = 0.0;
   /// Use the landmark fixes (false: odometry only, for comparison).
   bool use_landmarks = true;
 };
