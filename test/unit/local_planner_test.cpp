@@ -280,3 +280,23 @@ TEST(LocalPlanner, WalkingPersonCrossingTheRoute)
     EXPECT_FALSE(stillValid(remaining, {walking}, kCorridor, params)) << seed;
   }
 }
+
+TEST(LocalPlanner, ARobotLeftNearAWallStillGetsARoute)
+{
+  // 0.37 m from the wall: closer than robot radius + margin (0.40 m), not touching it.
+  const TPose2D near_wall(2.0, -kHalfWidth_m + 0.37, 0.0);
+  LocalPlannerParams params = testParams();
+  params.robot_radius_m = 0.30;
+  params.clearance_margin_m = 0.10;
+  const std::vector<PathPoint> route{{2.0, 0.0}, {10.0, 0.0}};
+  const std::vector<CircularObstacle> chairs{chair(5.0, 0.0, 0.05)};
+  EXPECT_EQ(planAroundObstacles(near_wall, route, kCorridor, chairs, params).status,
+            LocalPlanResult::kStartInCollision);
+  const MarginPlanResult m = planWithLargestMargin(near_wall, route, kCorridor, chairs, params);
+  ASSERT_EQ(m.plan.status, LocalPlanResult::kPlanned) << m.plan.detail;
+  EXPECT_TRUE(m.reduced_wall_margin);
+  // Touching the wall (0.29 m < the robot's radius): no route, it must not be made up.
+  const TPose2D touching(2.0, -kHalfWidth_m + 0.29, 0.0);
+  EXPECT_NE(planWithLargestMargin(touching, route, kCorridor, chairs, params).plan.status,
+            LocalPlanResult::kPlanned);
+}

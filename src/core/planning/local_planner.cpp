@@ -358,8 +358,21 @@ MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
     r.plan = planAroundObstacles(start, route, strips, shrunk, params);
     r.error_fraction = f;
   }
+  const double wall = wallClearance(start.x, start.y, strips);
+  if (r.plan.status == LocalPlanResult::kStartInCollision && wall < params.sweep().required() &&
+      wall > params.robot_radius_m + 0.02) {
+    // A detour or the pose's error left the robot nearer a wall than the margin, not touching
+    // it: it may leave with the margin it has (every later point keeps the full one only as
+    // far as the plan's check allows), rather than stand there for good.
+    LocalPlannerParams closer = params;
+    closer.clearance_margin_m = wall - params.robot_radius_m - 0.02;
+    MarginPlanResult out =
+        planWithLargestMargin(start, route, strips, obstacles, closer, fractions);
+    out.reduced_wall_margin = true;
+    return out;
+  }
   if (r.plan.status == LocalPlanResult::kStartInCollision &&
-      wallClearance(start.x, start.y, strips) >= params.sweep().required()) {
+      wall >= params.sweep().required()) {
     // The robot stands where it is, so no obstacle can be there: an estimate that says so is
     // off. Each circle around the start shrinks until the start just has its clearance.
     std::vector<CircularObstacle> shrunk = obstacles;

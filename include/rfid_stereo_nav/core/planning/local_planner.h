@@ -100,6 +100,9 @@ struct MarginPlanResult
   /// Obstacles whose circle held the robot's own position even at r alone, shrunk to leave
   /// it its clearance (their estimate is off: the robot stands there).
   std::vector<std::string> shrunk_at_start;
+  /// The robot stood nearer a wall than robot_radius_m + clearance_margin_m: the plan keeps
+  /// the smaller margin it had.
+  bool reduced_wall_margin = false;
 };
 
 /**
@@ -108,7 +111,8 @@ struct MarginPlanResult
  * after the first reads is wide, and its 2-sigma circle can close a corridor the obstacle
  * itself leaves open (or hold the robot or the route's end). Then the robot passes where the
  * estimate leaves most room. A start still inside a circle at r alone shrinks that circle to
- * leave it its clearance. Bad input is returned at once.
+ * leave it its clearance; a start nearer a wall than the margin (not touching it) plans with
+ * the margin it has. Bad input is returned at once.
  */
 MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
                                        const std::vector<PathPoint>& route,
