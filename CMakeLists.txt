@@ -166,11 +166,13 @@ rsn_strict(rfid_stereo_nav_core_nav)
 find_package(ompl REQUIRED)
 add_library(rfid_stereo_nav_core_planning
   src/core/planning/avoidance_geometry.cpp
+  src/core/planning/avoidance_executor.cpp
   src/core/planning/avoidance_supervisor.cpp
   src/core/planning/dubins_curve.cpp
   src/core/planning/dubins_segment.cpp
   src/core/planning/local_planner.cpp
-  src/core/planning/navigator_config.cpp)
+  src/core/planning/navigator_config.cpp
+  src/core/planning/yield_planner.cpp)
 target_include_directories(rfid_stereo_nav_core_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(rfid_stereo_nav_core_planning PUBLIC rfid_stereo_nav_core_nav
   ${OMPL_LIBRARIES})
@@ -199,7 +201,8 @@ add_library(rfid_stereo_nav_ros
   src/ros/navigation_conversions.cpp
   src/ros/nodelet_startup.cpp
   src/ros/perception_conversions.cpp
-  src/ros/sim_conversions.cpp)
+  src/ros/sim_conversions.cpp
+  src/ros/stereo_subscription.cpp)
 target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid rfid_stereo_nav_core_base
   rfid_stereo_nav_core_render rfid_stereo_nav_core_perception rfid_stereo_nav_core_nav
   ${catkin_LIBRARIES})
@@ -323,11 +326,18 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(landmark_detector_test PRIVATE
     RSN_LANDMARK_DETECT="$<TARGET_FILE:landmark_detect>")
 
-  foreach(t avoidance_geometry dubins_curve local_planner)
+  foreach(t avoidance_geometry dubins_curve local_planner yield_planner)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_planning ${GTEST_MAIN_LIBRARIES})
     rsn_strict(${t}_test)
   endforeach()
+
+  catkin_add_gtest(avoidance_supervisor_test test/unit/avoidance_supervisor_test.cpp)
+  target_link_libraries(avoidance_supervisor_test rfid_stereo_nav_core_planning
+    ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(avoidance_supervisor_test PRIVATE
+    RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  rsn_strict(avoidance_supervisor_test)
 
   foreach(t landmark_localizer navigation_trial)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp)

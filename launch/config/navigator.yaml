@@ -6,7 +6,8 @@ rate_hz: 20.0               # control rate [Hz]
 planning_rate_hz: 5.0       # the path ahead checked against the known obstacles [Hz]
 pose_timeout_s: 1.0         # stop when the map -> base_link pose is older than this [s]
 obstacle_timeout_s: 30.0    # an obstacle not re-estimated for this long is forgotten [s]
-person_timeout_s: 3.0       # a person is predicted on from their last sighting this long [s]
+person_timeout_s: 8.0       # a person is predicted on from their last sighting this long [s]
+person_error_growth_mps: 0.15 # ... their position error growing this fast (they may turn) [m/s]
 max_blocked_s: 30.0         # abort when no safe route exists this long (stopped meanwhile) [s]
 max_obstacle_area_m2: 2.0   # obstacles with a larger 90% credible region are not yet avoided [m^2]
 frame: map
@@ -33,4 +34,9 @@ avoidance:                  # paper section 5: R = r + r_err, local routes with 
   interpolation_step_m: 0.05 # spacing of the local route's poses [m]
   nominal_speed_mps: 0.4    # to predict where walking people are when the robot gets there [m/s]
   prediction_slack_s: 2.0   # a person is kept out of where they walk this long after [s]
+  timing_slack_s: 1.0       # paths keep clear of a walker this long either side of arrival [s]
+  # No route past a walker (head-on in a narrow corridor): wait beside the route where their
+  # predicted path leaves most room, rather than stand in their way.
+  yield_max_horizon_s: 20.0 # the spot stays clear of their path until they passed, or this long [s]
+  yield_range_m: 6.0        # walkers farther than this are not made way for (0: never) [m]
   seed: 1                   # OMPL's random numbers

@@ -7,6 +7,13 @@ max_rate_hz: 5.0             # at most this many stereo frames processed per sec
 sync_queue_size: 5           # left/right image + camera_info synchroniser queue [messages]
 tf_timeout_s: 0.1            # wait this long for the camera's transform at an image's stamp [s]
 max_estimate_age_s: 5.0      # tag estimates older than this are not used [s]
+base_frame: base_link        # the robot's frame (REP 105), for the person search region ahead of it
+
+person_search:               # a walker's Bayes grid lags them: a person tag read lately is looked for ahead
+  near_m: 0.9                # the region ahead of base_link along its heading, from here... [m]
+  far_m: 5.5                 # ... to here [m]
+  half_width_m: 1.2          # to either side of the heading [m] (the corridor)
+  recent_s: 15.0             # a person tag read within this long is looked for [s]
 
 roi_margin_px: 10            # margin around each tag's projected region [px]
 height_margin_m: 0.1         # added to the height from tag memory for the region [m]
@@ -42,6 +49,7 @@ people:                      # the people detector (core/perception/person_detec
   max_range_m: 6.0
   min_height_m: 1.10         # top of the head above the floor [m]
   max_height_m: 2.15
+  head_cut_max_range_m: 2.5  # nearer, a segment the image's top cuts counts by depth and size alone (the head is out of view) [m]; 0: never
   gate_m: 0.5                # a person farther from the tag's posterior mean (beyond 2 sigma) is someone else [m]
 
 noise:                       # the stereo measurement's covariance (DetectedObject.stereo_pose)

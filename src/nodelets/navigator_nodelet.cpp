@@ -1,13 +1,15 @@
 // navigator: the go_to_node action. Plans the shortest route on the topological map from the
 // node nearest the robot to the goal node and drives it (pure pursuit through the nodes),
 // around the obstacles and people it knows of (core::AvoidanceSupervisor: R = r + r_err,
-// local routes with OMPL); it stops when no safe route exists and gives up after a while.
+// local routes with OMPL); it makes way for walkers it cannot pass, stops when no safe route
+// exists and gives up after a while (core::AvoidanceExecutor).
 //
 // Subscribes: rfid/tag_estimates (rfid_stereo_nav/TagEstimateArray: obstacle posteriors),
 //             rfid/inventory (tag memory: r of each obstacle), perception/obstacles and
 //             perception/people (rfid_stereo_nav/DetectedObjectArray, stereo)
 // Action:     go_to_node (rfid_stereo_nav/GoToNode): goal node id; feedback: the last node
-//             passed, the nodes ahead, the distance left [m]; cancel stops the robot.
+//             passed, the nodes ahead, the distance left [m], what it is doing; cancel stops
+//             the robot.
 // Publishes:  cmd_vel (geometry_msgs/Twist; zero once when a goal ends),
 //             navigation/route (nav_msgs/Path, latched: the path being followed, map frame),
 //             navigation/graph (visualization_msgs/MarkerArray, latched: nodes, edges, the
@@ -20,6 +22,7 @@
 #include "rfid_stereo_nav/GoToNodeAction.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/nav/route_navigator.h"
+#include "rfid_stereo_nav/core/planning/avoidance_executor.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/ros/conversions.h"
@@ -70,6 +73,7 @@ class NavigatorNodelet : public nodelet::Nodelet
     pose_timeout_s_ = config_.pose_timeout_s;
     supervisor_ = std::make_unique<core::AvoidanceSupervisor>(config_,
                                                               core::stripsOf(navigator_->map()));
+    executor_ = std::make_unique<core::AvoidanceExecutor>(config_.max_blocked_s);
     estimates_sub_ = nh.subscribe("rfid/tag_estimates", 5, &NavigatorNodelet::onEstimates, this);
     inventory_sub_ = nh.subscribe("rfid/inventory", 50, &NavigatorNodelet::onInventory, this);
     obstacles_sub_ = nh.subscribe("perception/obstacles", 5, &NavigatorNodelet::onObstacles, this);
@@ -146,40 +150,21 @@ class NavigatorNodelet : public nodelet::Nodelet
     const std::optional<mrpt::math::TPose2D> now = pose();
     if (!now) return;
     const core::AvoidanceDecision d = supervisor_->decide(*navigator_, *now, now_s);
-    switch (d.action) {
-      case core::AvoidanceDecision::kKeep:
-        blocked_since_ = ros::Time();
-        return;
-      case core::AvoidanceDecision::kBackToRoute:
-        blocked_since_ = ros::Time();
-        navigator_->followRoute(*now);
-        publishRoute();
-        return;
-      case core::AvoidanceDecision::kDetour:
-        blocked_since_ = ros::Time();
-        navigator_->followDetour(d.path);
-        if (d.error_fraction < 1.0)
-          NODELET_INFO("detour keeps only %.0f %% of r_err clear: the corridor leaves no more",
-                       100.0 * d.error_fraction);
-        publishRoute();
-        return;
-      case core::AvoidanceDecision::kStop:
-        if (blocked_since_.isZero()) {
-          blocked_since_ = ros::Time::now();
-          NODELET_WARN("no safe route: stopped (%s)", d.why.c_str());
-        }
-        blocked_why_ = d.why;
-        stop();
-        if ((ros::Time::now() - blocked_since_).toSec() > config_.max_blocked_s) {
-          GoToNodeResult result;
-          result.final_node = navigator_->currentNode();
-          result.message = "no safe route for " + std::to_string(config_.max_blocked_s) +
-                           " s: " + d.why;
-          navigator_->cancel();
-          finish(false, result);
-          blocked_since_ = ros::Time();
-        }
-        return;
+    const core::AvoidanceStep s = executor_->apply(d, *navigator_, *now, now_s);
+    if (s.new_path) publishRoute();
+    if (d.action == core::AvoidanceDecision::kDetour && d.error_fraction < 1.0)
+      NODELET_INFO("detour keeps only %.0f %% of r_err clear: the corridor leaves no more",
+                   100.0 * d.error_fraction);
+    if (s.block_began) NODELET_WARN("stopped: %s", d.why.c_str());
+    if (s.blocked) stop();
+    if (s.gave_up) {
+      GoToNodeResult result;
+      result.final_node = navigator_->currentNode();
+      result.message =
+          "no safe route for " + std::to_string(config_.max_blocked_s) + " s: " + d.why;
+      navigator_->cancel();
+      executor_->reset();
+      finish(false, result);
     }
   }
 
@@ -226,7 +211,7 @@ class NavigatorNodelet : public nodelet::Nodelet
   void onGoal()
   {
     const std::string goal = server_->acceptNewGoal()->node_id;
-    blocked_since_ = ros::Time();
+    executor_->reset();
     GoToNodeResult result;
     const std::optional<mrpt::math::TPose2D> now = pose();
     if (!now) {
@@ -260,10 +245,10 @@ class NavigatorNodelet : public nodelet::Nodelet
   {
     if (!server_->isActive() || !navigator_->active()) return;
     const std::optional<mrpt::math::TPose2D> now = pose();
-    if (!now || !blocked_since_.isZero()) {
+    if (!now || executor_->blocked()) {
       // Without a pose, or without a safe route, the robot must not drive on an old command.
       stop();
-      if (now) publishFeedback(*now, "stopped: no safe route (" + blocked_why_ + ")");
+      if (now) publishFeedback(*now, executor_->state(*navigator_));
       return;
     }
     const core::BodyTwist twist = navigator_->step(*now);
@@ -272,7 +257,7 @@ class NavigatorNodelet : public nodelet::Nodelet
     cmd.angular.z = twist.angular_radps;
     cmd_pub_.publish(cmd);
 
-    publishFeedback(*now, navigator_->onDetour() ? "avoiding" : "following route");
+    publishFeedback(*now, executor_->state(*navigator_));
     if (navigator_->arrived()) {
       GoToNodeResult result;
       result.success = true;
@@ -332,8 +317,7 @@ class NavigatorNodelet : public nodelet::Nodelet
   ros::Subscriber estimates_sub_, inventory_sub_, obstacles_sub_, people_sub_;
   ros::Publisher obstacle_markers_pub_;
   ros::Timer plan_timer_;
-  ros::Time blocked_since_;
-  std::string blocked_why_;
+  std::unique_ptr<core::AvoidanceExecutor> executor_;
   std::unique_ptr<Server> server_;
   std::string frame_, base_frame_;
   double pose_timeout_s_ = 1.0;

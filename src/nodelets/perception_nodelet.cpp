@@ -1,10 +1,14 @@
 // perception: stereo only inside the regions of interest the tags' RFID posteriors give
-// (issue 5); core::PerceptionPipeline does the work, this class only feeds and publishes.
+// (issue 5), and for people read lately the stretch of corridor ahead of the robot (their
+// static posterior lags a walker; core/perception/search_region.h); core::PerceptionPipeline
+// does the work, this class only feeds and publishes.
 //
 // Subscribes  rfid/tag_estimates        (rfid_stereo_nav/TagEstimateArray; always)
 //             rfid/inventory            (rfid_stereo_nav/RfidInventory: tag memory; always)
 //             stereo/{left,right}/{image_raw,camera_info}  (synchronised; lazily: only while
 //             an obstacle or person tag is tracked AND someone listens to an output)
+//             TF map -> base_link  (where "ahead" is; without it people are looked for in
+//             their posteriors, with a warning)
 // Publishes   perception/obstacles      (rfid_stereo_nav/DetectedObjectArray, map frame)
 //             perception/people         (DetectedObjectArray)
 //             perception/markers        (visualization_msgs/MarkerArray)
@@ -14,15 +18,14 @@
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/perception/perception_config.h"
+#include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 #include "rfid_stereo_nav/ros/perception_conversions.h"
 #include "rfid_stereo_nav/ros/sim_conversions.h"
+#include "rfid_stereo_nav/ros/stereo_subscription.h"
 
 #include <cv_bridge/cv_bridge.h>
 #include <diagnostic_updater/diagnostic_updater.h>
-#include <message_filters/subscriber.h>
-#include <message_filters/sync_policies/approximate_time.h>
-#include <message_filters/synchronizer.h>
 #include <nodelet/nodelet.h>
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
@@ -34,6 +37,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 namespace rfid_stereo_nav
 {
@@ -42,9 +46,6 @@ class PerceptionNodelet : public nodelet::Nodelet
 {
   using Image = sensor_msgs::Image;
   using Info = sensor_msgs::CameraInfo;
-  using Policy = message_filters::sync_policies::ApproximateTime<Image, Info, Image, Info>;
-  // The same problem is said again at most this often [s]; different problems each once.
-  static constexpr double kWarnPeriodS = 5.0;
 
   void onInit() override
   {
@@ -68,10 +69,9 @@ class PerceptionNodelet : public nodelet::Nodelet
     debug_pub_ = nh.advertise<Image>("perception/debug_image", 2, connect, connect);
     estimates_sub_ = nh.subscribe("rfid/tag_estimates", 5, &PerceptionNodelet::onEstimates, this);
     inventory_sub_ = nh.subscribe("rfid/inventory", 50, &PerceptionNodelet::onInventory, this);
-    sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(
-        Policy(static_cast<std::uint32_t>(config_.sync_queue_size)), left_image_, left_info_,
-        right_image_, right_info_);
-    sync_->registerCallback(&PerceptionNodelet::onStereo, this);
+    stereo_ = std::make_unique<StereoSubscription>(
+        config_.sync_queue_size, [this](const auto& li, const auto& lc, const auto& ri,
+                                        const auto& rc) { onStereo(li, lc, ri, rc); });
     timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
       updateSubscription();
       diagnostics_.update();
@@ -102,8 +102,10 @@ class PerceptionNodelet : public nodelet::Nodelet
   }
 
   /// The tags worth looking for now: obstacles and people, not lost, state high enough, with
-  /// a description from their memory.
-  std::vector<core::TrackedTag> trackedTagsLocked() const
+  /// a description from their memory; people read lately ahead of the robot at @p base (map),
+  /// when given, for their static posterior lags a walker.
+  std::vector<core::TrackedTag> trackedTagsLocked(
+      const std::optional<mrpt::math::TPose2D>& base = std::nullopt) const
   {
     std::vector<core::TrackedTag> tags;
     if (!estimates_ ||
@@ -116,7 +118,13 @@ class PerceptionNodelet : public nodelet::Nodelet
       if (!wanted || e.state == TagEstimate::STATE_LOST || e.state < config_.min_tag_state ||
           d == descriptions_.end())
         continue;
-      tags.push_back(toTrackedTag(e, d->second));
+      const core::SearchRegionParams& ahead = config_.person_search;
+      if (base && e.kind == TagEstimate::KIND_PERSON &&
+          (ros::Time::now() - e.last_seen).toSec() <= ahead.recent_s) {
+        tags.push_back(core::searchAhead(e.tag_id, d->second, base->x, base->y, base->phi, ahead));
+      } else {
+        tags.push_back(toTrackedTag(e, d->second));
+      }
     }
     return tags;
   }
@@ -130,20 +138,7 @@ class PerceptionNodelet : public nodelet::Nodelet
                               markers_pub_.getNumSubscribers() + debug_pub_.getNumSubscribers() >
                           0;
     const bool wanted = listened && !trackedTagsLocked().empty();
-    if (wanted == subscribed_) return;
-    subscribed_ = wanted;
-    if (wanted) {
-      ros::NodeHandle& nh = getNodeHandle();
-      left_image_.subscribe(nh, "stereo/left/image_raw", 2);
-      left_info_.subscribe(nh, "stereo/left/camera_info", 2);
-      right_image_.subscribe(nh, "stereo/right/image_raw", 2);
-      right_info_.subscribe(nh, "stereo/right/camera_info", 2);
-    } else {
-      left_image_.unsubscribe();
-      left_info_.unsubscribe();
-      right_image_.unsubscribe();
-      right_info_.unsubscribe();
-    }
+    if (!stereo_->setActive(getNodeHandle(), wanted)) return;
     NODELET_INFO("%s the stereo camera", wanted ? "subscribing to" : "unsubscribing from");
   }
 
@@ -170,11 +165,19 @@ class PerceptionNodelet : public nodelet::Nodelet
     }
     if (why.empty()) why = lookupCamera(li->header.frame_id, stamp, in.optical_in_map);
     if (!why.empty()) return skip(why);
+    std::optional<mrpt::math::TPose2D> base;
+    try {
+      base = toPose2D(tf_buffer_->lookupTransform(config_.map_frame, config_.base_frame, stamp)
+                          .transform);
+    } catch (const tf2::TransformException& e) {
+      warn("people looked for in their posteriors: no " + config_.map_frame + " <- " +
+           config_.base_frame + " (" + e.what() + ")");
+    }
     in.camera = calib.camera;
     in.baseline_m = calib.baseline_m;
     core::PerceptionResult result;
     try {
-      result = pipeline_->process(in, trackedTagsLocked());
+      result = pipeline_->process(in, trackedTagsLocked(base));
     } catch (const std::exception& e) {
       return skip(std::string("perception failed: ") + e.what());
     }
@@ -208,11 +211,7 @@ class PerceptionNodelet : public nodelet::Nodelet
 
   void warn(const std::string& message)
   {
-    const ros::WallTime now = ros::WallTime::now();
-    auto it = last_warned_.find(message);
-    if (it != last_warned_.end() && (now - it->second).toSec() < kWarnPeriodS) return;
-    last_warned_[message] = now;
-    NODELET_WARN("%s", message.c_str());
+    if (warnings_.due(message)) NODELET_WARN("%s", message.c_str());
   }
 
   void report(const core::PerceptionResult& result)
@@ -257,12 +256,13 @@ class PerceptionNodelet : public nodelet::Nodelet
                       static_cast<unsigned long>(skipped_frames_ - last_skipped_));
     } else {
       status.summary(diagnostic_msgs::DiagnosticStatus::OK,
-                     subscribed_ ? "processing" : "idle (nothing tracked or nobody listening)");
+                     stereo_->active() ? "processing"
+                                       : "idle (nothing tracked or nobody listening)");
     }
     status.add("rate [Hz]", static_cast<double>(processed_ - last_processed_count_));
     last_skipped_ = skipped_frames_;
     last_processed_count_ = processed_;
-    status.add("subscribed to the camera", subscribed_);
+    status.add("subscribed to the camera", stereo_->active());
     status.add("frames processed", processed_);
     status.add("frames skipped (bad input)", skipped_frames_);
     for (const auto& [why, n] : skipped_) status.add("skipped: " + why, n);
@@ -276,20 +276,17 @@ class PerceptionNodelet : public nodelet::Nodelet
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher obstacles_pub_, people_pub_, markers_pub_, debug_pub_;
   ros::Subscriber estimates_sub_, inventory_sub_;
-  message_filters::Subscriber<Image> left_image_, right_image_;
-  message_filters::Subscriber<Info> left_info_, right_info_;
-  std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
+  std::unique_ptr<StereoSubscription> stereo_;
   ros::Timer timer_;
   diagnostic_updater::Updater diagnostics_;
   StereoRectifier rectifier_;
   TagEstimateArray::ConstPtr estimates_;
   ros::Time estimates_received_, last_processed_;
   std::map<std::string, core::TagDescription> descriptions_;
-  std::map<std::string, ros::WallTime> last_warned_;
+  RepeatedWarning warnings_;
   std::map<std::string, std::uint64_t> skipped_, outcomes_;
   std::uint64_t processed_ = 0, skipped_frames_ = 0, people_skipped_ = 0;
   std::uint64_t last_skipped_ = 0, last_processed_count_ = 0;
-  bool subscribed_ = false;
   std::recursive_mutex mutex_;
 };
 

@@ -137,7 +137,7 @@ int main(int argc, char** argv)
   params.navigator_config_file = root + "/launch/config/navigator.yaml";
   params.landmark_config_file = root + "/launch/config/landmark_localizer.yaml";
 
-  int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0;
+  int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0, yields = 0;
   double min_clearance = 1e9, min_wall = 1e9;
   std::vector<double> times, clearances;
   Errors ls, cf, ekf;
@@ -157,6 +157,7 @@ int main(int argc, char** argv)
     detours += r.detours;
     replans += r.replans;
     stops += r.stops;
+    yields += r.yields;
     min_clearance = std::min(min_clearance, r.min_clearance_m);
     min_wall = std::min(min_wall, r.min_wall_clearance_m);
     clearances.push_back(r.min_clearance_m);
@@ -177,11 +178,13 @@ int main(int argc, char** argv)
     for (const TrackSample& t : r.track) ekf.add(t.estimate, t.truth);
     std::printf(
         "seed %3llu: %-8s %5.1f s  collisions %d (struck %d)  clearance %.2f m (%s)  walls %.2f m  "
-        "detours %d  replans %d  stops %d  fixes %zu  fix error %.3f m  goal error %.2f m%s%s\n",
+        "detours %d  replans %d  stops %d  yields %d  fixes %zu  fix error %.3f m  "
+        "goal error %.2f m%s%s\n",
         static_cast<unsigned long long>(seed), r.success ? "arrived" : "FAILED", r.time_s,
         r.collisions, r.struck_by_people, r.min_clearance_m, r.min_clearance_to.c_str(),
         r.min_wall_clearance_m,
-        r.detours, r.replans, r.stops, r.fixes.size(), mean(seed_ls.position_m), r.final_error_m,
+        r.detours, r.replans, r.stops, r.yields, r.fixes.size(), mean(seed_ls.position_m),
+        r.final_error_m,
         r.success ? "" : "  ", r.success ? "" : r.outcome.c_str());
     std::fflush(stdout);
     if (!out_dir.empty()) writeCsv(out_dir, seed, r);
@@ -210,6 +213,7 @@ int main(int argc, char** argv)
   j.add("detours", detours);
   j.add("replans", replans);
   j.add("stops", stops);
+  j.add("yields", yields);
   std::cout << j.str() << std::endl;
   return 0;
 }

@@ -240,7 +240,9 @@ void evaluatePeopleFrame(const World& corridor, std::uint64_t seed, PeopleSample
     for (const DepthSegment& seg : segments) {
       const int label = majorityLabel(frame.labels, seg.mask, seg.bbox, depth.downscale);
       std::string why = seg.reject_reason;
-      if (why.empty()) {
+      if (why.empty() && seg.head_cut) {
+        why = "taken by depth and size (head above the image)";
+      } else if (why.empty()) {
         const HeadShoulder hs =
             analyseHeadShoulder(seg.mask, seg.bbox, seg.depth_m, depth.camera, params);
         why =

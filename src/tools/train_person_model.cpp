@@ -135,10 +135,11 @@ int main(int argc, char** argv)
               view);
         }
         person_segments += is_person;
-        if (!seg.reject_reason.empty()) {
+        // A segment the image cuts has no head to learn from.
+        if (!seg.reject_reason.empty() || seg.head_cut) {
           if (verbose && is_person)
             std::printf("seed %lu: person segment: %s\n", static_cast<unsigned long>(seed),
-                        seg.reject_reason.c_str());
+                        seg.head_cut ? "head above the image" : seg.reject_reason.c_str());
           continue;
         }
         const HeadShoulder hs =

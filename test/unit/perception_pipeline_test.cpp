@@ -5,6 +5,7 @@
 // no detection and say why.
 #include "rfid_stereo_nav/core/perception/perception_pipeline.h"
 #include "rfid_stereo_nav/core/perception/roi_depth.h"
+#include "rfid_stereo_nav/core/perception/search_region.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/sim/camera_mount.h"
 #include "rfid_stereo_nav/core/sim/perception_scenes.h"
@@ -133,6 +134,73 @@ TEST(PerceptionPipeline, FindsAPersonNearTheirTagsPosterior)
     EXPECT_EQ(r.tags[0].outcome, TagOutcome::kDetected);
   }
   EXPECT_GE(found, 4);
+}
+
+TEST(PerceptionPipeline, FindsAWalkerInTheRegionAheadOnceForTwoPersonTagsReadAtOnce)
+{
+  const PerceptionPipeline pipeline(
+      PerceptionParams{},
+      loadPersonModel(std::string(RSN_SOURCE_DIR) + "/launch/config/person_model.yaml"));
+  const World corridor = loadWorld(std::string(RSN_SOURCE_DIR) + "/maps/corridor.world.yaml");
+  const StereoCameraModel cam;
+  const SearchRegionParams region;
+  int found = 0;
+  for (std::uint64_t seed = 7100; seed < 7106; ++seed) {
+    const PerceptionSample s = makePeopleSample(corridor, seed, PeopleSampleKind::kPersonAlone);
+    StereoRenderer renderer(cam, RenderOptions{2.0, 0.05, static_cast<std::uint32_t>(seed)});
+    StereoFrame frame;
+    renderer.render(buildScene(s.world, 0.0), s.optical, frame);
+    StereoInput input{frame.left, frame.right,
+                      PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()}, cam.baseline_m,
+                      s.optical};
+    // Two person tags read: both searched for in the same 11 m^2 stretch ahead (beyond
+    // max_region_area_m2, which is for posteriors).
+    const TrackedTag a =
+        searchAhead("a", s.description, s.robot_x_m, s.robot_y_m, s.robot_yaw_rad, region);
+    const TrackedTag b =
+        searchAhead("b", s.description, s.robot_x_m, s.robot_y_m, s.robot_yaw_rad, region);
+    ASSERT_TRUE(a.search_region);
+    ASSERT_GT(a.region_area_m2, PerceptionParams{}.max_region_area_m2);
+    const PerceptionResult r = pipeline.process(input, {a, b});
+    EXPECT_NE(r.tags[0].outcome, TagOutcome::kRegionTooLarge);
+    ASSERT_LE(r.people.size(), 1u) << "one person, reported once";
+    if (r.people.empty()) continue;
+    ++found;
+    EXPECT_EQ(r.people[0].tag_id, "a");
+    EXPECT_EQ(r.tags[1].outcome, TagOutcome::kNoPerson);
+    EXPECT_LT(std::hypot(r.people[0].pose.x_m - s.true_x_m, r.people[0].pose.y_m - s.true_y_m),
+              0.3)
+        << seed;
+  }
+  EXPECT_GE(found, 4);
+}
+
+TEST(SearchRegion, IsTheRectangleAheadAndBadParametersAreErrors)
+{
+  SearchRegionParams p;
+  p.near_m = 1.0;
+  p.far_m = 5.0;
+  p.half_width_m = 1.0;
+  TagDescription d;
+  const TrackedTag t = searchAhead("p", d, 2.0, 1.0, M_PI / 2, p);  // facing +y
+  ASSERT_EQ(t.region_map.size(), 4u);
+  for (const Eigen::Vector2d& c : t.region_map) {
+    EXPECT_NEAR(std::abs(c.x() - 2.0), 1.0, 1e-9);
+    EXPECT_TRUE(std::abs(c.y() - 2.0) < 1e-9 || std::abs(c.y() - 6.0) < 1e-9) << c.y();
+  }
+  EXPECT_NEAR(t.region_area_m2, 8.0, 1e-9);
+  EXPECT_NEAR(t.posterior.mean_m.x(), 2.0, 1e-9);
+  EXPECT_NEAR(t.posterior.mean_m.y(), 4.0, 1e-9);
+  SearchRegionParams q;
+  q.far_m = q.near_m;
+  EXPECT_THROW(q.validate(), ConfigError);
+  q = SearchRegionParams{};
+  q.half_width_m = 0.0;
+  EXPECT_THROW(q.validate(), ConfigError);
+  q = SearchRegionParams{};
+  q.recent_s = -1.0;
+  EXPECT_THROW(q.validate(), ConfigError);
+  EXPECT_NO_THROW(SearchRegionParams{}.validate());
 }
 
 TEST(PerceptionPipeline, WithoutAPersonModelPeopleAreCountedAndLandmarksIgnored)

@@ -140,7 +140,8 @@ struct Detected
   double error_m = 0.0;
 };
 
-Detected detectIn(const PerceptionSample& s, std::uint32_t seed, const PersonModel& model)
+Detected detectIn(const PerceptionSample& s, std::uint32_t seed, const PersonModel& model,
+                  const PersonDetectorParams& params = {})
 {
   const StereoCameraModel cam;
   const PinholeCamera pinhole{cam.fx(), cam.fy(), cam.cx(), cam.cy()};
@@ -153,7 +154,6 @@ Detected detectIn(const PerceptionSample& s, std::uint32_t seed, const PersonMod
                                         cv::Size(cam.width, cam.height), 10);
   const DisparityRange range = disparityRangeFor(s.region, s.description.radius_m, top, s.optical,
                                                  cam.fx(), cam.baseline_m, 4, 128);
-  const PersonDetectorParams params;
   const RoiDepth depth = depthInRoi(frame.left, frame.right, roi, pinhole, cam.baseline_m, range,
                                     params.stereo, params.downscale);
   const int person = sceneObjectIndex(scene, s.subject_id);
@@ -192,6 +192,48 @@ TEST(PersonDetector, FindsMostRenderedPeopleWhereTheyStand)
   // The evaluation measures 0.86 recall over 80 people; 12 here leave room for its spread.
   EXPECT_GE(found, 8);
   EXPECT_LE(false_detections, 1);
+}
+
+namespace
+{
+
+/// @p s with the robot moved along its line of sight to @p range_m from the person: nearer
+/// than the level camera sees their head.
+PerceptionSample nearer(PerceptionSample s, double range_m)
+{
+  const double bearing = std::atan2(s.true_y_m - s.robot_y_m, s.true_x_m - s.robot_x_m);
+  s.robot_x_m = s.true_x_m - range_m * std::cos(bearing);
+  s.robot_y_m = s.true_y_m - range_m * std::sin(bearing);
+  s.optical = leftOpticalInMap(s.robot_x_m, s.robot_y_m, s.robot_yaw_rad);
+  return s;
+}
+
+}  // namespace
+
+TEST(PersonDetector, FindsNearPeopleWhoseHeadTheImageCutsByDepthAndSize)
+{
+  const World corridor = loadWorld(std::string(RSN_SOURCE_DIR) + "/maps/corridor.world.yaml");
+  const PersonModel model = loadPersonModel(kModel);
+  int found = 0, found_without = 0, false_detections = 0;
+  for (std::uint64_t seed = 7000; seed < 7012; ++seed) {
+    const PerceptionSample far = makePeopleSample(corridor, seed, PeopleSampleKind::kPersonAlone);
+    const double range = 1.2 + 1.0 * static_cast<double>(seed % 4) / 3.0;  // 1.2 - 2.2 m
+    const PerceptionSample s = nearer(far, range);
+    const Detected d = detectIn(s, static_cast<std::uint32_t>(seed), model);
+    found += d.found;
+    false_detections += d.false_detections;
+    if (d.found) {
+      EXPECT_LT(d.error_m, 0.3) << "seed " << seed;
+    }
+    PersonDetectorParams without;
+    without.head_cut_max_range_m = 0.0;
+    found_without += detectIn(s, static_cast<std::uint32_t>(seed), model, without).found;
+  }
+  // 10 of the 12 when written.
+  EXPECT_GE(found, 8);
+  EXPECT_LE(false_detections, 2);
+  // Without the near rule the head-shoulder test cannot take them.
+  EXPECT_LE(found_without, 2);
 }
 
 TEST(PersonDetector, RarelyTakesADecoyForAPerson)

@@ -5,6 +5,7 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/eval/clearance.h"
 #include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
+#include "rfid_stereo_nav/core/planning/avoidance_executor.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/core/perception/perception_config.h"
@@ -75,11 +76,8 @@ class Trial
                                    std::pow(landmark_config_.initial_sigma_rad, 2))
                        .asDiagonal())
   {
-    if (!(p.reader_rate_hz > 0 && p.camera_rate_hz > 0 && p.max_time_s > 0 &&
-          p.person_search_s > 0)) {
-      throw ConfigError("navigation trial: rates, times and speeds must be > 0");
-    }
-    p.person_search.validate();
+    if (!(p.reader_rate_hz > 0 && p.camera_rate_hz > 0 && p.max_time_s > 0))
+      throw ConfigError("navigation trial: rates and times must be > 0");
     nav_config_.planner.seed = static_cast<unsigned>(seed);
     if (p.planning_time_s > 0.0) nav_config_.planner.planning_time_s = p.planning_time_s;
     supervisor_ = std::make_unique<AvoidanceSupervisor>(nav_config_, stripsOf(navigator_.map()));
@@ -105,7 +103,6 @@ class Trial
       return result_;
     }
     double next_reader = 0.0, next_camera = 0.0, next_plan = 0.0, next_track = 0.0;
-    double blocked_since = -1.0;
     bool in_collision = false;
     BodyTwist current;
     double t = 0.0;
@@ -118,22 +115,16 @@ class Trial
         cameraFrame(t);
         next_camera += 1.0 / p_.camera_rate_hz;
       }
-      bool blocked = false;
       if (t >= next_plan) {
-        blocked = !plan(t);
         next_plan += 1.0 / nav_config_.planning_rate_hz;
-        if (blocked && blocked_since < 0) {
-          blocked_since = t;
-          ++result_.stops;
+        if (!plan(t)) {
+          result_.outcome = "no safe route for " + std::to_string(nav_config_.max_blocked_s) +
+                            " s (" + last_block_ + ")";
+          break;
         }
-        if (!blocked) blocked_since = -1.0;
       }
-      BodyTwist target = blocked_since >= 0 ? BodyTwist{} : navigator_.step(localizer_.pose());
-      if (blocked_since >= 0 && t - blocked_since > nav_config_.max_blocked_s) {
-        result_.outcome = "no safe route for " + std::to_string(nav_config_.max_blocked_s) +
-                          " s (" + last_block_ + ")";
-        break;
-      }
+      const BodyTwist target =
+          executor_.blocked() ? BodyTwist{} : navigator_.step(localizer_.pose());
       current = drive_.rampTowards(current, drive_.clampVelocity(target), dt);
       step(current, t, dt);
       in_collision = measure(t + dt, in_collision);
@@ -226,9 +217,9 @@ class Trial
       if (k == TagKind::kPerson) {
         // A walker's grid lags behind them: while their tag is being read, search ahead.
         const mrpt::math::TPose2D me = localizer_.pose();
-        if (t - e.last_seen_s <= p_.person_search_s)
-          tags.push_back(
-              searchAhead(e.tag_id, e.description, me.x, me.y, me.phi, p_.person_search));
+        if (t - e.last_seen_s <= perception_.person_search.recent_s)
+          tags.push_back(searchAhead(e.tag_id, e.description, me.x, me.y, me.phi,
+                                     perception_.person_search));
         continue;
       }
       if (k != TagKind::kObstacle) continue;
@@ -289,29 +280,22 @@ class Trial
     result_.fixes.push_back(fix);
   }
 
-  /// Checks the path ahead; plans around what blocks it. False: no safe route now (stop).
+  /// Checks the path ahead and plans around what blocks it, or stops. False: blocked for too
+  /// long, the goal given up.
   bool plan(double t)
   {
-    const mrpt::math::TPose2D pose = localizer_.pose();
-    const bool was_on_detour = navigator_.onDetour();
-    const AvoidanceDecision d = supervisor_->decide(navigator_, pose, t);
-    switch (d.action) {
-      case AvoidanceDecision::kKeep:
-        return true;
-      case AvoidanceDecision::kBackToRoute:
-        navigator_.followRoute(pose);
-        return true;
-      case AvoidanceDecision::kStop:
-        last_block_ = d.why;
-        return false;
-      case AvoidanceDecision::kDetour:
-        if (was_on_detour) ++result_.replans;
-        navigator_.followDetour(d.path);
-        ++result_.detours;
-        result_.local_plans.push_back(d.path);
-        return true;
+    const AvoidanceDecision d = supervisor_->decide(navigator_, localizer_.pose(), t);
+    if (d.yielding && !was_yielding_) ++result_.yields;
+    was_yielding_ = d.yielding;
+    const AvoidanceStep s = executor_.apply(d, navigator_, localizer_.pose(), t);
+    result_.stops += s.block_began;
+    if (s.blocked) last_block_ = d.why;
+    if (d.action == AvoidanceDecision::kDetour) {
+      result_.replans += s.replanned;
+      ++result_.detours;
+      result_.local_plans.push_back(d.path);
     }
-    return true;
+    return !s.gave_up;
   }
 
   /// A contact the robot did not drive into: a walking person reached a robot that was
@@ -391,10 +375,12 @@ class Trial
   RouteNavigator navigator_;
   LandmarkLocalizer localizer_;
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
+  AvoidanceExecutor executor_{nav_config_.max_blocked_s};
   std::map<std::string, std::vector<std::uint8_t>> memories_;
   std::map<std::string, TagDescription> descriptions_;
   std::vector<TagEstimate> estimates_;
   std::string last_block_;       // why the last plan failed
+  bool was_yielding_ = false;
   NavigationTrialResult result_;
 };
 

@@ -15,6 +15,8 @@ void PerceptionConfig::validate() const
   if (sync_queue_size < 1) bad("sync_queue_size must be >= 1");
   if (!(tf_timeout_s >= 0.0)) bad("tf_timeout_s must be >= 0");
   if (!(max_estimate_age_s > 0.0)) bad("max_estimate_age_s must be > 0");
+  if (base_frame.empty()) bad("base_frame must not be empty");
+  person_search.validate();
 }
 
 PerceptionConfig loadPerceptionConfig(const std::string& path)
@@ -27,6 +29,15 @@ PerceptionConfig loadPerceptionConfig(const std::string& path)
   p.get("sync_queue_size", c.sync_queue_size);
   p.get("tf_timeout_s", c.tf_timeout_s);
   p.get("max_estimate_age_s", c.max_estimate_age_s);
+  p.get("base_frame", c.base_frame);
+  if (p.has("person_search")) {
+    const YamlParams s = p.child("person_search");
+    s.get("near_m", c.person_search.near_m);
+    s.get("far_m", c.person_search.far_m);
+    s.get("half_width_m", c.person_search.half_width_m);
+    s.get("recent_s", c.person_search.recent_s);
+    s.finish();
+  }
   PerceptionParams& q = c.pipeline;
   p.get("roi_margin_px", q.roi_margin_px);
   p.get("height_margin_m", q.height_margin_m);
@@ -66,6 +77,7 @@ PerceptionConfig loadPerceptionConfig(const std::string& path)
     h.get("max_range_m", pp.max_range_m);
     h.get("min_height_m", pp.min_height_m);
     h.get("max_height_m", pp.max_height_m);
+    h.get("head_cut_max_range_m", pp.head_cut_max_range_m);
     h.get("gate_m", q.person_gate_m);
     std::string model;
     if (h.get("model_file", model)) c.person_model = loadPersonModel(h.resolvePath(model));

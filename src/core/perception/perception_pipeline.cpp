@@ -179,7 +179,7 @@ PerceptionResult PerceptionPipeline::process(const StereoInput& input,
     const double area = tag.region_area_m2 > 0.0
                             ? tag.region_area_m2
                             : credibleEllipseArea(tag.posterior, params_.credible_mass);
-    if (area > params_.max_region_area_m2) {
+    if (!tag.search_region && area > params_.max_region_area_m2) {
       report.outcome = TagOutcome::kRegionTooLarge;
       continue;
     }
@@ -217,7 +217,18 @@ PerceptionResult PerceptionPipeline::process(const StereoInput& input,
       continue;
     }
     auto person = detectPerson(input, tags[c.index], c.region, c.roi, report);
-    if (person) result.people.push_back(std::move(*person));
+    if (!person) continue;
+    // Two person tags read at once search the same stretch ahead and find the same person:
+    // they are reported once, for the first tag.
+    const bool again =
+        std::any_of(result.people.begin(), result.people.end(), [&](const ObstacleDetection& o) {
+          return (o.stereo.mean_m - person->stereo.mean_m).norm() < params_.person_gate_m;
+        });
+    if (again) {
+      report.outcome = TagOutcome::kNoPerson;
+      continue;
+    }
+    result.people.push_back(std::move(*person));
   }
   std::vector<Candidate> textured;
   for (Candidate& c : candidates) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace rfid_stereo_nav::core
@@ -132,6 +133,9 @@ void PersonDetectorParams::validate() const
     throw ConfigError("person detector: downscale must be 1, 2 or 4");
   stereo.validate();
   positive(max_body_head_widths, "max_body_head_widths");
+  if (!(head_cut_max_range_m >= 0.0))
+    throw ConfigError("person detector: head_cut_max_range_m must be >= 0 (0: never)");
+  positive(min_cut_visible_height_m, "min_cut_visible_height_m");
   if (max_peaks < 1) throw ConfigError("person detector: max_peaks must be >= 1");
   if (min_pixels < 1) throw ConfigError("person detector: min_pixels must be >= 1");
   if (open_px < 1 || open_px % 2 == 0 || close_px < 1 || close_px % 2 == 0)
@@ -362,15 +366,20 @@ std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& 
                           ? 0.0
                           : std::abs(percentile(right_depths, 0.5) - percentile(left_depths, 0.5)) /
                                 std::max(third_m, 1e-3);
-      if (local.y == 0 && roi.y > 0) {
+      // The matcher's window leaves the image's top rows without depth: a segment that starts
+      // there reaches the top.
+      s.head_cut = s.bbox.y <= params.stereo.block_size / 2;
+      if (!s.head_cut && local.y == 0) {
         s.reject_reason = "cut by the region's top";
-      } else if (local.y == 0) {
+      } else if (s.head_cut && !(s.depth_m <= params.head_cut_max_range_m)) {
         s.reject_reason = "cut by the image's top";
-      } else if (s.top_m < params.min_height_m || s.top_m > params.max_height_m) {
+      } else if (!s.head_cut && (s.top_m < params.min_height_m || s.top_m > params.max_height_m)) {
         s.reject_reason = "height " + std::to_string(s.top_m) + " m";
       } else if (s.width_m < params.min_width_m || s.width_m > params.max_width_m) {
         s.reject_reason = "width " + std::to_string(s.width_m) + " m";
-      } else if (s.visible_height_m < params.min_aspect * s.width_m) {
+      } else if (s.head_cut && s.visible_height_m < params.min_cut_visible_height_m) {
+        s.reject_reason = "cut, visible height " + std::to_string(s.visible_height_m) + " m";
+      } else if (!s.head_cut && s.visible_height_m < params.min_aspect * s.width_m) {
         s.reject_reason = "aspect " + std::to_string(s.visible_height_m / s.width_m);
       } else if (s.depth_slope > params.max_depth_slope) {
         s.reject_reason = "slanted (depth runs " + std::to_string(s.depth_slope) + " m per m)";
@@ -391,10 +400,16 @@ std::vector<PersonDetection> detectPeople(const cv::Mat& depth_m, const cv::Rect
   for (const DepthSegment& s : depthSegments(depth_m, roi, camera, optical_in_frame, params)) {
     if (!s.reject_reason.empty()) continue;
     PersonDetection d;
-    d.head_shoulder = analyseHeadShoulder(s.mask, s.bbox, s.depth_m, camera, params);
-    if (!d.head_shoulder.valid) continue;
-    d.hu_distance = huDistance(d.head_shoulder.hu, model);
-    if (d.hu_distance > model.distance_threshold) continue;
+    if (s.head_cut) {
+      d.head_seen = false;
+      d.head_shoulder.reject_reason = "head above the image";
+      d.hu_distance = std::numeric_limits<double>::infinity();
+    } else {
+      d.head_shoulder = analyseHeadShoulder(s.mask, s.bbox, s.depth_m, camera, params);
+      if (!d.head_shoulder.valid) continue;
+      d.hu_distance = huDistance(d.head_shoulder.hu, model);
+      if (d.hu_distance > model.distance_threshold) continue;
+    }
     d.bbox = s.bbox;
     d.range_m = s.depth_m;
     d.height_m = s.top_m;

@@ -12,6 +12,7 @@ void SearchRegionParams::validate() const
   if (!(near_m >= 0.0 && far_m > near_m))
     throw ConfigError("search region: need 0 <= near_m < far_m");
   if (!(half_width_m > 0.0)) throw ConfigError("search region: half_width_m must be > 0");
+  if (!(recent_s > 0.0)) throw ConfigError("search region: recent_s must be > 0");
 }
 
 TrackedTag searchAhead(const std::string& tag_id, const TagDescription& description,
@@ -30,6 +31,7 @@ TrackedTag searchAhead(const std::string& tag_id, const TagDescription& descript
     t.region_map.push_back(origin + along * ahead + across * left);
   const double length = params.far_m - params.near_m;
   t.region_area_m2 = length * 2.0 * w;
+  t.search_region = true;
   t.posterior.mean_m = origin + 0.5 * (params.near_m + params.far_m) * ahead;
   // A uniform distribution's spread (side / sqrt(12)) along and across: the gate (2 sigma
   // beyond person_gate_m) then reaches the region's far corners.

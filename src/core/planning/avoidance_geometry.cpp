@@ -101,6 +101,8 @@ void SweepParams::validate() const
     throw ConfigError("sweep: nominal_speed_mps must be > 0");
   }
   if (!std::isfinite(start_time_s)) throw ConfigError("sweep: start_time_s must be finite");
+  if (!(time_slack_s >= 0.0) || !std::isfinite(time_slack_s))
+    throw ConfigError("sweep: time_slack_s must be >= 0");
 }
 
 PathCheck checkPath(const std::vector<PathPoint>& path, const std::vector<CorridorStrip>& strips,
@@ -117,7 +119,12 @@ PathCheck checkPath(const std::vector<PathPoint>& path, const std::vector<Corrid
     bool violated = wall < required;
     check.too_close_to_wall = check.too_close_to_wall || violated;
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      const double c = obstacleClearance(x, y, obstacles[i], t);
+      const double c =
+          sweep.time_slack_s > 0.0
+              ? sweptObstacleClearance(x, y, obstacles[i],
+                                       std::max(sweep.start_time_s, t - sweep.time_slack_s),
+                                       t + sweep.time_slack_s)
+              : obstacleClearance(x, y, obstacles[i], t);
       worst = std::min(worst, c);
       if (c < required) {
         violated = true;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 
 namespace rfid_stereo_nav::core
@@ -46,14 +47,14 @@ void AvoidanceSupervisor::onPosterior(const std::string& tag_id, const PositionE
     return;
   }
   known_[tag_id] = Known{CircularObstacle{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0, 0},
-                         time_s, false, false};
+                         time_s, false, false, {}};
 }
 
 void AvoidanceSupervisor::onObstacleSeen(const std::string& tag_id, const PositionEstimate& e,
                                          double radius_m, double time_s)
 {
   known_[tag_id] = Known{CircularObstacle{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0, 0},
-                         time_s, true, false};
+                         time_s, true, false, {}};
 }
 
 bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const PositionEstimate& e,
@@ -61,21 +62,36 @@ bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const Position
 {
   // Nobody stands inside a wall: what the detector found there is something else.
   if (wallClearance(e.x_m, e.y_m, strips_) <= 0.0) return false;
-  CircularObstacle o{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0};
+  Known k{CircularObstacle{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0}, time_s,
+          true, true, {}};
   const auto last = known_.find(tag_id);
   if (last != known_.end() && last->second.person) {
-    const double dt = time_s - last->second.seen_s;
-    if (dt > 0.1 && dt < 2.0) {
-      const double vx = (o.x_m - last->second.circle.x_m) / dt;
-      const double vy = (o.y_m - last->second.circle.y_m) / dt;
-      // Smoothed: a walker's pace changes slowly, a detection's position jitters.
-      if (std::hypot(vx, vy) <= kMaxPersonSpeedMps) {
-        o.vx_mps = 0.5 * last->second.circle.vx_mps + 0.5 * vx;
-        o.vy_mps = 0.5 * last->second.circle.vy_mps + 0.5 * vy;
-      }
+    for (const Sighting& s : last->second.track) {
+      const double dt = time_s - s.t_s;
+      if (dt <= 0.0 || dt > kVelocityWindowS) continue;
+      // Farther than a walker gets: someone else, or a false detection before.
+      if (std::hypot(e.x_m - s.x_m, e.y_m - s.y_m) > kMaxPersonSpeedMps * dt) continue;
+      k.track.push_back(s);
     }
   }
-  known_[tag_id] = Known{o, time_s, true, true};
+  k.track.push_back(Sighting{time_s, e.x_m, e.y_m});
+  if (k.track.size() >= 2 && time_s - k.track.front().t_s >= 0.3) {
+    // Least-squares line through the track: velocity, and the position now on it.
+    double st = 0, sx = 0, sy = 0, stt = 0, stx = 0, sty = 0;
+    for (const Sighting& s : k.track) {
+      const double t = s.t_s - time_s;
+      st += t, sx += s.x_m, sy += s.y_m, stt += t * t, stx += t * s.x_m, sty += t * s.y_m;
+    }
+    const double n = static_cast<double>(k.track.size());
+    const double det = n * stt - st * st;
+    if (det > 1e-9) {
+      k.circle.vx_mps = (n * stx - st * sx) / det;
+      k.circle.vy_mps = (n * sty - st * sy) / det;
+      k.circle.x_m = (sx - k.circle.vx_mps * st) / n;
+      k.circle.y_m = (sy - k.circle.vy_mps * st) / n;
+    }
+  }
+  known_[tag_id] = std::move(k);
   return true;
 }
 
@@ -93,7 +109,7 @@ std::vector<CircularObstacle> AvoidanceSupervisor::obstacles(double time_s) cons
     CircularObstacle now = k.circle;
     now.x_m += k.circle.vx_mps * age;
     now.y_m += k.circle.vy_mps * age;
-    now.position_error_m += 0.3 * age;
+    now.position_error_m += config_.person_error_growth_mps * age;
     out.push_back(now);
   }
   return out;
@@ -104,29 +120,79 @@ AvoidanceDecision AvoidanceSupervisor::decide(const RouteNavigator& navigator,
 {
   AvoidanceDecision d;
   const std::vector<CircularObstacle> obs = obstacles(time_s);
-  if (navigator.onDetour()) {
+  // A detour is kept while it is clear; the way to a yield spot is not a route to keep.
+  if (navigator.onDetour() && yield_path_.empty()) {
     std::vector<mrpt::math::TPose2D> ahead{pose};
     for (const PathPoint& q : navigator.remainingPath(pose)) ahead.push_back({q.x_m, q.y_m, 0});
     std::vector<CircularObstacle> kept = obs;
-    for (CircularObstacle& o : kept) o.position_error_m *= error_fraction_;
+    for (CircularObstacle& o : kept)
+      if (!o.moving()) o.position_error_m *= error_fraction_;
     if (stillValid(ahead, kept, strips_, config_.planner)) return d;
   }
   const MarginPlanResult m = planWithLargestMargin(pose, navigator.remainingRoute(pose), strips_,
                                                    obs, config_.planner);
   const LocalPlanResult& r = m.plan;
+  if (r.status != LocalPlanResult::kDirect && r.status != LocalPlanResult::kPlanned) {
+    return yieldOrStop(navigator, pose, obs,
+                       std::string(toString(r.status)) + (r.detail.empty() ? "" : ": " + r.detail));
+  }
+  yield_path_.clear();
   error_fraction_ = m.error_fraction;
   d.error_fraction = m.error_fraction;
   if (r.status == LocalPlanResult::kDirect) {
     d.action = navigator.onDetour() ? AvoidanceDecision::kBackToRoute : AvoidanceDecision::kKeep;
     return d;
   }
-  if (r.status != LocalPlanResult::kPlanned) {
-    d.action = AvoidanceDecision::kStop;
-    d.why = std::string(toString(r.status)) + (r.detail.empty() ? "" : ": " + r.detail);
-    return d;
-  }
   d.action = AvoidanceDecision::kDetour;
   d.path = toPathPoints(r.path);
+  return d;
+}
+
+AvoidanceDecision AvoidanceSupervisor::yieldOrStop(const RouteNavigator& navigator,
+                                                   const mrpt::math::TPose2D& pose,
+                                                   const std::vector<CircularObstacle>& obstacles,
+                                                   const std::string& why)
+{
+  AvoidanceDecision d;
+  d.action = AvoidanceDecision::kStop;
+  d.why = why;
+  const bool walkers = std::any_of(obstacles.begin(), obstacles.end(), [&](const auto& o) {
+    return o.moving() && std::hypot(o.x_m - pose.x, o.y_m - pose.y) <= config_.yield_range_m;
+  });
+  if (!walkers) {
+    yield_path_.clear();
+    return d;
+  }
+  d.yielding = true;
+  d.why = "making way for a walker (" + why + ")";
+  const auto distanceTo = [&](const mrpt::math::TPose2D& q) {
+    return std::hypot(q.x - pose.x, q.y - pose.y);
+  };
+  if (!yield_path_.empty()) {
+    if (distanceTo(yield_path_.back()) <= kAtSpotM) return d;  // there: wait
+    // On the way: the rest of it, from the pose nearest the robot, while it stays clear.
+    const auto nearest = std::min_element(
+        yield_path_.begin(), yield_path_.end(),
+        [&](const auto& a, const auto& b) { return distanceTo(a) < distanceTo(b); });
+    std::vector<mrpt::math::TPose2D> rest{pose};
+    rest.insert(rest.end(), nearest + 1, yield_path_.end());
+    if (stillValid(rest, obstacles, strips_, config_.planner)) {
+      d.action = AvoidanceDecision::kKeep;
+      return d;
+    }
+  }
+  const YieldPlan y = planYield(pose, navigator.remainingRoute(pose), strips_, obstacles,
+                                config_.planner, config_.yield);
+  if (!y.found) {
+    yield_path_.clear();
+    d.yielding = false;
+    d.why = "no spot to make way either (" + why + ")";
+    return d;
+  }
+  yield_path_ = y.path;
+  if (distanceTo(yield_path_.back()) <= kAtSpotM) return d;
+  d.action = AvoidanceDecision::kDetour;
+  d.path = toPathPoints(y.path);
   return d;
 }
 

@@ -170,10 +170,11 @@ class ClearanceChecker : public ob::StateValidityChecker
     double best = wallClearance(x, y, strips_);
     const double earliest_s =
         start_time_s_ + std::hypot(x - from_.x, y - from_.y) / params_.nominal_speed_mps;
+    // From timing_slack_s before the earliest arrival, as the final check of the path has it.
+    const double from_s = std::max(start_time_s_, earliest_s - params_.timing_slack_s);
+    const double to_s = earliest_s + params_.prediction_slack_s + params_.timing_slack_s;
     for (const CircularObstacle& o : obstacles_) {
-      best = std::min(best, o.moving() ? sweptObstacleClearance(x, y, o, earliest_s,
-                                                                earliest_s +
-                                                                    params_.prediction_slack_s)
+      best = std::min(best, o.moving() ? sweptObstacleClearance(x, y, o, from_s, to_s)
                                        : obstacleClearance(x, y, o, 0.0));
     }
     return best;

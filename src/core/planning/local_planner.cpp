@@ -30,6 +30,9 @@ void LocalPlannerParams::validate() const
   if (!(prediction_slack_s >= 0.0) || !std::isfinite(prediction_slack_s)) {
     throw ConfigError("local planner: prediction_slack_s must be >= 0");
   }
+  if (!(timing_slack_s >= 0.0) || !std::isfinite(timing_slack_s)) {
+    throw ConfigError("local planner: timing_slack_s must be >= 0");
+  }
 }
 
 SweepParams LocalPlannerParams::sweep(double step_m) const
@@ -39,6 +42,7 @@ SweepParams LocalPlannerParams::sweep(double step_m) const
   s.clearance_margin_m = clearance_margin_m;
   s.step_m = step_m;
   s.nominal_speed_mps = nominal_speed_mps;
+  s.time_slack_s = timing_slack_s;
   return s;
 }
 
@@ -354,7 +358,9 @@ MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
         r.plan.status != LocalPlanResult::kStartInCollision)
       break;
     std::vector<CircularObstacle> shrunk = obstacles;
-    for (CircularObstacle& o : shrunk) o.position_error_m *= f;
+    // Only standing obstacles' posteriors: a walker's error is where they may really be.
+    for (CircularObstacle& o : shrunk)
+      if (!o.moving()) o.position_error_m *= f;
     r.plan = planAroundObstacles(start, route, strips, shrunk, params);
     r.error_fraction = f;
   }
@@ -377,6 +383,8 @@ MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
     // off. Each circle around the start shrinks until the start just has its clearance.
     std::vector<CircularObstacle> shrunk = obstacles;
     for (CircularObstacle& o : shrunk) {
+      // A walker can be there: they walked up to the robot (it makes way instead).
+      if (o.moving()) continue;
       o.position_error_m = 0.0;
       const double d = std::hypot(start.x - o.x_m, start.y - o.y_m);
       const double room = d - params.sweep().required() - 0.02;

@@ -9,13 +9,16 @@ void NavigatorConfig::validate() const
 {
   route.validate();
   planner.validate();
+  yield.validate();
   auto bad = [](const std::string& what) { throw ConfigError("navigator: " + what); };
   if (!(rate_hz > 0.0)) bad("rate_hz must be > 0");
   if (!(planning_rate_hz > 0.0)) bad("planning_rate_hz must be > 0");
   if (!(pose_timeout_s > 0.0)) bad("pose_timeout_s must be > 0");
   if (!(obstacle_timeout_s > 0.0)) bad("obstacle_timeout_s must be > 0");
   if (!(person_timeout_s > 0.0)) bad("person_timeout_s must be > 0");
+  if (!(person_error_growth_mps >= 0.0)) bad("person_error_growth_mps must be >= 0");
   if (!(max_blocked_s > 0.0)) bad("max_blocked_s must be > 0");
+  if (!(yield_range_m >= 0.0)) bad("avoidance.yield_range_m must be >= 0");
   if (!(max_obstacle_area_m2 > 0.0)) bad("max_obstacle_area_m2 must be > 0");
   if (frame.empty() || base_frame.empty()) bad("frame and base_frame must not be empty");
 }
@@ -29,6 +32,7 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
   y.get("pose_timeout_s", c.pose_timeout_s);
   y.get("obstacle_timeout_s", c.obstacle_timeout_s);
   y.get("person_timeout_s", c.person_timeout_s);
+  y.get("person_error_growth_mps", c.person_error_growth_mps);
   y.get("max_obstacle_area_m2", c.max_obstacle_area_m2);
   y.get("max_blocked_s", c.max_blocked_s);
   y.get("frame", c.frame);
@@ -57,6 +61,9 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
     a.get("interpolation_step_m", p.interpolation_step_m);
     a.get("nominal_speed_mps", p.nominal_speed_mps);
     a.get("prediction_slack_s", p.prediction_slack_s);
+    a.get("timing_slack_s", p.timing_slack_s);
+    a.get("yield_max_horizon_s", c.yield.max_horizon_s);
+    a.get("yield_range_m", c.yield_range_m);
     int seed = static_cast<int>(p.seed);
     if (a.get("seed", seed)) {
       if (seed < 0) a.fail("seed", "must be >= 0");

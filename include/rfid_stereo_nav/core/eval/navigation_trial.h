@@ -14,7 +14,6 @@
 #pragma once
 
 #include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
-#include "rfid_stereo_nav/core/perception/search_region.h"
 
 #include <mrpt/math/TPose2D.h>
 
@@ -38,9 +37,6 @@ struct NavigationTrialParams
   double reader_rate_hz = 10.0;   ///< inventory cycles [Hz]
   double camera_rate_hz = 5.0;    ///< frames processed (landmarks and perception) [Hz]
   double max_time_s = 180.0;      ///< the run fails when the goal is not reached by then [s]
-  /// People are searched for ahead of the robot while their tag was read this recently [s].
-  double person_search_s = 15.0;
-  SearchRegionParams person_search;
   /// The local planner's wall-clock budget [s]; <= 0: navigator.yaml's. Tests give more, so
   /// that a busy machine cannot change what they check.
   double planning_time_s = 0.0;
@@ -85,6 +81,7 @@ struct NavigationTrialResult
   double min_wall_clearance_m = 1e9;  ///< the same for walls [m]
   double final_error_m = 0.0;         ///< truth to the goal node at the end [m]
   int detours = 0, replans = 0, stops = 0;
+  int yields = 0;  ///< times it made way for a walker (moved aside or waited)
   std::vector<LocalizationFix> fixes;
   std::vector<TrackSample> track;
   std::vector<std::vector<PathPoint>> local_plans;  ///< every detour planned

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "rfid_stereo_nav/core/perception/perception_pipeline.h"
+#include "rfid_stereo_nav/core/perception/search_region.h"
 
 #include <optional>
 #include <string>
@@ -30,6 +31,11 @@ struct PerceptionConfig
   double tf_timeout_s = 0.1;
   /// A tag estimate older than this is not used [s] (the localizer stopped).
   double max_estimate_age_s = 5.0;
+  /// The robot's frame, for the search region ahead of it.
+  std::string base_frame = "base_link";
+  /// Where people are looked for: a walker's Bayes grid lags them, so a person tag read
+  /// lately is searched for on the floor ahead of the robot, not in its posterior.
+  SearchRegionParams person_search;
 
   /// Throws ConfigError naming the bad field.
   void validate() const;

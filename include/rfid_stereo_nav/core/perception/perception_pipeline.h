@@ -85,6 +85,9 @@ struct TrackedTag
   std::vector<Eigen::Vector2d> region_map;
   /// Area of the credible region [m^2]; <= 0: that of the ellipse.
   double region_area_m2 = 0.0;
+  /// region_map is a search region (searchAhead), not a credible region: max_region_area_m2
+  /// does not apply.
+  bool search_region = false;
 };
 
 /// One stereo frame: rectified images and where the left camera was.

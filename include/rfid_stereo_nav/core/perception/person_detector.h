@@ -85,6 +85,15 @@ struct PersonDetectorParams
   double max_body_head_widths = 3.4;
   /// 1.1: a person seen from the side is hardly wider at the shoulders than at the head.
   double min_shoulder_head_ratio = 1.1;
+  /**
+   * A segment the image's top cuts, nearer than this, is taken for a person without the
+   * head-shoulder test, by depth, width and flatness alone [m]: the level camera at 1 m cuts
+   * a 1.75 m person's head nearer than about 2.3 m, and a walker the robot has seen coming
+   * must not vanish as they close in. Furniture (below 1 m) never reaches the top. 0: never.
+   */
+  double head_cut_max_range_m = 2.5;
+  /// Such a cut segment spans at least this much height [m].
+  double min_cut_visible_height_m = 0.5;
 
   /// Throws ConfigError naming the bad field.
   void validate() const;
@@ -132,7 +141,9 @@ struct PersonDetection
   double height_m = 0.0;        ///< top of the head above the floor [m]
   double width_m = 0.0;         ///< the segment's median row width [m]
   double range_m = 0.0;         ///< the segment's depth [m]
+  /// Infinite for a near person whose head the image cuts (head_shoulder not analysed).
   double hu_distance = 0.0;
+  bool head_seen = true;  ///< false: found by depth and size alone (see head_cut_max_range_m)
 };
 
 /// A segment at one depth that passed the size tests (before the head-shoulder test), with
@@ -144,6 +155,8 @@ struct DepthSegment
   double depth_m = 0.0;
   double top_m = 0.0, width_m = 0.0, visible_height_m = 0.0;
   double depth_slope = 0.0;   ///< see PersonDetectorParams::max_depth_slope [1]
+  /// The image's top cuts it (a near person's head above the view): no head-shoulder test.
+  bool head_cut = false;
   std::string reject_reason;  ///< empty when it passed the human model's size tests
 };
 
@@ -160,8 +173,9 @@ std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& 
 
 /**
  * The people inside @p roi: segments that pass the size tests, have a head-shoulder part and
- * whose invariants lie within the model's threshold; where two overlap, the one nearer the
- * model. Throws std::invalid_argument for a depth image that is not CV_32FC1.
+ * whose invariants lie within the model's threshold, and near segments the image's top cuts
+ * (head_cut_max_range_m); where two overlap, the one nearer the model. Throws
+ * std::invalid_argument for a depth image that is not CV_32FC1.
  */
 std::vector<PersonDetection> detectPeople(const cv::Mat& depth_m, const cv::Rect& roi,
                                           const PinholeCamera& camera,

@@ -82,10 +82,14 @@ struct SweepParams
   /// obstacles are checked where they are predicted at that time.
   double nominal_speed_mps = 0.4;
   double start_time_s = 0.0;
+  /// Moving obstacles are kept clear of over this long either side of that time (not from
+  /// before start_time_s) [s]: the robot is slower in turns than nominal, and a walker's
+  /// velocity is an estimate. 0: at that time only.
+  double time_slack_s = 0.0;
 
   /// robot_radius_m + clearance_margin_m: the clearance every point must keep [m].
   double required() const { return robot_radius_m + clearance_margin_m; }
-  /// Throws ConfigError for non-positive radius, step or speed or a negative margin.
+  /// Throws ConfigError for non-positive radius, step or speed or a negative margin or slack.
   void validate() const;
 };
 

@@ -1,9 +1,9 @@
 // What the robot knows it must avoid, and what to do about it (paper section 5): obstacles from
 // their tags' Bayes posteriors (R = r + r_err, once the posterior has narrowed) or from stereo,
-// people from stereo with a velocity from their last two sightings; every planning tick it
-// checks the path ahead and keeps it, plans a detour with OMPL, returns to the route, or
-// stops when no safe route exists. ROS-free; the navigator nodelet and the navigation trial
-// use it alike.
+// people from stereo with a velocity fitted to their recent sightings; every planning tick it
+// checks the path ahead and keeps it, plans a detour with OMPL, returns to the route, or, when
+// no safe route exists, makes way for walkers coming (yield_planner.h) or stops. ROS-free; the
+// navigator nodelet and the navigation trial use it alike.
 #pragma once
 
 #include "rfid_stereo_nav/core/nav/route_navigator.h"
@@ -38,6 +38,9 @@ struct AvoidanceDecision
     kStop,         ///< no safe route now: stand still (why says why)
   };
   Action action = kKeep;
+  /// Making way for a walker: the detour leads to a spot beside the route, or the robot
+  /// waits there (kStop), until a route exists again.
+  bool yielding = false;
   std::vector<PathPoint> path;
   double error_fraction = 1.0;  ///< of r_err the detour keeps clear of (1: R = r + r_err)
   std::string why;
@@ -60,7 +63,8 @@ class AvoidanceSupervisor
   void onObstacleSeen(const std::string& tag_id, const PositionEstimate& e, double radius_m,
                       double time_s);
   /// A person seen by stereo at @p time_s (outside the corridors: ignored, returns false);
-  /// their velocity comes from this and the previous sighting.
+  /// their position and velocity are a straight-line fit to their sightings of the last
+  /// kVelocityWindowS (a single sighting's stereo error would make a walking pace of it).
   bool onPersonSeen(const std::string& tag_id, const PositionEstimate& e, double radius_m,
                     double time_s);
 
@@ -71,23 +75,39 @@ class AvoidanceSupervisor
   /// One planning tick for @p navigator (following its route or a detour) at @p pose.
   AvoidanceDecision decide(const RouteNavigator& navigator, const mrpt::math::TPose2D& pose,
                            double time_s);
+  /// A robot this near the end of its way to a yield spot waits [m].
+  static constexpr double kAtSpotM = 0.25;
 
   const std::vector<CorridorStrip>& strips() const { return strips_; }
   /// The largest speed two sightings of one person may imply [m/s]; beyond, they are taken
-  /// for two different things and the velocity is not updated.
+  /// for two different things and the older sightings are dropped.
   static constexpr double kMaxPersonSpeedMps = 1.5;
+  /// Sightings of a person this recent make their track [s].
+  static constexpr double kVelocityWindowS = 1.5;
 
  private:
+  struct Sighting
+  {
+    double t_s, x_m, y_m;
+  };
   struct Known
   {
     CircularObstacle circle;
     double seen_s = 0.0;
     bool by_stereo = false;
     bool person = false;
+    std::vector<Sighting> track;  // people: the sightings of the last kVelocityWindowS
   };
+
+  /// No route (@p why): the way to a spot beside the route for walkers within yield_range_m
+  /// (or waiting there), else a stop.
+  AvoidanceDecision yieldOrStop(const RouteNavigator& navigator, const mrpt::math::TPose2D& pose,
+                                const std::vector<CircularObstacle>& obstacles,
+                                const std::string& why);
 
   NavigatorConfig config_;
   std::vector<CorridorStrip> strips_;
+  std::vector<mrpt::math::TPose2D> yield_path_;  // to the spot while yielding; else empty
   std::map<std::string, Known> known_;
   double error_fraction_ = 1.0;  // of r_err the current detour keeps clear of
 };

@@ -35,6 +35,12 @@ struct LocalPlannerParams
    */
   double prediction_slack_s = 2.0;
   /**
+   * Every path handed out, and every check of the path ahead, keeps moving obstacles clear
+   * over this long either side of the arrival time at nominal_speed_mps [s]: the robot is
+   * slower in turns and ramps, and a walker's velocity is an estimate from two sightings.
+   */
+  double timing_slack_s = 1.0;
+  /**
    * Seed of the search's random samples, used on every call. OMPL's process-wide generator
    * (which the path shortening draws from) accepts one seed per process, before any generator
    * exists: the first plan sets it to this value (ompl::RNG::setSeed, once) and later values
@@ -94,8 +100,8 @@ LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
 struct MarginPlanResult
 {
   LocalPlanResult plan;
-  /// The fraction of each obstacle's r_err the plan respects: 1 = R = r + r_err as the paper,
-  /// less when the full circles close the corridor (0: r alone) [-].
+  /// The fraction of each standing obstacle's r_err the plan respects: 1 = R = r + r_err as
+  /// the paper, less when the full circles close the corridor (0: r alone) [-].
   double error_fraction = 1.0;
   /// Obstacles whose circle held the robot's own position even at r alone, shrunk to leave
   /// it its clearance (their estimate is off: the robot stands there).
@@ -106,13 +112,14 @@ struct MarginPlanResult
 };
 
 /**
- * planAroundObstacles() with R = r + r_err; when that finds no route, again with r_err scaled
- * by each of @p fractions in turn (descending, e.g. 0.75 0.5 0.25 0): a Bayes posterior right
- * after the first reads is wide, and its 2-sigma circle can close a corridor the obstacle
- * itself leaves open (or hold the robot or the route's end). Then the robot passes where the
- * estimate leaves most room. A start still inside a circle at r alone shrinks that circle to
- * leave it its clearance; a start nearer a wall than the margin (not touching it) plans with
- * the margin it has. Bad input is returned at once.
+ * planAroundObstacles() with R = r + r_err; when that finds no route, again with the standing
+ * obstacles' r_err scaled by each of @p fractions in turn (descending, e.g. 0.75 0.5 0.25 0):
+ * a Bayes posterior right after the first reads is wide, and its 2-sigma circle can close a
+ * corridor the obstacle itself leaves open (or hold the robot or the route's end). Then the
+ * robot passes where the estimate leaves most room. Walkers keep their whole circles: their
+ * error is where they may be. A start still inside a standing obstacle's circle at r alone
+ * shrinks that circle to leave it its clearance; a start nearer a wall than the margin (not
+ * touching it) plans with the margin it has. Bad input is returned at once.
  */
 MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
                                        const std::vector<PathPoint>& route,

@@ -5,6 +5,7 @@
 
 #include "rfid_stereo_nav/core/nav/route_navigator.h"
 #include "rfid_stereo_nav/core/planning/local_planner.h"
+#include "rfid_stereo_nav/core/planning/yield_planner.h"
 
 #include <string>
 
@@ -15,13 +16,21 @@ struct NavigatorConfig
 {
   RouteNavigatorParams route;
   LocalPlannerParams planner;
+  /// Where to wait when no route passes a walker (avoidance.yield_max_horizon_s).
+  YieldParams yield;
+  /// Walkers farther than this are not made way for [m].
+  double yield_range_m = 6.0;
   double rate_hz = 20.0;          ///< control rate [Hz]
   double planning_rate_hz = 5.0;  ///< the path ahead checked against the obstacles [Hz]
   double pose_timeout_s = 1.0;    ///< stop when map -> base_link is older than this [s]
   /// Obstacles not re-estimated for this long are forgotten [s]; people are predicted on
   /// from their last sighting for person_timeout_s.
   double obstacle_timeout_s = 30.0;
-  double person_timeout_s = 3.0;
+  /// A walker the robot turned away from (to pass them) is out of the camera's view just
+  /// when they come near: they are predicted on at their last velocity for this long [s]...
+  double person_timeout_s = 8.0;
+  /// ... their position error growing this fast meanwhile (a walker may turn) [m/s].
+  double person_error_growth_mps = 0.15;
   /// An obstacle whose 90 % credible region is larger than this is not localized yet (its
   /// first reads say only that it is near) and is not planned around [m^2].
   double max_obstacle_area_m2 = 2.0;

@@ -1,0 +1,48 @@
+// Carries out the avoidance supervisor's decisions on the route navigator and keeps the time
+// the robot has stood blocked: the one place that decides "stand still", "give up after
+// max_blocked_s" and what the robot is doing in words, for the navigator nodelet (its action's
+// feedback) and the navigation trial alike. Times [s] on any one clock. ROS-free.
+#pragma once
+
+#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
+
+#include <string>
+
+namespace rfid_stereo_nav::core
+{
+
+/// What one planning tick did.
+struct AvoidanceStep
+{
+  bool blocked = false;      ///< stand still until a later tick says otherwise
+  bool block_began = false;  ///< this tick began the stop (say why once)
+  bool gave_up = false;      ///< blocked for longer than max_blocked_s: abort the goal
+  bool new_path = false;     ///< the navigator follows another path (a detour, or the route)
+  bool replanned = false;    ///< a detour replaced the detour being followed
+};
+
+class AvoidanceExecutor
+{
+ public:
+  /// @p max_blocked_s: how long the robot may stand blocked before it gives up [s], > 0.
+  explicit AvoidanceExecutor(double max_blocked_s);
+
+  /// Applies @p decision (made for @p pose at @p time_s) to @p navigator.
+  AvoidanceStep apply(const AvoidanceDecision& decision, RouteNavigator& navigator,
+                      const mrpt::math::TPose2D& pose, double time_s);
+
+  bool blocked() const { return blocked_since_s_ >= 0.0; }
+  /// A new goal, or a cancelled one: not blocked.
+  void reset() { blocked_since_s_ = -1.0; }
+  /// For the action's feedback: "following route", "avoiding", "making way for a walker
+  /// (...)" or "stopped: no safe route (...)".
+  std::string state(const RouteNavigator& navigator) const;
+
+ private:
+  double max_blocked_s_;
+  double blocked_since_s_ = -1.0;
+  bool yielding_ = false;
+  std::string why_;
+};
+
+}  // namespace rfid_stereo_nav::core

@@ -1,0 +1,208 @@
+// The avoidance supervisor on the corridor's topological map: what it avoids (posteriors only
+// once narrow, stereo over posteriors, walkers predicted on at their velocity with a growing
+// error, then forgotten) and what it decides: keep the clear route, detour round a chair,
+// make way for a walker the corridor cannot share and wait beside the route until they have
+// passed, and stop (not yield) when a standing obstacle closes the corridor; the executor that
+// carries the decisions out and gives up after max_blocked_s.
+#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
+
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/planning/avoidance_executor.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+using namespace rfid_stereo_nav::core;
+using mrpt::math::TPose2D;
+
+namespace
+{
+
+const std::string kMap = std::string(RSN_SOURCE_DIR) + "/maps/corridor.topo.yaml";
+
+NavigatorConfig testConfig()
+{
+  NavigatorConfig c;
+  c.planner.robot_radius_m = 0.30;
+  c.planner.clearance_margin_m = 0.10;
+  // A generous wall-clock budget: the decisions must not depend on how busy the machine is.
+  c.planner.planning_time_s = 0.3;
+  return c;
+}
+
+PositionEstimate at(double x, double y, double sigma_m)
+{
+  return PositionEstimate{x, y, sigma_m * sigma_m, 0.0, sigma_m * sigma_m};
+}
+
+struct Fixture
+{
+  Fixture() : navigator(loadTopologicalMap(kMap), RouteNavigatorParams{})
+  {
+    supervisor = std::make_unique<AvoidanceSupervisor>(testConfig(), stripsOf(navigator.map()));
+    std::string why;
+    EXPECT_EQ(navigator.start("F", start, &why), RouteStatus::kOk) << why;
+  }
+  RouteNavigator navigator;
+  std::unique_ptr<AvoidanceSupervisor> supervisor;
+  TPose2D start{1.0, 0.0, 0.0};
+};
+
+}  // namespace
+
+TEST(AvoidanceSupervisor, AvoidsNarrowPosteriorsStereoFirstAndWalkersWhereTheyWillBe)
+{
+  Fixture f;
+  AvoidanceSupervisor& s = *f.supervisor;
+  s.onPosterior("wide", at(3.0, 0.0, 1.0), 9.0, 0.3, 0.0);  // 90 % region 9 m^2: not yet
+  s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 0.0);
+  ASSERT_EQ(s.obstacles(0.0).size(), 1u);
+  EXPECT_NEAR(s.obstacles(0.0)[0].position_error_m, 0.2, 1e-9);  // 2 sigma
+  // Stereo refines it; a later posterior does not undo that.
+  s.onObstacleSeen("chair", at(5.1, 0.45, 0.02), 0.32, 1.0);
+  s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 2.0);
+  EXPECT_NEAR(s.obstacles(2.0)[0].x_m, 5.1, 1e-9);
+  // A walker seen twice 0.5 s apart: predicted on at 0.8 m/s, less certain with time.
+  EXPECT_TRUE(s.onPersonSeen("walker", at(10.0, 0.0, 0.05), 0.25, 2.0));
+  EXPECT_TRUE(s.onPersonSeen("walker", at(9.6, 0.0, 0.05), 0.25, 2.5));
+  EXPECT_FALSE(s.onPersonSeen("walker", at(9.0, 1.5, 0.05), 0.25, 2.6)) << "inside the wall";
+  const auto walkerAt = [&](double t) {
+    for (const CircularObstacle& o : s.obstacles(t))
+      if (o.id == "walker") return std::optional<CircularObstacle>(o);
+    return std::optional<CircularObstacle>();
+  };
+  const auto w = walkerAt(4.5);
+  ASSERT_TRUE(w);
+  // The line through the two sightings: -0.8 m/s.
+  EXPECT_NEAR(w->vx_mps, -0.8, 1e-9);
+  EXPECT_NEAR(w->x_m, 9.6 - 0.8 * 2.0, 1e-9);
+  const NavigatorConfig c = testConfig();
+  EXPECT_NEAR(w->position_error_m, 0.1 + c.person_error_growth_mps * 2.0, 1e-9);
+  EXPECT_FALSE(walkerAt(2.5 + c.person_timeout_s + 0.1)) << "forgotten";
+}
+
+TEST(AvoidanceSupervisor, AWalkersVelocityComesFromTheirRecentTrackNotOneJitteryPair)
+{
+  Fixture f;
+  AvoidanceSupervisor& s = *f.supervisor;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.08);  // stereo's error on a person [m]
+  double worst_pair_mps = 0.0, previous_x = 0.0;
+  for (int i = 0; i <= 10; ++i) {
+    const double t = 0.2 * i;
+    const double x = 12.0 - 0.6 * t + noise(rng), y = -0.4 + 0.09 * t + noise(rng);
+    ASSERT_TRUE(s.onPersonSeen("walker", at(x, y, 0.05), 0.25, t));
+    if (i > 0) worst_pair_mps = std::max(worst_pair_mps, std::abs((x - previous_x) / 0.2 + 0.6));
+    previous_x = x;
+  }
+  const CircularObstacle w = s.obstacles(2.0).at(0);
+  // Two sightings alone would be off by worst_pair_mps; the 1.5 s track is not.
+  EXPECT_GT(worst_pair_mps, 0.3);
+  EXPECT_NEAR(w.vx_mps, -0.6, 0.15);
+  EXPECT_NEAR(w.vy_mps, 0.09, 0.15);
+  EXPECT_NEAR(w.x_m, 12.0 - 0.6 * 2.0, 0.1);
+  // A detection 3 m away 0.2 s later is not the same walker's step: the track starts anew.
+  ASSERT_TRUE(s.onPersonSeen("walker", at(7.0, 0.0, 0.05), 0.25, 2.2));
+  EXPECT_DOUBLE_EQ(s.obstacles(2.2).at(0).vx_mps, 0.0);
+}
+
+TEST(AvoidanceSupervisor, KeepsAClearRouteAndDetoursRoundAChair)
+{
+  Fixture f;
+  EXPECT_EQ(f.supervisor->decide(f.navigator, f.start, 0.0).action, AvoidanceDecision::kKeep);
+  f.supervisor->onObstacleSeen("chair", at(3.0, 0.0, 0.02), 0.32, 0.0);
+  const AvoidanceDecision d = f.supervisor->decide(f.navigator, f.start, 0.0);
+  ASSERT_EQ(d.action, AvoidanceDecision::kDetour) << d.why;
+  EXPECT_FALSE(d.yielding);
+  // The detour passes the chair with R = r + r_err and the margins.
+  for (const PathPoint& p : d.path)
+    EXPECT_GE(std::hypot(p.x_m - 3.0, p.y_m) - 0.32 - 0.04, 0.40 - 0.02) << p.x_m;
+}
+
+TEST(AvoidanceSupervisor, MakesWayForAWalkerTheCorridorCannotShareAndWaitsUntilTheyPassed)
+{
+  Fixture f;
+  AvoidanceSupervisor& s = *f.supervisor;
+  // Two people side by side (0.45 m radius) walking at 0.6 m/s along the centre line: the
+  // 2.33 m corridor leaves no way past them for a 0.3 m robot with 0.1 m margins.
+  s.onPersonSeen("walker", at(5.0, 0.0, 0.02), 0.45, 0.0);
+  s.onPersonSeen("walker", at(4.76, 0.0, 0.02), 0.45, 0.4);
+  AvoidanceDecision d = s.decide(f.navigator, f.start, 0.4);
+  ASSERT_EQ(d.action, AvoidanceDecision::kDetour) << d.why;
+  EXPECT_TRUE(d.yielding) << d.why;
+  EXPECT_NE(d.why.find("making way"), std::string::npos) << d.why;
+  const PathPoint spot = d.path.back();
+  EXPECT_GT(std::abs(spot.y_m), 0.5) << "beside the route, out of the walkers' way";
+  f.navigator.followDetour(d.path);
+  // At the spot it waits while they come by (predicted from the last sighting).
+  const TPose2D there(spot.x_m, spot.y_m, 0.0);
+  d = s.decide(f.navigator, there, 1.0);
+  EXPECT_EQ(d.action, AvoidanceDecision::kStop) << d.why;
+  EXPECT_TRUE(d.yielding);
+  // Seen again behind the robot, walking away: the route is free, the robot goes on.
+  s.onPersonSeen("walker", at(-0.5, 0.0, 0.02), 0.45, 9.6);
+  s.onPersonSeen("walker", at(-0.74, 0.0, 0.02), 0.45, 10.0);
+  d = s.decide(f.navigator, there, 10.0);
+  EXPECT_NE(d.action, AvoidanceDecision::kStop) << d.why;
+  EXPECT_FALSE(d.yielding);
+}
+
+TEST(AvoidanceSupervisor, StopsWithoutYieldingWhenAStandingObstacleClosesTheCorridor)
+{
+  Fixture f;
+  f.supervisor->onObstacleSeen("cupboard", at(3.0, 0.0, 0.02), 1.0, 0.0);
+  const AvoidanceDecision d = f.supervisor->decide(f.navigator, f.start, 0.0);
+  EXPECT_EQ(d.action, AvoidanceDecision::kStop);
+  EXPECT_FALSE(d.yielding);
+  EXPECT_NE(d.why.find("no_route"), std::string::npos) << d.why;
+}
+
+TEST(AvoidanceExecutor, StopsGivesUpAfterMaxBlockedAndFollowsDetoursAndTheRoute)
+{
+  Fixture f;
+  AvoidanceExecutor x(30.0);
+  AvoidanceDecision stop;
+  stop.action = AvoidanceDecision::kStop;
+  stop.why = "no_route: boxed in";
+  AvoidanceStep s = x.apply(stop, f.navigator, f.start, 100.0);
+  EXPECT_TRUE(s.blocked && s.block_began && !s.gave_up);
+  EXPECT_EQ(x.state(f.navigator), "stopped: no safe route (no_route: boxed in)");
+  s = x.apply(stop, f.navigator, f.start, 129.0);
+  EXPECT_TRUE(s.blocked && !s.block_began && !s.gave_up);
+  s = x.apply(stop, f.navigator, f.start, 130.5);
+  EXPECT_TRUE(s.gave_up);
+  // A clear path again: not blocked, and the next stop is a new one.
+  s = x.apply(AvoidanceDecision{}, f.navigator, f.start, 131.0);
+  EXPECT_FALSE(s.blocked || s.new_path);
+  EXPECT_FALSE(x.blocked());
+  EXPECT_EQ(x.state(f.navigator), "following route");
+  EXPECT_TRUE(x.apply(stop, f.navigator, f.start, 132.0).block_began);
+  x.reset();
+  EXPECT_FALSE(x.blocked());
+  // Detours: the navigator follows them; a second one replaces the first.
+  AvoidanceDecision detour;
+  detour.action = AvoidanceDecision::kDetour;
+  detour.path = {{1.0, 0.0}, {2.0, 0.6}, {3.0, 0.6}, {4.0, 0.0}};
+  s = x.apply(detour, f.navigator, f.start, 140.0);
+  EXPECT_TRUE(s.new_path && !s.replanned);
+  EXPECT_TRUE(f.navigator.onDetour());
+  EXPECT_EQ(x.state(f.navigator), "avoiding");
+  EXPECT_TRUE(x.apply(detour, f.navigator, f.start, 140.2).replanned);
+  AvoidanceDecision back;
+  back.action = AvoidanceDecision::kBackToRoute;
+  EXPECT_TRUE(x.apply(back, f.navigator, f.start, 141.0).new_path);
+  EXPECT_FALSE(f.navigator.onDetour());
+  // Making way, then waiting beside the route.
+  AvoidanceDecision yield = detour;
+  yield.yielding = true;
+  yield.why = "making way for a walker (no_route)";
+  x.apply(yield, f.navigator, f.start, 142.0);
+  EXPECT_EQ(x.state(f.navigator), "making way for a walker (no_route)");
+  yield.action = AvoidanceDecision::kStop;
+  x.apply(yield, f.navigator, f.start, 143.0);
+  EXPECT_EQ(x.state(f.navigator), "waiting: making way for a walker (no_route)");
+  EXPECT_THROW(AvoidanceExecutor(0.0), ConfigError);
+}
