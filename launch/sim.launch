@@ -10,7 +10,8 @@
   <arg name="seed" default="1" doc="seed of every random process of the simulator"/>
   <arg name="rate" default="1.0" doc="real-time factor: simulated seconds per wall second (0: as fast as possible)"/>
   <arg name="headless" default="false" doc="no windows at all (rviz is not started)"/>
-  <arg name="rviz" default="true" doc="open rviz with rviz/sim.rviz (unless headless)"/>
+  <arg name="rviz" default="true" doc="open rviz with rviz/RVIZ_CONFIG.rviz (unless headless)"/>
+  <arg name="rviz_config" default="sim" doc="the rviz view: sim (posteriors, odometry) | navigation (route, avoidance, localization)"/>
   <arg name="scenario" default="" doc="a scripted drive, launch/scenarios/NAME.yaml (empty: none, drive with cmd_vel)"/>
   <arg name="metrics" default="" doc="run the evaluator and write its metrics.json here (empty: no evaluator)"/>
   <arg name="duration" default="0" doc="evaluator: end the run after this many simulated seconds (0: never)"/>
@@ -82,5 +83,5 @@
     <rosparam param="times_s">[4, 11, 21, 24]</rosparam>
   </node>
   <node if="$(eval rviz and not headless)" pkg="rviz" type="rviz" name="rviz"
-        args="-d $(find rfid_stereo_nav)/rviz/sim.rviz"/>
+        args="-d $(find rfid_stereo_nav)/rviz/$(arg rviz_config).rviz"/>
 </launch>

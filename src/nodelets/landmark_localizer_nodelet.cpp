@@ -73,12 +73,13 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     pose_pub_ = nh.advertise<PoseCov>("localization/pose", 10);
     fix_pub_ = nh.advertise<PoseCov>("localization/landmark_pose", 10);
     closed_form_pub_ = nh.advertise<geometry_msgs::PoseStamped>("localization/closed_form_pose", 10);
-    inventory_sub_ = nh.subscribe("rfid/inventory", 50, &LandmarkLocalizerNodelet::onInventory, this);
-    odom_sub_ = nh.subscribe("odom", 50, &LandmarkLocalizerNodelet::onOdometry, this);
-    initial_sub_ = nh.subscribe("initialpose", 2, &LandmarkLocalizerNodelet::onInitialPose, this);
+    // Before the inventory's subscriber: a read switches the camera's subscription.
     stereo_ = std::make_unique<StereoSubscription>(
         config_.sync_queue_size, [this](const auto& li, const auto& lc, const auto& ri,
                                         const auto& rc) { onStereo(li, lc, ri, rc); });
+    inventory_sub_ = nh.subscribe("rfid/inventory", 50, &LandmarkLocalizerNodelet::onInventory, this);
+    odom_sub_ = nh.subscribe("odom", 50, &LandmarkLocalizerNodelet::onOdometry, this);
+    initial_sub_ = nh.subscribe("initialpose", 2, &LandmarkLocalizerNodelet::onInitialPose, this);
     tf_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate_hz),
                                [this](const ros::TimerEvent&) { broadcastMapToOdom(); });
     timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {

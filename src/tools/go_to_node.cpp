@@ -1,5 +1,5 @@
 // go_to_node: sends a goal to the navigator's go_to_node action and prints its progress.
-//   rosrun rfid_stereo_nav go_to_node F [--timeout-s 300]
+//   rosrun rfid_stereo_nav go_to_node F [--timeout-s 300]   (wall-clock seconds)
 // Exit code: 0 arrived, 1 aborted, cancelled or timed out, 2 bad arguments.
 #include "rfid_stereo_nav/GoToNodeAction.h"
 
@@ -61,7 +61,12 @@ int main(int argc, char** argv)
         std::fflush(stdout);
         last = line;
       });
-  if (!client.waitForResult(ros::Duration(timeout_s))) {
+  // Wall-clock: in simulation the clock stops with the simulator, and a wait in ROS time
+  // would then never end.
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::ok() && !client.getState().isDone() && ros::WallTime::now() < deadline)
+    ros::WallDuration(0.1).sleep();
+  if (!client.getState().isDone()) {
     client.cancelGoal();
     std::fprintf(stderr, "go_to_node: no result after %.0f s: cancelled\n", timeout_s);
     return 1;

@@ -12,6 +12,7 @@
 // null when the marker was not ranged)}], poses in the left optical frame (x right, y down,
 // z forward). Exit codes: 0 ok, 1 unreadable image or detection error, 2 bad arguments.
 
+#include "cli_number.h"
 #include "rfid_stereo_nav/core/common/json.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/perception/landmark_detector.h"
@@ -42,11 +43,7 @@ namespace
 
 double number(const std::string& flag, const std::string& value)
 {
-  char* end = nullptr;
-  const double v = std::strtod(value.c_str(), &end);
-  if (end == value.c_str() || *end != '\0' || !std::isfinite(v))
-    usage(flag + " needs a number, got '" + value + "'");
-  return v;
+  return rfid_stereo_nav::tools::cliNumber(flag, value, usage);
 }
 
 std::vector<int> idList(const std::string& text)

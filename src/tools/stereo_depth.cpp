@@ -16,6 +16,7 @@
 // evaluable pixels off by more than 2 px, a pixel without an estimate counting as bad),
 // density and median_err_px.
 
+#include "cli_number.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/perception/disparity_io.h"
 #include "rfid_stereo_nav/core/perception/stereo_matcher.h"
@@ -48,11 +49,7 @@ namespace
 
 double number(const std::string& flag, const std::string& value)
 {
-  char* end = nullptr;
-  const double v = std::strtod(value.c_str(), &end);
-  if (end == value.c_str() || *end != '\0' || !std::isfinite(v))
-    usage(flag + " needs a number, got '" + value + "'");
-  return v;
+  return rfid_stereo_nav::tools::cliNumber(flag, value, usage);
 }
 
 }  // namespace

@@ -138,6 +138,18 @@ TEST(YieldPlanner, ARobotAlreadyTooCloseLeavesWithoutComingCloser)
   EXPECT_GT(y.path.back().y, 0.3) << "away from the walker's side";
 }
 
+TEST(YieldPlanner, AWalkerAtTheRobotNeverSendsItNearerAWall)
+{
+  const LocalPlannerParams params;
+  // The walker (R 0.4) is 0.1 m from the robot's centre: its clearance is far below zero.
+  // The robot may leave closer to them than required, never closer to the walls.
+  const YieldPlan y =
+      planYield(TPose2D(3.0, 0.2, 0), kRoute, kCorridor, {walker(3.1, 0.2, -0.5)}, params);
+  ASSERT_TRUE(y.found);
+  for (const TPose2D& p : y.path)
+    EXPECT_GE(kHalfWidth_m - std::abs(p.y), params.sweep().required() - 1e-6) << p.x << " " << p.y;
+}
+
 TEST(YieldPlanner, BadParametersAreErrors)
 {
   YieldParams y;

@@ -70,11 +70,7 @@ LandmarkLocalizerConfig loadLandmarkLocalizerConfig(const std::string& path)
     e.finish();
   }
   y.finish();
-  try {
-    c.validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(path + ": " + e.what());
-  }
+  validateIn(c, path);
   return c;
 }
 

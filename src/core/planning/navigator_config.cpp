@@ -72,11 +72,7 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
     a.finish();
   }
   y.finish();
-  try {
-    c.validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(path + ": " + e.what());
-  }
+  validateIn(c, path);
   return c;
 }
 

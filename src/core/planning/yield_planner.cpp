@@ -57,17 +57,38 @@ struct Way
   double arrival_s(double s_m, double speed_mps) const { return turn_s + s_m / speed_mps; }
 };
 
-/// Whether @p way keeps at least @p required_m from the walls and obstacles (moving ones
-/// where they are when the robot gets there at @p speed_mps), sampled every 2 cm.
+/// The clearances a way must keep [m]: from the walls, and from each obstacle.
+struct Required
+{
+  double wall_m;
+  std::vector<double> obstacle_m;
+};
+
+/// Whether (@p x, @p y) keeps @p required from the walls and from @p obstacles at @p time_s
+/// (only from those standing when @p standing_only).
+bool clearAt(double x, double y, double time_s, const std::vector<CorridorStrip>& strips,
+             const std::vector<CircularObstacle>& obstacles, const Required& required,
+             bool standing_only = false)
+{
+  if (wallClearance(x, y, strips) < required.wall_m) return false;
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (standing_only && obstacles[i].moving()) continue;
+    if (obstacleClearance(x, y, obstacles[i], time_s) < required.obstacle_m[i]) return false;
+  }
+  return true;
+}
+
+/// Whether @p way keeps @p required (moving obstacles where they are when the robot gets
+/// there at @p speed_mps), sampled every 2 cm.
 bool keepsClear(const Way& way, const std::vector<CorridorStrip>& strips,
                 const std::vector<CircularObstacle>& obstacles, double speed_mps,
-                double required_m)
+                const Required& required)
 {
   const int n = std::max(1, static_cast<int>(std::ceil(way.length_m / 0.02)));
   for (int i = 0; i <= n; ++i) {
     const double s = way.length_m * i / n;
     const mrpt::math::TPose2D p = way.at(s);
-    if (clearance(p.x, p.y, strips, obstacles, way.arrival_s(s, speed_mps)) < required_m)
+    if (!clearAt(p.x, p.y, way.arrival_s(s, speed_mps), strips, obstacles, required))
       return false;
   }
   return true;
@@ -93,19 +114,22 @@ YieldPlan planYield(const mrpt::math::TPose2D& start, const std::vector<PathPoin
   YieldPlan best;
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.phi))
     return best;
-  std::vector<CircularObstacle> standing, walking;
+  std::vector<CircularObstacle> walking;
   std::vector<double> passed_s;  // per walker: when they are pass_distance_m past the start
   for (const CircularObstacle& o : obstacles) {
-    (o.moving() ? walking : standing).push_back(o);
     if (!o.moving()) continue;
+    walking.push_back(o);
     const double speed = std::hypot(o.vx_mps, o.vy_mps);
     const double to_pass = std::hypot(o.x_m - start.x, o.y_m - start.y) + yield.pass_distance_m;
     passed_s.push_back(std::min(yield.max_horizon_s, to_pass / speed));
   }
-  // A robot that already stands too close to something (a walker came near, an estimate
-  // moved) may leave, but nowhere on its way or at the spot any closer than it is.
-  const double required =
-      std::min(params.sweep().required(), clearance(start.x, start.y, strips, obstacles, 0.0));
+  // A robot that already stands too close to a wall or to an obstacle (a walker came near,
+  // an estimate moved) may leave, but nowhere on its way or at the spot any closer to walls,
+  // or to obstacles, than it is.
+  const double full = params.sweep().required();
+  Required required{std::min(full, wallClearance(start.x, start.y, strips)), {}};
+  for (const CircularObstacle& o : obstacles)
+    required.obstacle_m.push_back(std::min(full, obstacleClearance(start.x, start.y, o, 0.0)));
   const double dir = routeDirection(start, route);
   const Eigen::Vector2d ahead(std::cos(dir), std::sin(dir)), left(-ahead.y(), ahead.x());
   double reach = 0.0;
@@ -115,7 +139,7 @@ YieldPlan planYield(const mrpt::math::TPose2D& start, const std::vector<PathPoin
   for (const double a : yield.ahead_m) {
     for (double l = -reach; l <= reach + 1e-9; l += yield.lateral_step_m) {
       const Eigen::Vector2d g = Eigen::Vector2d(start.x, start.y) + a * ahead + l * left;
-      if (clearance(g.x(), g.y(), strips, standing, 0.0) < required) continue;
+      if (!clearAt(g.x(), g.y(), 0.0, strips, obstacles, required, true)) continue;
       const Way way(start, g, yield.turn_rate_radps);
       const double arrival_s = way.arrival_s(way.length_m, params.nominal_speed_mps);
       double room = std::numeric_limits<double>::infinity();

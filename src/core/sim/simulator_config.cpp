@@ -41,11 +41,7 @@ void loadCamera(const YamlParams& y, SimCameraConfig& c)
   y.get("noise_sigma", c.render.noise_sigma);
   if (!(c.render.noise_sigma >= 0.0)) y.fail("noise_sigma", "must be >= 0");
   y.finish();
-  try {
-    c.model.validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(y.file() + ": camera: " + e.what());
-  }
+  validateIn(c.model, y.file() + ": camera");
 }
 
 void loadRssi(const YamlParams& y, RfidSceneParams& r)
@@ -111,12 +107,8 @@ SimulatorConfig loadSimulatorConfig(const std::string& path)
   c.camera.render.seed = static_cast<std::uint32_t>(c.seed);
   c.robot.reader.fitted_antennas.clear();
   for (const SimAntennaFrame& a : c.antennas) c.robot.reader.fitted_antennas.push_back(a.id);
-  try {
-    c.robot.base.validate();
-    c.robot.amplifier.validate();
-  } catch (const ConfigError& e) {
-    throw ConfigError(path + ": " + e.what());
-  }
+  validateIn(c.robot.base, path);
+  validateIn(c.robot.amplifier, path);
   return c;
 }
 

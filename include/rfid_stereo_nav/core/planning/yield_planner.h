@@ -53,7 +53,8 @@ struct YieldPlan
  * checked where predicted when the robot gets there at turn_rate_radps and
  * nominal_speed_mps), the one whose distance to the walkers'
  * circles swept from then until they have passed is largest (the shorter path among equals).
- * A start with less than the required clearance lowers the requirement to what it has. Throws
+ * A start with less than the required clearance from a wall or an obstacle lowers the
+ * requirement for that wall or obstacle to what it has. Throws
  * ConfigError for bad parameters.
  */
 YieldPlan planYield(const mrpt::math::TPose2D& start, const std::vector<PathPoint>& route,
