@@ -201,8 +201,7 @@ add_library(rfid_stereo_nav_ros
   src/ros/navigation_conversions.cpp
   src/ros/nodelet_startup.cpp
   src/ros/perception_conversions.cpp
-  src/ros/sim_conversions.cpp
-  src/ros/stereo_subscription.cpp)
+  src/ros/sim_conversions.cpp)
 target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid rfid_stereo_nav_core_base
   rfid_stereo_nav_core_render rfid_stereo_nav_core_perception rfid_stereo_nav_core_nav
   ${catkin_LIBRARIES})
