@@ -201,7 +201,9 @@ add_library(rfid_stereo_nav_ros
   src/ros/navigation_conversions.cpp
   src/ros/nodelet_startup.cpp
   src/ros/perception_conversions.cpp
-  src/ros/sim_conversions.cpp)
+  src/ros/sim_conversions.cpp
+  src/ros/stereo_frame_publisher.cpp
+  src/ros/tf_lookups.cpp)
 target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid rfid_stereo_nav_core_base
   rfid_stereo_nav_core_render rfid_stereo_nav_core_perception rfid_stereo_nav_core_nav
   ${catkin_LIBRARIES})

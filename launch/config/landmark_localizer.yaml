@@ -5,6 +5,7 @@
 
 landmark_timeout_s: 10.0     # a landmark read this long ago is still looked for in the images [s]
 min_markers: 2               # fewer markers give no fix (two with stereo ranges fix the pose)
+closed_form_memory_s: 3.0    # the closed form's four tags may include markers this recent, carried forward by odometry [s]; 0: this frame's only
 max_fix_sigma_m: 0.25        # a fix less certain than this (1 sigma) is not used [m]
 map_frame: map
 odom_frame: odom

@@ -15,7 +15,7 @@ base_frame: base_link
 
 route:                      # following the route through the nodes (pure pursuit)
   speed_mps: 0.4            # cruising speed [m/s]
-  lookahead_m: 0.6          # distance to the pursued point along the path [m]
+  lookahead_m: 0.35         # to the pursued point along the path; near the Dubins turning radius (0.3 m), or loops are cut [m]
   goal_tolerance_m: 0.15    # arrived within this of the goal node [m]
   max_angular_radps: 1.0    # [rad/s]
   slow_down_distance_m: 0.8 # speed falls to 0 over the last metres [m]

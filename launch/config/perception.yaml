@@ -50,6 +50,7 @@ people:                      # the people detector (core/perception/person_detec
   min_height_m: 1.10         # top of the head above the floor [m]
   max_height_m: 2.15
   head_cut_max_range_m: 2.5  # nearer, a segment the image's top cuts counts by depth and size alone (the head is out of view) [m]; 0: never
+  side_cut_half_width_m: 0.18  # a person the side of the depth image cuts has their centre this far beyond the seen edge [m]
   gate_m: 0.5                # a person farther from the tag's posterior mean (beyond 2 sigma) is someone else [m]
 
 noise:                       # the stereo measurement's covariance (DetectedObject.stereo_pose)

@@ -26,6 +26,8 @@
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 #include "rfid_stereo_nav/ros/perception_conversions.h"
 #include "rfid_stereo_nav/ros/sim_conversions.h"
+#include "rfid_stereo_nav/ros/tf_lookups.h"
+#include "rfid_stereo_nav/ros/warning_throttle.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -60,8 +62,8 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   void onInit() override
   {
     ros::NodeHandle& nh = getNodeHandle();
-    const std::string config_file = requireStringParam(getPrivateNodeHandle(), getName(),
-                                                       "config_file", "give a landmark_localizer.yaml");
+    const std::string config_file = requireStringParam(
+        getPrivateNodeHandle(), getName(), "config_file", "give a landmark_localizer.yaml");
     try {
       config_ = core::loadLandmarkLocalizerConfig(config_file);
       const double s = config_.initial_sigma_m, r = config_.initial_sigma_rad;
@@ -76,8 +78,10 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     pose_pub_ = nh.advertise<PoseCov>("localization/pose", 10);
     fix_pub_ = nh.advertise<PoseCov>("localization/landmark_pose", 10);
-    closed_form_pub_ = nh.advertise<geometry_msgs::PoseStamped>("localization/closed_form_pose", 10);
-    inventory_sub_ = nh.subscribe("rfid/inventory", 50, &LandmarkLocalizerNodelet::onInventory, this);
+    closed_form_pub_ =
+        nh.advertise<geometry_msgs::PoseStamped>("localization/closed_form_pose", 10);
+    inventory_sub_ =
+        nh.subscribe("rfid/inventory", 50, &LandmarkLocalizerNodelet::onInventory, this);
     odom_sub_ = nh.subscribe("odom", 50, &LandmarkLocalizerNodelet::onOdometry, this);
     initial_sub_ = nh.subscribe("initialpose", 2, &LandmarkLocalizerNodelet::onInitialPose, this);
     sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(
@@ -125,7 +129,7 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     PoseCov out;
     out.header.stamp = msg->header.stamp;
     out.header.frame_id = config_.map_frame;
-    out.pose = poseWithCovariance(localizer_->pose(), localizer_->covariance());
+    out.pose = toPoseWithCovariance(localizer_->pose(), localizer_->covariance());
     pose_pub_.publish(out);
   }
 
@@ -193,8 +197,12 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     }
     core::CameraMount2D mount;
     mrpt::math::TPose2D odom_at_image;
-    if (why.empty()) why = lookupMount(li->header.frame_id, stamp, mount);
-    if (why.empty()) why = lookupOdometry(stamp, odom_at_image);
+    if (why.empty())
+      why = lookupLevelCameraMount(*tf_buffer_, config_.base_frame, li->header.frame_id, stamp,
+                                   config_.tf_timeout_s, mount);
+    if (why.empty())
+      why = lookupPlanarPose(*tf_buffer_, config_.odom_frame, config_.base_frame, stamp,
+                             config_.tf_timeout_s, odom_at_image);
     if (!why.empty()) return skip(why);
     last_processed_ = stamp;
     const core::PinholeIntrinsics k{calib.camera.fx, calib.camera.fy, calib.camera.cx,
@@ -209,53 +217,13 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     publishFix(fix, stamp);
   }
 
-  /// The left optical centre and axis in base_link; the camera must be level (the bearings
-  /// are taken in its horizontal plane).
-  std::string lookupMount(const std::string& frame, const ros::Time& stamp,
-                          core::CameraMount2D& mount)
-  {
-    if (frame.empty()) return "left image has no frame_id";
-    Eigen::Isometry3d optical;
-    try {
-      optical = toIsometry(tf_buffer_
-                               ->lookupTransform(config_.base_frame, frame, stamp,
-                                                 ros::Duration(config_.tf_timeout_s))
-                               .transform);
-    } catch (const tf2::TransformException& e) {
-      return "no transform " + config_.base_frame + " <- " + frame + ": " + e.what();
-    }
-    const Eigen::Vector3d axis = optical.linear().col(2);  // optical z: the viewing direction
-    if (std::abs(axis.z()) > std::sin(3.0 * M_PI / 180.0))
-      return "the camera is tilted " +
-             std::to_string(std::asin(std::abs(axis.z())) * 180.0 / M_PI) +
-             " deg: bearings need it level (within 3 deg)";
-    mount.x_m = optical.translation().x();
-    mount.y_m = optical.translation().y();
-    mount.yaw_rad = std::atan2(axis.y(), axis.x());
-    return "";
-  }
-
-  std::string lookupOdometry(const ros::Time& stamp, mrpt::math::TPose2D& odom_to_base)
-  {
-    try {
-      odom_to_base = toPose2D(tf_buffer_
-                                  ->lookupTransform(config_.odom_frame, config_.base_frame, stamp,
-                                                    ros::Duration(config_.tf_timeout_s))
-                                  .transform);
-    } catch (const tf2::TransformException& e) {
-      return "no odometry " + config_.odom_frame + " -> " + config_.base_frame +
-             " at the image's stamp: " + e.what();
-    }
-    return "";
-  }
-
   void publishFix(const core::LandmarkFix& fix, const ros::Time& stamp)
   {
     if (fix.least_squares.status == core::PoseStatus::kOk) {
       PoseCov out;
       out.header.stamp = stamp;
       out.header.frame_id = config_.map_frame;
-      out.pose = poseWithCovariance(fix.least_squares.pose, fix.least_squares.covariance);
+      out.pose = toPoseWithCovariance(fix.least_squares.pose, fix.least_squares.covariance);
       fix_pub_.publish(out);
     }
     if (fix.closed_form && fix.closed_form->status == core::PoseStatus::kOk) {
@@ -279,20 +247,9 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     if (odom_stamp_.isZero()) return;  // no odometry yet: nothing to hang the map on
     const mrpt::math::TPose2D t = localizer_->mapToOdom();
-    tf_broadcaster_.sendTransform(toTransform(t.x, t.y, 0.0, t.phi, config_.map_frame,
-                                              config_.odom_frame,
-                                              odom_stamp_ + ros::Duration(config_.transform_tolerance_s)));
-  }
-
-  geometry_msgs::PoseWithCovariance poseWithCovariance(const mrpt::math::TPose2D& p,
-                                                       const Eigen::Matrix3d& c) const
-  {
-    geometry_msgs::PoseWithCovariance out;
-    out.pose = toPoseMsg(p.x, p.y, p.phi);
-    out.covariance =
-        planarCovariance({c(0, 0), c(0, 1), c(0, 2), c(1, 0), c(1, 1), c(1, 2), c(2, 0), c(2, 1),
-                          c(2, 2)});
-    return out;
+    tf_broadcaster_.sendTransform(
+        toTransform(t.x, t.y, 0.0, t.phi, config_.map_frame, config_.odom_frame,
+                    odom_stamp_ + ros::Duration(config_.transform_tolerance_s)));
   }
 
   void skip(const std::string& why)
@@ -303,11 +260,7 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
 
   void warn(const std::string& message)
   {
-    const ros::WallTime now = ros::WallTime::now();
-    auto it = last_warned_.find(message);
-    if (it != last_warned_.end() && (now - it->second).toSec() < kWarnPeriodS) return;
-    last_warned_[message] = now;
-    NODELET_WARN("%s", message.c_str());
+    if (warnings_.due(message)) NODELET_WARN("%s", message.c_str());
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status)
@@ -347,7 +300,7 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   ros::Time odom_stamp_, last_processed_, last_fix_;
   std::uint64_t frames_ = 0, fixes_used_ = 0, odometry_out_of_order_ = 0;
   std::map<std::string, std::uint64_t> unused_, skipped_;
-  std::map<std::string, ros::WallTime> last_warned_;
+  WarningThrottle warnings_{kWarnPeriodS};
 };
 
 }  // namespace rfid_stereo_nav

@@ -30,12 +30,12 @@
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 
 #include <actionlib/server/simple_action_server.h>
-#include <rfid_stereo_nav/DetectedObjectArray.h>
-#include <rfid_stereo_nav/RfidInventory.h>
-#include <rfid_stereo_nav/TagEstimateArray.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
+#include <rfid_stereo_nav/DetectedObjectArray.h>
+#include <rfid_stereo_nav/RfidInventory.h>
+#include <rfid_stereo_nav/TagEstimateArray.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
@@ -68,12 +68,10 @@ class NavigatorNodelet : public nodelet::Nodelet
     } catch (const core::ConfigError& e) {
       failStartup(getName(), e.what());
     }
-    frame_ = config_.frame;
-    base_frame_ = config_.base_frame;
-    pose_timeout_s_ = config_.pose_timeout_s;
-    supervisor_ = std::make_unique<core::AvoidanceSupervisor>(config_,
-                                                              core::stripsOf(navigator_->map()));
-    executor_ = std::make_unique<core::AvoidanceExecutor>(config_.max_blocked_s);
+    supervisor_ =
+        std::make_unique<core::AvoidanceSupervisor>(config_, core::stripsOf(navigator_->map()));
+    executor_ = std::make_unique<core::AvoidanceExecutor>(config_.max_blocked_s,
+                                                          config_.route.tracker.max_angular_radps);
     estimates_sub_ = nh.subscribe("rfid/tag_estimates", 5, &NavigatorNodelet::onEstimates, this);
     inventory_sub_ = nh.subscribe("rfid/inventory", 50, &NavigatorNodelet::onInventory, this);
     obstacles_sub_ = nh.subscribe("perception/obstacles", 5, &NavigatorNodelet::onObstacles, this);
@@ -84,22 +82,15 @@ class NavigatorNodelet : public nodelet::Nodelet
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     route_pub_ = nh.advertise<nav_msgs::Path>("navigation/route", 1, true);
     graph_pub_ = nh.advertise<visualization_msgs::MarkerArray>("navigation/graph", 1, true);
-    graph_pub_.publish(toGraphMarkers(navigator_->map(), {}, frame_, ros::Time::now()));
+    graph_pub_.publish(toGraphMarkers(navigator_->map(), {}, config_.frame, ros::Time::now()));
     listener_ = std::make_unique<tf2_ros::TransformListener>(buffer_);
     server_ = std::make_unique<Server>(nh, "go_to_node", false);
     server_->registerGoalCallback([this] { onGoal(); });
     server_->registerPreemptCallback([this] { onPreempt(); });
     server_->start();
-    timer_ =
-        nh.createTimer(ros::Duration(1.0 / config_.rate_hz), &NavigatorNodelet::onTimer, this);
+    timer_ = nh.createTimer(ros::Duration(1.0 / config_.rate_hz), &NavigatorNodelet::onTimer, this);
     plan_timer_ = nh.createTimer(ros::Duration(1.0 / config_.planning_rate_hz),
                                  &NavigatorNodelet::onPlanTimer, this);
-  }
-
-  static core::PositionEstimate positionOf(const geometry_msgs::PoseWithCovariance& p)
-  {
-    return core::PositionEstimate{p.pose.position.x, p.pose.position.y, p.covariance[0],
-                                  p.covariance[1], p.covariance[7]};
   }
 
   // All callbacks run on this nodelet's single-threaded queue (getNodeHandle()): no locks.
@@ -120,22 +111,22 @@ class NavigatorNodelet : public nodelet::Nodelet
       if (e.kind != TagEstimate::KIND_OBSTACLE || e.state == TagEstimate::STATE_LOST ||
           d == descriptions_.end())
         continue;
-      supervisor_->onPosterior(e.tag_id, positionOf(e.pose), e.area90_m2, d->second.radius_m,
-                               msg->header.stamp.toSec());
+      supervisor_->onPosterior(e.tag_id, toPositionEstimate(e.pose), e.area90_m2,
+                               d->second.radius_m, msg->header.stamp.toSec());
     }
   }
 
   void onObstacles(const DetectedObjectArray::ConstPtr& msg)
   {
     for (const DetectedObject& o : msg->objects)
-      supervisor_->onObstacleSeen(o.tag_id, positionOf(o.pose), o.radius_m,
+      supervisor_->onObstacleSeen(o.tag_id, toPositionEstimate(o.pose), o.radius_m,
                                   msg->header.stamp.toSec());
   }
 
   void onPeople(const DetectedObjectArray::ConstPtr& msg)
   {
     for (const DetectedObject& o : msg->objects) {
-      supervisor_->onPersonSeen(o.tag_id, positionOf(o.stereo_pose),
+      supervisor_->onPersonSeen(o.tag_id, toPositionEstimate(o.stereo_pose),
                                 std::max(0.25, 0.5 * static_cast<double>(o.width_m)),
                                 msg->header.stamp.toSec());
     }
@@ -156,7 +147,7 @@ class NavigatorNodelet : public nodelet::Nodelet
       NODELET_INFO("detour keeps only %.0f %% of r_err clear: the corridor leaves no more",
                    100.0 * d.error_fraction);
     if (s.block_began) NODELET_WARN("stopped: %s", d.why.c_str());
-    if (s.blocked) stop();
+    if (s.blocked) publishTwist(executor_->standingTwist(*now));
     if (s.gave_up) {
       GoToNodeResult result;
       result.final_node = navigator_->currentNode();
@@ -170,22 +161,9 @@ class NavigatorNodelet : public nodelet::Nodelet
 
   void publishObstacles(double now_s)
   {
-    if (obstacle_markers_pub_.getNumSubscribers() == 0) return;
-    using visualization_msgs::Marker;
-    visualization_msgs::MarkerArray out;
-    Marker clear;
-    clear.action = Marker::DELETEALL;
-    out.markers.push_back(clear);
-    int id = 0;
-    for (const core::CircularObstacle& o : supervisor_->obstacles(now_s)) {
-      Marker m = makeMarker("avoidance", id++, Marker::CYLINDER, frame_, ros::Time::now(), 1.0f,
-                            0.5f, 0.0f, 0.3f);
-      m.pose = toPoseMsg(o.x_m, o.y_m, 0.0);
-      m.scale.x = m.scale.y = 2.0 * o.avoidanceRadius();
-      m.scale.z = 0.05;
-      out.markers.push_back(m);
-    }
-    obstacle_markers_pub_.publish(out);
+    if (obstacle_markers_pub_.getNumSubscribers() > 0)
+      obstacle_markers_pub_.publish(
+          toAvoidanceMarkers(supervisor_->obstacles(now_s), config_.frame, ros::Time::now()));
   }
 
   /// The robot's pose in the map, or nothing (and a warning) when TF has none or a stale one.
@@ -193,17 +171,18 @@ class NavigatorNodelet : public nodelet::Nodelet
   {
     try {
       const geometry_msgs::TransformStamped t =
-          buffer_.lookupTransform(frame_, base_frame_, ros::Time(0));
+          buffer_.lookupTransform(config_.frame, config_.base_frame, ros::Time(0));
       const double age_s = (ros::Time::now() - t.header.stamp).toSec();
-      if (age_s > pose_timeout_s_) {
+      if (age_s > config_.pose_timeout_s) {
         NODELET_WARN_THROTTLE(2.0, "pose %s -> %s is %.2f s old (~pose_timeout_s %.2f): stopped",
-                              frame_.c_str(), base_frame_.c_str(), age_s, pose_timeout_s_);
+                              config_.frame.c_str(), config_.base_frame.c_str(), age_s,
+                              config_.pose_timeout_s);
         return std::nullopt;
       }
       return toPose2D(t.transform);
     } catch (const tf2::TransformException& e) {
-      NODELET_WARN_THROTTLE(2.0, "no pose %s -> %s: %s", frame_.c_str(), base_frame_.c_str(),
-                            e.what());
+      NODELET_WARN_THROTTLE(2.0, "no pose %s -> %s: %s", config_.frame.c_str(),
+                            config_.base_frame.c_str(), e.what());
       return std::nullopt;
     }
   }
@@ -215,7 +194,8 @@ class NavigatorNodelet : public nodelet::Nodelet
     GoToNodeResult result;
     const std::optional<mrpt::math::TPose2D> now = pose();
     if (!now) {
-      result.message = "no pose of " + base_frame_ + " in " + frame_ + ": cannot plan";
+      result.message =
+          "no pose of " + config_.base_frame + " in " + config_.frame + ": cannot plan";
       finish(false, result);
       return;
     }
@@ -226,7 +206,8 @@ class NavigatorNodelet : public nodelet::Nodelet
       finish(false, result);
       return;
     }
-    NODELET_INFO("go_to_node %s: route %s", goal.c_str(), routeText().c_str());
+    NODELET_INFO("go_to_node %s: route %s", goal.c_str(),
+                 core::routeText(navigator_->map(), navigator_->route()).c_str());
     publishRoute();
   }
 
@@ -245,18 +226,14 @@ class NavigatorNodelet : public nodelet::Nodelet
   {
     if (!server_->isActive() || !navigator_->active()) return;
     const std::optional<mrpt::math::TPose2D> now = pose();
-    if (!now || executor_->blocked()) {
-      // Without a pose, or without a safe route, the robot must not drive on an old command.
-      stop();
-      if (now) publishFeedback(*now, executor_->state(*navigator_));
+    if (!now) {
+      stop();  // without a pose the robot must not drive on an old command
       return;
     }
-    const core::BodyTwist twist = navigator_->step(*now);
-    geometry_msgs::Twist cmd;
-    cmd.linear.x = twist.linear_mps;
-    cmd.angular.z = twist.angular_radps;
-    cmd_pub_.publish(cmd);
-
+    // Without a safe route it stands, turning at most to keep a walker in view.
+    const core::BodyTwist twist =
+        executor_->blocked() ? executor_->standingTwist(*now) : navigator_->step(*now);
+    publishTwist(twist);
     publishFeedback(*now, executor_->state(*navigator_));
     if (navigator_->arrived()) {
       GoToNodeResult result;
@@ -289,25 +266,21 @@ class NavigatorNodelet : public nodelet::Nodelet
     }
   }
 
-  void stop()
+  void stop() { cmd_pub_.publish(geometry_msgs::Twist()); }
+
+  void publishTwist(const core::BodyTwist& twist)
   {
-    cmd_pub_.publish(geometry_msgs::Twist());
+    geometry_msgs::Twist cmd;
+    cmd.linear.x = twist.linear_mps;
+    cmd.angular.z = twist.angular_radps;
+    cmd_pub_.publish(cmd);
   }
 
   void publishRoute()
   {
     const ros::Time now = ros::Time::now();
-    route_pub_.publish(toPathMsg(navigator_->path(), frame_, now));
-    graph_pub_.publish(toGraphMarkers(navigator_->map(), navigator_->route(), frame_, now));
-  }
-
-  std::string routeText() const
-  {
-    std::string text;
-    for (const int n : navigator_->route()) {
-      text += (text.empty() ? "" : " -> ") + navigator_->map().node(n)->id;
-    }
-    return text;
+    route_pub_.publish(toPathMsg(navigator_->path(), config_.frame, now));
+    graph_pub_.publish(toGraphMarkers(navigator_->map(), navigator_->route(), config_.frame, now));
   }
 
   core::NavigatorConfig config_;
@@ -319,8 +292,6 @@ class NavigatorNodelet : public nodelet::Nodelet
   ros::Timer plan_timer_;
   std::unique_ptr<core::AvoidanceExecutor> executor_;
   std::unique_ptr<Server> server_;
-  std::string frame_, base_frame_;
-  double pose_timeout_s_ = 1.0;
   ros::Publisher cmd_pub_, route_pub_, graph_pub_;
   tf2_ros::Buffer buffer_;
   std::unique_ptr<tf2_ros::TransformListener> listener_;

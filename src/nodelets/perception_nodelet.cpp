@@ -22,6 +22,8 @@
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 #include "rfid_stereo_nav/ros/perception_conversions.h"
 #include "rfid_stereo_nav/ros/sim_conversions.h"
+#include "rfid_stereo_nav/ros/tf_lookups.h"
+#include "rfid_stereo_nav/ros/warning_throttle.h"
 
 #include <cv_bridge/cv_bridge.h>
 #include <diagnostic_updater/diagnostic_updater.h>
@@ -182,12 +184,14 @@ class PerceptionNodelet : public nodelet::Nodelet
       why = rectifier_.configure(*lc, *rc);
       if (why.empty()) rectifier_.rectify(in.left_bgr, in.right_bgr);
     }
-    if (why.empty()) why = lookupCamera(li->header.frame_id, stamp, in.optical_in_map);
+    if (why.empty())
+      why = lookupIsometry(*tf_buffer_, config_.map_frame, li->header.frame_id, stamp,
+                           config_.tf_timeout_s, in.optical_in_map);
     if (!why.empty()) return skip(why);
     std::optional<mrpt::math::TPose2D> base;
     try {
-      base = toPose2D(tf_buffer_->lookupTransform(config_.map_frame, config_.base_frame, stamp)
-                          .transform);
+      base = toPose2D(
+          tf_buffer_->lookupTransform(config_.map_frame, config_.base_frame, stamp).transform);
     } catch (const tf2::TransformException& e) {
       warn("people looked for in their posteriors: no " + config_.map_frame + " <- " +
            config_.base_frame + " (" + e.what() + ")");
@@ -206,21 +210,6 @@ class PerceptionNodelet : public nodelet::Nodelet
     publish(result, in.left_bgr, li->header);
   }
 
-  std::string lookupCamera(const std::string& frame, const ros::Time& stamp,
-                           Eigen::Isometry3d& optical_in_map)
-  {
-    if (frame.empty()) return "left image has no frame_id";
-    try {
-      optical_in_map = toIsometry(tf_buffer_
-                                      ->lookupTransform(config_.map_frame, frame, stamp,
-                                                        ros::Duration(config_.tf_timeout_s))
-                                      .transform);
-    } catch (const tf2::TransformException& e) {
-      return "no transform " + config_.map_frame + " <- " + frame + ": " + e.what();
-    }
-    return "";
-  }
-
   void skip(const std::string& why)
   {
     ++skipped_frames_;
@@ -230,24 +219,18 @@ class PerceptionNodelet : public nodelet::Nodelet
 
   void warn(const std::string& message)
   {
-    const ros::WallTime now = ros::WallTime::now();
-    auto it = last_warned_.find(message);
-    if (it != last_warned_.end() && (now - it->second).toSec() < kWarnPeriodS) return;
-    last_warned_[message] = now;
-    NODELET_WARN("%s", message.c_str());
+    if (warnings_.due(message)) NODELET_WARN("%s", message.c_str());
   }
 
   void report(const core::PerceptionResult& result)
   {
     for (const core::TagReport& t : result.tags) {
+      ++outcomes_[core::toString(t.outcome)];
       if (t.outcome == core::TagOutcome::kRoiOffImage || t.outcome == core::TagOutcome::kNoDepth) {
-        ++outcomes_[core::toString(t.outcome)];
         warn("tag " + t.tag_id + ": " + core::toString(t.outcome) +
              (t.outcome == core::TagOutcome::kNoDepth
                   ? " (black, saturated or textureless view: no disparity)"
                   : " (behind the camera or out of view: nothing to look at)"));
-      } else {
-        ++outcomes_[core::toString(t.outcome)];
       }
     }
     people_skipped_ += static_cast<std::uint64_t>(result.people_skipped);
@@ -307,7 +290,7 @@ class PerceptionNodelet : public nodelet::Nodelet
   TagEstimateArray::ConstPtr estimates_;
   ros::Time estimates_received_, last_processed_;
   std::map<std::string, core::TagDescription> descriptions_;
-  std::map<std::string, ros::WallTime> last_warned_;
+  WarningThrottle warnings_{kWarnPeriodS};
   std::map<std::string, std::uint64_t> skipped_, outcomes_;
   std::uint64_t processed_ = 0, skipped_frames_ = 0, people_skipped_ = 0;
   std::uint64_t last_skipped_ = 0, last_processed_count_ = 0;

@@ -3,9 +3,7 @@
 // camera, and ground truth under ground_truth/ (that no estimator subscribes to).
 //
 // Publishes:  /clock (rosgraph_msgs/Clock; run everything with /use_sim_time true)
-//             stereo/{left,right}/image_raw (bgr8), stereo/{left,right}/camera_info
-//             ground_truth/stereo/depth (32FC1, metres along the left optical axis; NaN: none)
-//             ground_truth/stereo/labels (16SC1, index into ground_truth/objects; -1 building)
+//             the stereo camera's images and ground truth (ros/stereo_frame_publisher.h)
 //             ground_truth/odom (nav_msgs/Odometry, map -> ground_truth/base_link)
 //             ground_truth/objects (GroundTruthObjectArray)
 //             ground_truth/world_markers (MarkerArray: walls, furniture, people, tags, robot)
@@ -23,13 +21,12 @@
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 #include "rfid_stereo_nav/ros/sim_conversions.h"
+#include "rfid_stereo_nav/ros/stereo_frame_publisher.h"
 
-#include <cv_bridge/cv_bridge.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
-#include <sensor_msgs/Image.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
@@ -103,16 +100,8 @@ class SimulatorNodelet : public nodelet::Nodelet
     gt_objects_pub_ = nh.advertise<GroundTruthObjectArray>("ground_truth/objects", 10, true);
     gt_markers_pub_ =
         nh.advertise<visualization_msgs::MarkerArray>("ground_truth/world_markers", 2, true);
-    if (config_.camera.rate_hz > 0.0) {
-      left_pub_ = nh.advertise<sensor_msgs::Image>("stereo/left/image_raw", 2);
-      right_pub_ = nh.advertise<sensor_msgs::Image>("stereo/right/image_raw", 2);
-      left_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("stereo/left/camera_info", 2);
-      right_info_pub_ = nh.advertise<sensor_msgs::CameraInfo>("stereo/right/camera_info", 2);
-      depth_pub_ = nh.advertise<sensor_msgs::Image>("ground_truth/stereo/depth", 2);
-      labels_pub_ = nh.advertise<sensor_msgs::Image>("ground_truth/stereo/labels", 2);
-      left_info_ = toCameraInfo(config_.camera.model, config_.camera.left_frame, false);
-      right_info_ = toCameraInfo(config_.camera.model, config_.camera.right_frame, true);
-    }
+    if (config_.camera.rate_hz > 0.0)
+      camera_pub_ = std::make_unique<StereoFramePublisher>(nh, config_.camera);
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(tf_buffer_);
 
     diagnostics_.setHardwareID("simulator (" + world_.name + ")");
@@ -239,18 +228,11 @@ class SimulatorNodelet : public nodelet::Nodelet
     tf_.sendTransform(toGroundTruthTransforms(a));
   }
 
-  bool cameraWanted() const
-  {
-    return left_pub_.getNumSubscribers() + right_pub_.getNumSubscribers() +
-               depth_pub_.getNumSubscribers() + labels_pub_.getNumSubscribers() >
-           0;
-  }
-
   /// Hands the frame at @p t_s to the frame worker (which makes the clock wait while the last
   /// one is still being drawn), unless nobody looks.
   void requestFrame(double t_s)
   {
-    if (!cameraWanted()) {
+    if (!camera_pub_->wanted()) {
       ++frames_unwanted_;
       return;
     }
@@ -263,28 +245,7 @@ class SimulatorNodelet : public nodelet::Nodelet
     base.translation() = Eigen::Vector3d(job.pose.x, job.pose.y, 0.0);
     base.linear() = Eigen::AngleAxisd(job.pose.phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     renderer_->render(core::buildScene(world_, job.time_s), base * camera_in_base_, frame_);
-    publishFrame(frame_, rosTime(job.time_s));
-  }
-
-  void publishFrame(const core::StereoFrame& frame, const ros::Time& stamp)
-  {
-    std_msgs::Header left_header, right_header;
-    left_header.stamp = right_header.stamp = stamp;
-    left_header.frame_id = config_.camera.left_frame;
-    right_header.frame_id = config_.camera.right_frame;
-    left_pub_.publish(cv_bridge::CvImage(left_header, "bgr8", frame.left).toImageMsg());
-    right_pub_.publish(cv_bridge::CvImage(right_header, "bgr8", frame.right).toImageMsg());
-    sensor_msgs::CameraInfo left_info = left_info_, right_info = right_info_;
-    left_info.header = left_header;
-    right_info.header = right_header;
-    left_info_pub_.publish(left_info);
-    right_info_pub_.publish(right_info);
-    if (depth_pub_.getNumSubscribers() > 0) {
-      depth_pub_.publish(cv_bridge::CvImage(left_header, "32FC1", frame.depth).toImageMsg());
-    }
-    if (labels_pub_.getNumSubscribers() > 0) {
-      labels_pub_.publish(cv_bridge::CvImage(left_header, "16SC1", frame.labels).toImageMsg());
-    }
+    camera_pub_->publish(frame_, rosTime(job.time_s));
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s)
@@ -318,8 +279,7 @@ class SimulatorNodelet : public nodelet::Nodelet
   Eigen::Isometry3d camera_in_base_ = Eigen::Isometry3d::Identity();
 
   ros::Publisher clock_pub_, gt_odom_pub_, gt_objects_pub_, gt_markers_pub_;
-  ros::Publisher left_pub_, right_pub_, left_info_pub_, right_info_pub_, depth_pub_, labels_pub_;
-  sensor_msgs::CameraInfo left_info_, right_info_;
+  std::unique_ptr<StereoFramePublisher> camera_pub_;  // null without a camera
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   tf2_ros::TransformBroadcaster tf_;

@@ -191,6 +191,16 @@ geometry_msgs::PoseWithCovariance::_covariance_type planarCovariance(const std::
   return out;
 }
 
+geometry_msgs::PoseWithCovariance toPoseWithCovariance(const mrpt::math::TPose2D& pose,
+                                                       const Eigen::Matrix3d& c)
+{
+  geometry_msgs::PoseWithCovariance out;
+  out.pose = toPoseMsg(pose.x, pose.y, pose.phi);
+  out.covariance = planarCovariance(
+      {c(0, 0), c(0, 1), c(0, 2), c(1, 0), c(1, 1), c(1, 2), c(2, 0), c(2, 1), c(2, 2)});
+  return out;
+}
+
 visualization_msgs::Marker makeMarker(const std::string& ns, int id, int type,
                                       const std::string& frame, const ros::Time& stamp, float r,
                                       float g, float b, float a)

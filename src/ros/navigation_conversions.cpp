@@ -59,9 +59,9 @@ visualization_msgs::MarkerArray toGraphMarkers(const core::TopologicalMap& map,
     const core::TopoNode* a = map.node(e.from);
     const core::TopoNode* b = map.node(e.to);
     const bool route_edge = on_route.count({e.from, e.to}) > 0;
-    Marker arrow = route_edge ? makeMarker(ns, id++, Marker::ARROW, frame, stamp, 0.1f, 0.9f, 0.2f)
-                              : makeMarker(ns, id++, Marker::ARROW, frame, stamp, 0.6f, 0.6f,
-                                           0.6f, 0.6f);
+    Marker arrow = route_edge
+                       ? makeMarker(ns, id++, Marker::ARROW, frame, stamp, 0.1f, 0.9f, 0.2f)
+                       : makeMarker(ns, id++, Marker::ARROW, frame, stamp, 0.6f, 0.6f, 0.6f, 0.6f);
     // Both directions of a corridor would overlap: each arrow keeps to its right.
     const double dx = b->x_m - a->x_m, dy = b->y_m - a->y_m, len = std::hypot(dx, dy);
     const double ox = len > 0 ? 0.08 * dy / len : 0.0, oy = len > 0 ? -0.08 * dx / len : 0.0;
@@ -78,6 +78,33 @@ visualization_msgs::MarkerArray toGraphMarkers(const core::TopologicalMap& map,
     out.markers.push_back(arrow);
   }
   return out;
+}
+
+visualization_msgs::MarkerArray toAvoidanceMarkers(
+    const std::vector<core::CircularObstacle>& obstacles, const std::string& frame,
+    const ros::Time& stamp)
+{
+  using visualization_msgs::Marker;
+  visualization_msgs::MarkerArray out;
+  Marker clear;
+  clear.action = Marker::DELETEALL;
+  out.markers.push_back(clear);
+  int id = 0;
+  for (const core::CircularObstacle& o : obstacles) {
+    Marker m =
+        makeMarker("avoidance", id++, Marker::CYLINDER, frame, stamp, 1.0f, 0.5f, 0.0f, 0.3f);
+    m.pose = toPoseMsg(o.x_m, o.y_m, 0.0);
+    m.scale.x = m.scale.y = 2.0 * o.avoidanceRadius();
+    m.scale.z = 0.05;
+    out.markers.push_back(m);
+  }
+  return out;
+}
+
+core::PositionEstimate toPositionEstimate(const geometry_msgs::PoseWithCovariance& p)
+{
+  return core::PositionEstimate{p.pose.position.x, p.pose.position.y, p.covariance[0],
+                                p.covariance[1], p.covariance[7]};
 }
 
 }  // namespace rfid_stereo_nav

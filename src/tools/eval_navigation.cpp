@@ -141,7 +141,7 @@ int main(int argc, char** argv)
   double min_clearance = 1e9, min_wall = 1e9;
   std::vector<double> times, clearances;
   Errors ls, cf, ekf;
-  int fixes = 0, cf_fixes = 0, rejected = 0;
+  int fixes = 0, cf_fixes = 0, cf_single_frame = 0, cf_attempts = 0, rejected = 0;
   for (int k = 0; k < seeds; ++k) {
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
     NavigationTrialResult r;
@@ -170,9 +170,11 @@ int main(int argc, char** argv)
         ++fixes;
         rejected += !f.accepted;
       }
+      cf_attempts += !f.closed_form_status.empty();
       if (f.closed_form_ok) {
         cf.add(f.closed_form, f.truth);
         ++cf_fixes;
+        cf_single_frame += f.closed_form_carried == 0;
       }
     }
     for (const TrackSample& t : r.track) ekf.add(t.estimate, t.truth);
@@ -182,10 +184,9 @@ int main(int argc, char** argv)
         "goal error %.2f m%s%s\n",
         static_cast<unsigned long long>(seed), r.success ? "arrived" : "FAILED", r.time_s,
         r.collisions, r.struck_by_people, r.min_clearance_m, r.min_clearance_to.c_str(),
-        r.min_wall_clearance_m,
-        r.detours, r.replans, r.stops, r.yields, r.fixes.size(), mean(seed_ls.position_m),
-        r.final_error_m,
-        r.success ? "" : "  ", r.success ? "" : r.outcome.c_str());
+        r.min_wall_clearance_m, r.detours, r.replans, r.stops, r.yields, r.fixes.size(),
+        mean(seed_ls.position_m), r.final_error_m, r.success ? "" : "  ",
+        r.success ? "" : r.outcome.c_str());
     std::fflush(stdout);
     if (!out_dir.empty()) writeCsv(out_dir, seed, r);
   }
@@ -207,6 +208,8 @@ int main(int argc, char** argv)
   j.add("closed_form_mean_heading_deg", mean(cf.heading_deg));
   j.add("closed_form_median_error_m", median(cf.position_m));
   j.add("closed_form_fixes", cf_fixes);
+  j.add("closed_form_single_frame_fixes", cf_single_frame);
+  j.add("closed_form_attempts", cf_attempts);
   j.add("track_mean_error_m", mean(ekf.position_m));
   j.add("track_worst_error_m", worst(ekf.position_m));
   j.add("median_time_s", median(times));

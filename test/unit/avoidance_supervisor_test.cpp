@@ -142,12 +142,36 @@ TEST(AvoidanceSupervisor, MakesWayForAWalkerTheCorridorCannotShareAndWaitsUntilT
   d = s.decide(f.navigator, there, 1.0);
   EXPECT_EQ(d.action, AvoidanceDecision::kStop) << d.why;
   EXPECT_TRUE(d.yielding);
+  // Facing them meanwhile, where they are predicted to be by now (x 4.4 at 1.0 s).
+  ASSERT_TRUE(d.face_yaw_rad.has_value());
+  EXPECT_NEAR(*d.face_yaw_rad, std::atan2(-spot.y_m, 5.0 - 0.6 * 1.0 - spot.x_m), 0.1);
   // Seen again behind the robot, walking away: the route is free, the robot goes on.
   s.onPersonSeen("walker", at(-0.5, 0.0, 0.02), 0.45, 9.6);
   s.onPersonSeen("walker", at(-0.74, 0.0, 0.02), 0.45, 10.0);
   d = s.decide(f.navigator, there, 10.0);
   EXPECT_NE(d.action, AvoidanceDecision::kStop) << d.why;
   EXPECT_FALSE(d.yielding);
+}
+
+TEST(AvoidanceSupervisor, MakesWayBesideAWidePosteriorRatherThanWaitInTheWalkersPath)
+{
+  // As in the navigation trial's seed 13: a chair known only by its first reads (R = 0.32 +
+  // 1.03 m) to the right ahead, its circle 0.2 m from the robot, the visitor coming down the
+  // robot's line. With the chair's whole circle every way to the right came nearer it, and the
+  // only spot left was to the left, half a metre from the walker's line.
+  Fixture f;
+  AvoidanceSupervisor& s = *f.supervisor;
+  s.onPosterior("chair", at(9.0, -0.9, 0.515), 1.5, 0.32, 0.0);
+  s.onPersonSeen("walker", at(12.25, 0.3, 0.02), 0.25, 0.0);
+  s.onPersonSeen("walker", at(12.0, 0.3, 0.02), 0.25, 0.4);
+  const TPose2D here(8.0, 0.3, 0.0);
+  const AvoidanceDecision d = s.decide(f.navigator, here, 0.4);
+  ASSERT_TRUE(d.yielding) << d.why;
+  ASSERT_EQ(d.action, AvoidanceDecision::kDetour) << d.why;
+  const PathPoint spot = d.path.back();
+  // Well out of the walker's line, and clear of the chair itself (r alone).
+  EXPECT_GT(std::abs(spot.y_m - 0.3), 0.8) << spot.x_m << " " << spot.y_m;
+  EXPECT_GT(std::hypot(spot.x_m - 9.0, spot.y_m + 0.9), 0.32 + 0.4);
 }
 
 TEST(AvoidanceSupervisor, StopsWithoutYieldingWhenAStandingObstacleClosesTheCorridor)
@@ -157,19 +181,21 @@ TEST(AvoidanceSupervisor, StopsWithoutYieldingWhenAStandingObstacleClosesTheCorr
   const AvoidanceDecision d = f.supervisor->decide(f.navigator, f.start, 0.0);
   EXPECT_EQ(d.action, AvoidanceDecision::kStop);
   EXPECT_FALSE(d.yielding);
+  EXPECT_FALSE(d.face_yaw_rad.has_value()) << "nobody to keep in view: no turning";
   EXPECT_NE(d.why.find("no_route"), std::string::npos) << d.why;
 }
 
 TEST(AvoidanceExecutor, StopsGivesUpAfterMaxBlockedAndFollowsDetoursAndTheRoute)
 {
   Fixture f;
-  AvoidanceExecutor x(30.0);
+  AvoidanceExecutor x(30.0, 1.0);
   AvoidanceDecision stop;
   stop.action = AvoidanceDecision::kStop;
   stop.why = "no_route: boxed in";
   AvoidanceStep s = x.apply(stop, f.navigator, f.start, 100.0);
   EXPECT_TRUE(s.blocked && s.block_began && !s.gave_up);
   EXPECT_EQ(x.state(f.navigator), "stopped: no safe route (no_route: boxed in)");
+  EXPECT_EQ(x.standingTwist(f.start).angular_radps, 0.0);
   s = x.apply(stop, f.navigator, f.start, 129.0);
   EXPECT_TRUE(s.blocked && !s.block_began && !s.gave_up);
   s = x.apply(stop, f.navigator, f.start, 130.5);
@@ -201,8 +227,18 @@ TEST(AvoidanceExecutor, StopsGivesUpAfterMaxBlockedAndFollowsDetoursAndTheRoute)
   yield.why = "making way for a walker (no_route)";
   x.apply(yield, f.navigator, f.start, 142.0);
   EXPECT_EQ(x.state(f.navigator), "making way for a walker (no_route)");
+  EXPECT_EQ(x.standingTwist(f.start).angular_radps, 0.0) << "not blocked: the navigator drives";
   yield.action = AvoidanceDecision::kStop;
+  // Waiting, it turns on the spot towards the walker: left, and no faster than allowed.
+  yield.face_yaw_rad = 2.0;
   x.apply(yield, f.navigator, f.start, 143.0);
   EXPECT_EQ(x.state(f.navigator), "waiting: making way for a walker (no_route)");
-  EXPECT_THROW(AvoidanceExecutor(0.0), ConfigError);
+  const TPose2D facing_away(f.start.x, f.start.y, -3.0);  // 2.0 is 1.28 rad to its right
+  EXPECT_DOUBLE_EQ(x.standingTwist(f.start).angular_radps, 1.0);
+  EXPECT_EQ(x.standingTwist(f.start).linear_mps, 0.0);
+  EXPECT_NEAR(x.standingTwist(facing_away).angular_radps, -1.0, 1e-9);
+  EXPECT_NEAR(x.standingTwist(TPose2D(0.0, 0.0, 1.9)).angular_radps, 0.15, 1e-9);
+  EXPECT_EQ(x.standingTwist(TPose2D(0.0, 0.0, 1.97)).angular_radps, 0.0) << "facing them";
+  EXPECT_THROW(AvoidanceExecutor(0.0, 1.0), ConfigError);
+  EXPECT_THROW(AvoidanceExecutor(30.0, 0.0), ConfigError);
 }

@@ -15,7 +15,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
+#include <tuple>
 
 using namespace rfid_stereo_nav::core;
 
@@ -101,9 +103,10 @@ TEST(LandmarkLocalizer, FixesThePoseFromRenderedMarkers)
   }
   std::sort(errors_m.begin(), errors_m.end());
   std::sort(errors_deg.begin(), errors_deg.end());
-  std::printf("least squares: median %.4f m, worst %.4f m, median %.3f deg; closed form in %zu of "
-              "12 frames\n",
-              errors_m[6], errors_m.back(), errors_deg[6], cf_errors_m.size());
+  std::printf(
+      "least squares: median %.4f m, worst %.4f m, median %.3f deg; closed form in %zu of "
+      "12 frames\n",
+      errors_m[6], errors_m.back(), errors_deg[6], cf_errors_m.size());
   EXPECT_LT(errors_m[6], 0.02);
   EXPECT_LT(errors_m.back(), 0.06);
   EXPECT_LT(errors_deg[6], 0.5);
@@ -159,6 +162,68 @@ TEST(LandmarkLocalizer, MovesAnOlderFixForwardByTheOdometry)
   EXPECT_NEAR(composed.y, loc.pose().y, 1e-9);
 }
 
+TEST(LandmarkObservations, ACarriedMarkerIsWhereTheCameraNowSeesIt)
+{
+  // A tag at (4, 1) in the map, seen from base_link at (1, 0, 0.3), then from (2, -0.5, -0.4);
+  // odom differs from the map by a rotation and a shift, which must not matter.
+  const mrpt::math::TPose2D map_to_odom(3.0, -1.0, 1.1);
+  const mrpt::math::TPose2D then(1.0, 0.0, 0.3), now(2.0, -0.5, -0.4);
+  const auto seen = [&](const mrpt::math::TPose2D& base) {
+    const mrpt::math::TPose2D p = composePose(inversePose(composePose(base, kMount.pose())),
+                                              mrpt::math::TPose2D(4.0, 1.0, 0.0));
+    return std::make_pair(std::atan2(p.y, p.x), std::hypot(p.x, p.y));
+  };
+  RememberedObservation r;
+  r.observation.tag_id = "t";
+  std::tie(r.observation.bearing_rad, r.observation.range_m) = seen(then);
+  r.observation.sigma_range_m = 0.05;
+  r.odom_at_image = composePose(inversePose(map_to_odom), then);
+  const LandmarkObservation o =
+      carriedForward(r, composePose(inversePose(map_to_odom), now), kMount);
+  const auto [bearing, range] = seen(now);
+  EXPECT_NEAR(o.bearing_rad, bearing, 1e-9);
+  EXPECT_NEAR(o.range_m, range, 1e-9);
+  EXPECT_GT(o.sigma_bearing_rad, 0.05 / o.range_m - 1e-9);
+  r.observation.range_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(carriedForward(r, now, kMount), std::invalid_argument);
+}
+
+TEST(LandmarkLocalizer, CarriesRecentMarkersForwardToCompleteTheClosedFormsFourTags)
+{
+  Camera camera;
+  // Turned left, then right, 0.5 m on (1.25 s at 0.4 m/s): each frame holds one wall's pair
+  // of node C, never all four.
+  const mrpt::math::TPose2D first(5.0, 0.2, 0.25), second(5.5, -0.2, -0.25);
+  const mrpt::math::TPose2D odom_first(1.0, 2.0, 0.5);  // odom is anywhere: only increments
+  const mrpt::math::TPose2D odom_second =
+      composePose(odom_first, composePose(inversePose(first), second));
+  for (const double memory_s : {3.0, 0.0}) {
+    LandmarkLocalizerParams p;
+    p.closed_form_memory_s = memory_s;
+    LandmarkLocalizer loc(p, first, covariance(0.05, 0.02));
+    readNodes(loc, {"C"}, 0.0);
+    StereoFrame f = camera.at(first);
+    const LandmarkFix a =
+        loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, odom_first, 0.0);
+    ASSERT_GE(a.measured.observations.size(), 2u);
+    EXPECT_FALSE(a.closed_form.has_value());
+    f = camera.at(second);
+    const LandmarkFix b =
+        loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, odom_second, 1.25);
+    ASSERT_GE(b.measured.observations.size(), 2u);
+    ASSERT_LT(b.measured.observations.size(), 4u);
+    if (memory_s == 0.0) {
+      EXPECT_FALSE(b.closed_form.has_value()) << "this frame alone has no four tags";
+      continue;
+    }
+    ASSERT_TRUE(b.closed_form.has_value());
+    EXPECT_GE(b.closed_form_carried, 1);
+    ASSERT_EQ(b.closed_form->status, PoseStatus::kOk) << b.closed_form->detail;
+    EXPECT_LT(positionError(b.closed_form->pose, second), 0.1);
+    EXPECT_LT(std::abs(wrapAngle(b.closed_form->pose.phi - second.phi)), 0.02);
+  }
+}
+
 TEST(LandmarkLocalizer, AFarFixIsRejectedByTheGate)
 {
   Camera camera;
@@ -183,5 +248,8 @@ TEST(LandmarkLocalizer, RejectsBadParameters)
   EXPECT_THROW(LandmarkLocalizer(p, {0, 0, 0}, covariance(0.1, 0.1)), ConfigError);
   p = LandmarkLocalizerParams{};
   p.landmark_timeout_s = 0.0;
+  EXPECT_THROW(LandmarkLocalizer(p, {0, 0, 0}, covariance(0.1, 0.1)), ConfigError);
+  p = LandmarkLocalizerParams{};
+  p.closed_form_memory_s = -1.0;
   EXPECT_THROW(LandmarkLocalizer(p, {0, 0, 0}, covariance(0.1, 0.1)), ConfigError);
 }

@@ -236,6 +236,36 @@ TEST(PersonDetector, FindsNearPeopleWhoseHeadTheImageCutsByDepthAndSize)
   EXPECT_LE(found_without, 2);
 }
 
+TEST(PersonDetector, PlacesAPersonTheImagesSideCutsBeyondTheSeenPart)
+{
+  const World corridor = loadWorld(std::string(RSN_SOURCE_DIR) + "/maps/corridor.world.yaml");
+  const PersonModel model = loadPersonModel(kModel);
+  PersonDetectorParams seen_centre;
+  seen_centre.side_cut_half_width_m = 1e-3;  // the middle of what is seen, as before the rule
+  int both = 0, better = 0, worse = 0;
+  for (std::uint64_t seed = 7100; seed < 7112; ++seed) {
+    // 5.5 m away, the robot turned so that the person's centre is 19 degrees to the right of
+    // the optical axis: the image's right edge (21.6 degrees) cuts their far shoulder off.
+    // (Cut much more, and the head-shoulder test no longer takes them.)
+    PerceptionSample s =
+        nearer(makePeopleSample(corridor, seed, PeopleSampleKind::kPersonAlone), 5.5);
+    const double bearing = std::atan2(s.true_y_m - s.robot_y_m, s.true_x_m - s.robot_x_m);
+    s.robot_yaw_rad = bearing + 19.0 * M_PI / 180.0;
+    s.optical = leftOpticalInMap(s.robot_x_m, s.robot_y_m, s.robot_yaw_rad);
+    const Detected d = detectIn(s, static_cast<std::uint32_t>(seed), model);
+    const Detected c = detectIn(s, static_cast<std::uint32_t>(seed), model, seen_centre);
+    if (!d.found || !c.found) continue;
+    ++both;
+    EXPECT_LT(d.error_m, 0.2) << "seed " << seed;
+    better += d.error_m < c.error_m - 0.01;
+    worse += d.error_m > c.error_m + 0.01;
+  }
+  // When written: 11 found, 5 placed better by more than 1 cm, none worse.
+  ASSERT_GE(both, 8);
+  EXPECT_GE(better, 3);
+  EXPECT_EQ(worse, 0);
+}
+
 TEST(PersonDetector, RarelyTakesADecoyForAPerson)
 {
   const World corridor = loadWorld(std::string(RSN_SOURCE_DIR) + "/maps/corridor.world.yaml");

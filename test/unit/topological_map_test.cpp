@@ -85,6 +85,10 @@ TEST(TopologicalMap, ShortestRoutesAreTheShortest)
   EXPECT_EQ(map.shortestRoute(3, 3), (std::vector<int>{3}));
   EXPECT_FALSE(map.shortestRoute(1, 42));  // no such node
   EXPECT_FALSE(map.shortestRoute(-1, 2));
+  // As the navigator logs them: node ids, numbers it does not know marked.
+  EXPECT_EQ(routeText(map, *map.shortestRoute(1, 5)), "A -> B -> E");
+  EXPECT_EQ(routeText(map, {3, 42}), "C -> ?42");
+  EXPECT_EQ(routeText(map, {}), "");
 }
 
 TEST(TopologicalMap, OneWayEdgesAndUnreachableNodes)
@@ -187,14 +191,13 @@ TEST(TopologicalMap, ViaPointsAndCorridorsAreChecked)
   // Node C (3, 4) lies 4 m off the only corridor.
   EXPECT_NE(errorOf(kNodes + edges + corridor).find("node C lies outside every corridor"),
             std::string::npos);
-  const std::string two = "corridors: [{from: [-1, 0], to: [4, 0], half_width_m: 1},"
-                          " {from: [3, -1], to: [3, 5], half_width_m: 1}]\n";
+  const std::string two =
+      "corridors: [{from: [-1, 0], to: [4, 0], half_width_m: 1},"
+      " {from: [3, -1], to: [3, 5], half_width_m: 1}]\n";
   EXPECT_NE(errorOf(kNodes + edges + "via: [{edge: \"010200\", points: [[1, 3]]}]\n" + two)
                 .find("a via point lies outside every corridor"),
             std::string::npos);
-  EXPECT_NE(errorOf(kNodes + edges +
-                    "corridors: [{from: [-1, 0], to: [4, 0], half_width_m: 0}]\n")
+  EXPECT_NE(errorOf(kNodes + edges + "corridors: [{from: [-1, 0], to: [4, 0], half_width_m: 0}]\n")
                 .find("half_width_m"),
             std::string::npos);
 }
-

@@ -10,6 +10,7 @@
 #include <rfid_stereo_nav/TagEstimate.h>
 #include <ros/time.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <Eigen/Core>
 
 #include <array>
 #include <string>
@@ -54,6 +55,10 @@ geometry_msgs::Pose toPoseMsg(double x_m, double y_m, double yaw_rad);
  */
 geometry_msgs::PoseWithCovariance::_covariance_type planarCovariance(
     const std::array<double, 9>& xy_yaw);
+
+/// A planar pose [m, rad] with its 3x3 covariance over (x, y, yaw) as a 3-D one.
+geometry_msgs::PoseWithCovariance toPoseWithCovariance(const mrpt::math::TPose2D& pose,
+                                                       const Eigen::Matrix3d& xy_yaw_cov);
 
 /// A marker to ADD in namespace @p ns with colour (r, g, b, a) in 0-1 and identity pose.
 visualization_msgs::Marker makeMarker(const std::string& ns, int id, int type,

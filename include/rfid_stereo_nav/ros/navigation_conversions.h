@@ -4,6 +4,9 @@
 
 #include "rfid_stereo_nav/core/nav/topological_map.h"
 #include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
+#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
+
+#include <geometry_msgs/PoseWithCovariance.h>
 
 #include <nav_msgs/Path.h>
 #include <ros/time.h>
@@ -29,5 +32,16 @@ nav_msgs::Path toPathMsg(const std::vector<core::PathPoint>& points, const std::
 visualization_msgs::MarkerArray toGraphMarkers(const core::TopologicalMap& map,
                                                const std::vector<int>& route,
                                                const std::string& frame, const ros::Time& stamp);
+
+/**
+ * What the robot avoids, in @p frame, namespace "avoidance": a flat orange disc of radius
+ * R = r + r_err per obstacle (walkers where predicted). Starts with a DELETEALL.
+ */
+visualization_msgs::MarkerArray toAvoidanceMarkers(
+    const std::vector<core::CircularObstacle>& obstacles, const std::string& frame,
+    const ros::Time& stamp);
+
+/// The planar position and its 2x2 covariance [m, m^2] of @p pose.
+core::PositionEstimate toPositionEstimate(const geometry_msgs::PoseWithCovariance& pose);
 
 }  // namespace rfid_stereo_nav

@@ -5,12 +5,12 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/eval/clearance.h"
 #include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
-#include "rfid_stereo_nav/core/planning/avoidance_executor.h"
-#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
-#include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/core/perception/perception_config.h"
 #include "rfid_stereo_nav/core/perception/perception_pipeline.h"
 #include "rfid_stereo_nav/core/perception/search_region.h"
+#include "rfid_stereo_nav/core/planning/avoidance_executor.h"
+#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
+#include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 #include "rfid_stereo_nav/core/sim/camera_mount.h"
 #include "rfid_stereo_nav/core/sim/rfid_scene.h"
@@ -59,8 +59,7 @@ class Trial
         drive_(driver_.controller.drive),
         odometry_(drive_, driver_.controller.odometry),
         base_(sim_.robot.base,
-              mrpt::math::TPose2D(world_.start_x_m, world_.start_y_m, world_.start_yaw_rad),
-              seed),
+              mrpt::math::TPose2D(world_.start_x_m, world_.start_y_m, world_.start_yaw_rad), seed),
         rfid_(world_, sim_.robot.rfid, kAntennas, seed + 1),
         tag_config_(loadTagLocalizerConfig(p.localizer_config_file)),
         tracker_(tag_config_.tracker, tag_config_.models()),
@@ -123,14 +122,14 @@ class Trial
           break;
         }
       }
-      const BodyTwist target =
-          executor_.blocked() ? BodyTwist{} : navigator_.step(localizer_.pose());
+      const BodyTwist target = executor_.blocked() ? executor_.standingTwist(localizer_.pose())
+                                                   : navigator_.step(localizer_.pose());
       current = drive_.rampTowards(current, drive_.clampVelocity(target), dt);
       step(current, t, dt);
       in_collision = measure(t + dt, in_collision);
       if (t >= next_track) {
-        result_.track.push_back(TrackSample{t, base_.state().pose, localizer_.pose(),
-                                            toTPose(odometry_.pose())});
+        result_.track.push_back(
+            TrackSample{t, base_.state().pose, localizer_.pose(), toTPose(odometry_.pose())});
         next_track += kTrackPeriodS;
       }
     }
@@ -142,10 +141,10 @@ class Trial
       // Arrived by the robot's own estimate; the truth must agree within the tolerance the
       // evaluator allows (odometry between fixes drifts).
       result_.success = result_.final_error_m <= 0.3;
-      result_.outcome = result_.success ? "arrived"
-                                        : "arrived by its estimate, " +
-                                              std::to_string(result_.final_error_m) +
-                                              " m from the goal in truth";
+      result_.outcome = result_.success
+                            ? "arrived"
+                            : "arrived by its estimate, " + std::to_string(result_.final_error_m) +
+                                  " m from the goal in truth";
     } else if (result_.outcome.empty()) {
       result_.outcome = "time out after " + std::to_string(p_.max_time_s) + " s";
     }
@@ -200,8 +199,8 @@ class Trial
         continue;
       const PositionEstimate p{e.x_m, e.y_m, e.posterior.cov_xx_m2, e.posterior.cov_xy_m2,
                                e.posterior.cov_yy_m2};
-      supervisor_->onPosterior(e.tag_id, p, e.posterior.credible_area_m2,
-                               e.description.radius_m, t);
+      supervisor_->onPosterior(e.tag_id, p, e.posterior.credible_area_m2, e.description.radius_m,
+                               t);
     }
   }
 
@@ -218,8 +217,8 @@ class Trial
         // A walker's grid lags behind them: while their tag is being read, search ahead.
         const mrpt::math::TPose2D me = localizer_.pose();
         if (t - e.last_seen_s <= perception_.person_search.recent_s)
-          tags.push_back(searchAhead(e.tag_id, e.description, me.x, me.y, me.phi,
-                                     perception_.person_search));
+          tags.push_back(
+              searchAhead(e.tag_id, e.description, me.x, me.y, me.phi, perception_.person_search));
         continue;
       }
       if (k != TagKind::kObstacle) continue;
@@ -264,7 +263,7 @@ class Trial
     const CameraMount2D mount{CameraMount{}.x_m, CameraMount{}.half_baseline_m, 0.0};
     const LandmarkFix f =
         localizer_.onStereo(frame.left, &frame.right, k, mount, toTPose(odometry_.pose()), t);
-    if (f.measured.observations.size() < 2) return;
+    if (f.measured.observations.size() < 2 && !f.closed_form) return;
     LocalizationFix fix;
     fix.time_s = t;
     fix.truth = truth;
@@ -275,6 +274,7 @@ class Trial
       fix.closed_form = f.closed_form->pose;
       fix.closed_form_ok = f.closed_form->status == PoseStatus::kOk;
       fix.closed_form_status = toString(f.closed_form->status);
+      fix.closed_form_carried = f.closed_form_carried;
     }
     fix.accepted = f.used;
     result_.fixes.push_back(fix);
@@ -309,8 +309,8 @@ class Trial
       const SimBaseState& b = base_.state();
       const Point2 q = personPosition(person, t);
       const double towards =
-          b.linear_mps * (std::cos(b.pose.phi) * (q.x_m - b.pose.x) +
-                          std::sin(b.pose.phi) * (q.y_m - b.pose.y)) /
+          b.linear_mps *
+          (std::cos(b.pose.phi) * (q.x_m - b.pose.x) + std::sin(b.pose.phi) * (q.y_m - b.pose.y)) /
           std::max(1e-6, std::hypot(q.x_m - b.pose.x, q.y_m - b.pose.y));
       return towards <= 0.05;
     }
@@ -375,11 +375,12 @@ class Trial
   RouteNavigator navigator_;
   LandmarkLocalizer localizer_;
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
-  AvoidanceExecutor executor_{nav_config_.max_blocked_s};
+  AvoidanceExecutor executor_{nav_config_.max_blocked_s,
+                              nav_config_.route.tracker.max_angular_radps};
   std::map<std::string, std::vector<std::uint8_t>> memories_;
   std::map<std::string, TagDescription> descriptions_;
   std::vector<TagEstimate> estimates_;
-  std::string last_block_;       // why the last plan failed
+  std::string last_block_;  // why the last plan failed
   bool was_yielding_ = false;
   NavigationTrialResult result_;
 };

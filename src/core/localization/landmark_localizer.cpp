@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -21,6 +22,8 @@ void LandmarkLocalizerParams::validate() const
   if (!(landmark_timeout_s > 0.0)) throw ConfigError("landmark_timeout_s must be > 0");
   if (min_markers < 2) throw ConfigError("min_markers must be >= 2");
   if (!(max_fix_sigma_m > 0.0)) throw ConfigError("max_fix_sigma_m must be > 0");
+  if (!(closed_form_memory_s >= 0.0))
+    throw ConfigError("closed_form_memory_s must be >= 0 (0: this frame's markers only)");
 }
 
 LandmarkLocalizer::LandmarkLocalizer(const LandmarkLocalizerParams& params,
@@ -88,6 +91,7 @@ LandmarkFix LandmarkLocalizer::onStereo(const cv::Mat& left, const cv::Mat* righ
   for (const auto& [id, r] : landmarks_) known.push_back(KnownLandmark{id, r.description});
   fix.measured = landmarkObservations(fix.found, known, params_.noise, intrinsics);
   const std::vector<LandmarkObservation>& obs = fix.measured.observations;
+  closedForm(fix.measured, mount, odom_at_image, stamp_s, fix);
   if (static_cast<int>(obs.size()) < params_.min_markers) {
     fix.why_unused = std::to_string(obs.size()) + " of " + std::to_string(expected.size()) +
                      " expected markers found, fewer than min_markers " +
@@ -101,8 +105,6 @@ LandmarkFix LandmarkLocalizer::onStereo(const cv::Mat& left, const cv::Mat* righ
   const mrpt::math::TPose2D prior = composePose(ekf_.pose(), inversePose(image_to_now));
   fix.least_squares =
       localizeFromLandmarks(obs, mount, prior, params_.least_squares, params_.closed_form);
-  if (const auto quad = nodeQuad(fix.measured))
-    fix.closed_form = closedFormPose(*quad, mount, params_.closed_form);
   const PoseEstimate& ls = fix.least_squares;
   if (ls.status != PoseStatus::kOk) {
     fix.why_unused = std::string("least squares: ") + toString(ls.status) +
@@ -120,10 +122,46 @@ LandmarkFix LandmarkLocalizer::onStereo(const cv::Mat& left, const cv::Mat* righ
   fix.ekf = ekf_.update(composePose(ls.pose, image_to_now), ls.covariance);
   fix.used = fix.ekf.accepted;
   if (!fix.used) {
-    fix.why_unused = "rejected by the EKF's gate (Mahalanobis^2 " +
-                     std::to_string(fix.ekf.mahalanobis2) + ")";
+    fix.why_unused =
+        "rejected by the EKF's gate (Mahalanobis^2 " + std::to_string(fix.ekf.mahalanobis2) + ")";
   }
   return fix;
+}
+
+void LandmarkLocalizer::closedForm(const LandmarkMeasurements& measured, const CameraMount2D& mount,
+                                   const mrpt::math::TPose2D& odom_at_image, double stamp_s,
+                                   LandmarkFix& fix)
+{
+  LandmarkMeasurements all = measured;
+  std::vector<bool> carried(all.observations.size(), false);
+  for (auto it = seen_.begin(); it != seen_.end();) {
+    const bool in_this_frame =
+        std::any_of(measured.observations.begin(), measured.observations.end(),
+                    [&](const LandmarkObservation& o) { return o.tag_id == it->first; });
+    const double age = stamp_s - it->second.stamp_s;
+    if (!(age <= params_.closed_form_memory_s)) {
+      it = seen_.erase(it);  // too old (or from a clock that went back)
+      continue;
+    }
+    if (!in_this_frame) {
+      all.observations.push_back(carriedForward(it->second, odom_at_image, mount));
+      all.node_ids.push_back(it->second.node_id);
+      carried.push_back(true);
+    }
+    ++it;
+  }
+  for (std::size_t i = 0; i < measured.observations.size(); ++i) {
+    if (measured.observations[i].hasRange())
+      seen_[measured.observations[i].tag_id] = RememberedObservation{
+          measured.observations[i], measured.node_ids[i], odom_at_image, stamp_s};
+  }
+  const auto quad = nodeQuad(all);
+  if (!quad) return;
+  fix.closed_form = closedFormPose(*quad, mount, params_.closed_form);
+  for (const LandmarkObservation& o : *quad) {
+    for (std::size_t i = 0; i < all.observations.size(); ++i)
+      fix.closed_form_carried += carried[i] && all.observations[i].tag_id == o.tag_id;
+  }
 }
 
 }  // namespace rfid_stereo_nav::core

@@ -26,6 +26,7 @@ LandmarkLocalizerConfig loadLandmarkLocalizerConfig(const std::string& path)
   LandmarkLocalizerParams& l = c.localizer;
   y.get("landmark_timeout_s", l.landmark_timeout_s);
   y.get("min_markers", l.min_markers);
+  y.get("closed_form_memory_s", l.closed_form_memory_s);
   y.get("max_fix_sigma_m", l.max_fix_sigma_m);
   y.get("map_frame", c.map_frame);
   y.get("odom_frame", c.odom_frame);

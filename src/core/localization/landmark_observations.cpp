@@ -1,5 +1,8 @@
 #include "rfid_stereo_nav/core/localization/landmark_observations.h"
 
+#include "rfid_stereo_nav/core/nav/pose2d_ops.h"
+
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -43,6 +46,26 @@ LandmarkMeasurements landmarkObservations(const MarkerDetections& found,
     m.node_ids.push_back(t.node_id);
   }
   return m;
+}
+
+LandmarkObservation carriedForward(const RememberedObservation& r,
+                                   const mrpt::math::TPose2D& odom_now, const CameraMount2D& mount)
+{
+  const LandmarkObservation& then = r.observation;
+  if (!then.hasRange())
+    throw std::invalid_argument("carriedForward: tag '" + then.tag_id + "' has no range");
+  // The point in the camera then, in base_link then, in base_link now, in the camera now.
+  const mrpt::math::TPose2D point_then(then.range_m * std::cos(then.bearing_rad),
+                                       then.range_m * std::sin(then.bearing_rad), 0.0);
+  const mrpt::math::TPose2D then_to_now = composePose(inversePose(odom_now), r.odom_at_image);
+  const mrpt::math::TPose2D p = composePose(
+      inversePose(mount.pose()), composePose(then_to_now, composePose(mount.pose(), point_then)));
+  LandmarkObservation now = then;
+  now.range_m = std::hypot(p.x, p.y);
+  now.bearing_rad = std::atan2(p.y, p.x);
+  now.sigma_bearing_rad =
+      std::hypot(then.range_m * then.sigma_bearing_rad, then.sigma_range_m) / now.range_m;
+  return now;
 }
 
 std::optional<std::array<LandmarkObservation, 4>> nodeQuad(const LandmarkMeasurements& m)

@@ -95,9 +95,8 @@ std::vector<PathPoint> TopologicalMap::routePath(const std::vector<int>& route) 
     if (i > 0) {
       const TopoEdge* e = edge(route[i - 1], route[i]);
       if (e == nullptr)
-        throw std::invalid_argument("routePath: no edge from node " +
-                                    std::to_string(route[i - 1]) + " to " +
-                                    std::to_string(route[i]));
+        throw std::invalid_argument("routePath: no edge from node " + std::to_string(route[i - 1]) +
+                                    " to " + std::to_string(route[i]));
       path.insert(path.end(), e->via.begin(), e->via.end());
     }
     path.push_back(PathPoint{n->x_m, n->y_m});
@@ -233,8 +232,8 @@ TopologicalMap loadTopologicalMap(const std::string& path)
   };
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     if (!inside(PathPoint{nodes[k].x_m, nodes[k].y_m}))
-      y.fail("nodes[" + std::to_string(k) + "]", "node " + nodes[k].id +
-                                                     " lies outside every corridor");
+      y.fail("nodes[" + std::to_string(k) + "]",
+             "node " + nodes[k].id + " lies outside every corridor");
   }
   std::vector<TopoEdge> edges;
   std::set<std::pair<int, int>> seen;
@@ -278,6 +277,16 @@ TopologicalMap loadTopologicalMap(const std::string& path)
     edges.push_back(edge);
   }
   return TopologicalMap(std::move(nodes), std::move(edges), std::move(corridors));
+}
+
+std::string routeText(const TopologicalMap& map, const std::vector<int>& route)
+{
+  std::string text;
+  for (const int n : route) {
+    const TopoNode* node = map.node(n);
+    text += (text.empty() ? "" : " -> ") + (node ? node->id : "?" + std::to_string(n));
+  }
+  return text;
 }
 
 }  // namespace rfid_stereo_nav::core

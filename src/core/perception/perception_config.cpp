@@ -78,6 +78,7 @@ PerceptionConfig loadPerceptionConfig(const std::string& path)
     h.get("min_height_m", pp.min_height_m);
     h.get("max_height_m", pp.max_height_m);
     h.get("head_cut_max_range_m", pp.head_cut_max_range_m);
+    h.get("side_cut_half_width_m", pp.side_cut_half_width_m);
     h.get("gate_m", q.person_gate_m);
     std::string model;
     if (h.get("model_file", model)) c.person_model = loadPersonModel(h.resolvePath(model));

@@ -51,6 +51,16 @@ int medianSpan(const cv::Mat& mask, int row_begin, int row_end)
   return spans[spans.size() / 2];
 }
 
+/// Whether column @p u of @p depth_m holds no finite depth in @p rows' rows (outside the image:
+/// none).
+bool noDepthIn(const cv::Mat& depth_m, int u, const cv::Rect& rows)
+{
+  if (u < 0 || u >= depth_m.cols) return true;
+  for (int v = std::max(0, rows.y); v < std::min(depth_m.rows, rows.br().y); ++v)
+    if (std::isfinite(depth_m.at<float>(v, u))) return false;
+  return true;
+}
+
 double iou(const cv::Rect& a, const cv::Rect& b)
 {
   const double inter = (a & b).area();
@@ -136,6 +146,7 @@ void PersonDetectorParams::validate() const
   if (!(head_cut_max_range_m >= 0.0))
     throw ConfigError("person detector: head_cut_max_range_m must be >= 0 (0: never)");
   positive(min_cut_visible_height_m, "min_cut_visible_height_m");
+  positive(side_cut_half_width_m, "side_cut_half_width_m");
   if (max_peaks < 1) throw ConfigError("person detector: max_peaks must be >= 1");
   if (min_pixels < 1) throw ConfigError("person detector: min_pixels must be >= 1");
   if (open_px < 1 || open_px % 2 == 0 || close_px < 1 || close_px % 2 == 0)
@@ -369,6 +380,11 @@ std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& 
       // The matcher's window leaves the image's top rows without depth: a segment that starts
       // there reaches the top.
       s.head_cut = s.bbox.y <= params.stereo.block_size / 2;
+      if (local.x == 0 || noDepthIn(depth_m, s.bbox.x - 1, s.bbox)) {
+        s.side_cut = -1;
+      } else if (local.x + local.width == roi.width || noDepthIn(depth_m, s.bbox.br().x, s.bbox)) {
+        s.side_cut = 1;
+      }
       if (!s.head_cut && local.y == 0) {
         s.reject_reason = "cut by the region's top";
       } else if (s.head_cut && !(s.depth_m <= params.head_cut_max_range_m)) {
@@ -415,8 +431,13 @@ std::vector<PersonDetection> detectPeople(const cv::Mat& depth_m, const cv::Rect
     d.height_m = s.top_m;
     d.width_m = s.width_m;
     // Where the person stands: the segment's centre at its depth, half a body depth (0.1 m)
-    // behind the seen surface, seen from the camera.
-    const Eigen::Vector3d ray((s.bbox.x + 0.5 * s.bbox.width - camera.cx) / camera.fx,
+    // behind the seen surface, seen from the camera; beyond the seen edge when cut at a side.
+    const double half_px =
+        std::max(0.5 * s.bbox.width, params.side_cut_half_width_m * camera.fx / s.depth_m);
+    const double centre_u = s.side_cut < 0   ? s.bbox.br().x - half_px
+                            : s.side_cut > 0 ? s.bbox.x + half_px
+                                             : s.bbox.x + 0.5 * s.bbox.width;
+    const Eigen::Vector3d ray((centre_u - camera.cx) / camera.fx,
                               (s.bbox.y + 0.5 * s.bbox.height - camera.cy) / camera.fy, 1.0);
     const Eigen::Vector3d surface = optical_in_frame * (s.depth_m * ray);
     Eigen::Vector2d away = (surface - optical_in_frame.translation()).head<2>();

@@ -2,21 +2,27 @@
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace rfid_stereo_nav::core
 {
 
-AvoidanceExecutor::AvoidanceExecutor(double max_blocked_s) : max_blocked_s_(max_blocked_s)
+AvoidanceExecutor::AvoidanceExecutor(double max_blocked_s, double max_angular_radps)
+    : max_blocked_s_(max_blocked_s), max_angular_radps_(max_angular_radps)
 {
   if (!(max_blocked_s > 0.0)) throw ConfigError("avoidance executor: max_blocked_s must be > 0");
+  if (!(max_angular_radps > 0.0))
+    throw ConfigError("avoidance executor: max_angular_radps must be > 0");
 }
 
-AvoidanceStep AvoidanceExecutor::apply(const AvoidanceDecision& decision,
-                                       RouteNavigator& navigator, const mrpt::math::TPose2D& pose,
-                                       double time_s)
+AvoidanceStep AvoidanceExecutor::apply(const AvoidanceDecision& decision, RouteNavigator& navigator,
+                                       const mrpt::math::TPose2D& pose, double time_s)
 {
   AvoidanceStep step;
   yielding_ = decision.yielding;
   why_ = decision.why;
+  face_yaw_rad_ = decision.face_yaw_rad;
   if (decision.action == AvoidanceDecision::kStop) {
     step.blocked = true;
     if (blocked_since_s_ < 0.0) {
@@ -36,6 +42,14 @@ AvoidanceStep AvoidanceExecutor::apply(const AvoidanceDecision& decision,
     step.new_path = true;
   }
   return step;
+}
+
+BodyTwist AvoidanceExecutor::standingTwist(const mrpt::math::TPose2D& pose) const
+{
+  if (!blocked() || !face_yaw_rad_) return BodyTwist{};
+  const double error = std::remainder(*face_yaw_rad_ - pose.phi, 2.0 * M_PI);
+  if (std::abs(error) <= kFaceToleranceRad) return BodyTwist{};
+  return BodyTwist{0.0, std::clamp(kFaceGainPerS * error, -max_angular_radps_, max_angular_radps_)};
 }
 
 std::string AvoidanceExecutor::state(const RouteNavigator& navigator) const

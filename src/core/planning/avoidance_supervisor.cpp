@@ -16,6 +16,14 @@ double radiusError(const PositionEstimate& e)
   return 2.0 * std::sqrt(std::max(0.0, largest));
 }
 
+std::vector<CircularObstacle> withErrorFraction(std::vector<CircularObstacle> obstacles,
+                                                double fraction)
+{
+  for (CircularObstacle& o : obstacles)
+    if (!o.moving()) o.position_error_m *= fraction;
+  return obstacles;
+}
+
 std::vector<CorridorStrip> stripsOf(const TopologicalMap& map)
 {
   std::vector<CorridorStrip> strips;
@@ -47,14 +55,20 @@ void AvoidanceSupervisor::onPosterior(const std::string& tag_id, const PositionE
     return;
   }
   known_[tag_id] = Known{CircularObstacle{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0, 0},
-                         time_s, false, false, {}};
+                         time_s,
+                         false,
+                         false,
+                         {}};
 }
 
 void AvoidanceSupervisor::onObstacleSeen(const std::string& tag_id, const PositionEstimate& e,
                                          double radius_m, double time_s)
 {
   known_[tag_id] = Known{CircularObstacle{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0, 0},
-                         time_s, true, false, {}};
+                         time_s,
+                         true,
+                         false,
+                         {}};
 }
 
 bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const PositionEstimate& e,
@@ -62,8 +76,11 @@ bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const Position
 {
   // Nobody stands inside a wall: what the detector found there is something else.
   if (wallClearance(e.x_m, e.y_m, strips_) <= 0.0) return false;
-  Known k{CircularObstacle{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0}, time_s,
-          true, true, {}};
+  Known k{CircularObstacle{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0},
+          time_s,
+          true,
+          true,
+          {}};
   const auto last = known_.find(tag_id);
   if (last != known_.end() && last->second.person) {
     for (const Sighting& s : last->second.track) {
@@ -124,13 +141,11 @@ AvoidanceDecision AvoidanceSupervisor::decide(const RouteNavigator& navigator,
   if (navigator.onDetour() && yield_path_.empty()) {
     std::vector<mrpt::math::TPose2D> ahead{pose};
     for (const PathPoint& q : navigator.remainingPath(pose)) ahead.push_back({q.x_m, q.y_m, 0});
-    std::vector<CircularObstacle> kept = obs;
-    for (CircularObstacle& o : kept)
-      if (!o.moving()) o.position_error_m *= error_fraction_;
-    if (stillValid(ahead, kept, strips_, config_.planner)) return d;
+    if (stillValid(ahead, withErrorFraction(obs, error_fraction_), strips_, config_.planner))
+      return d;
   }
-  const MarginPlanResult m = planWithLargestMargin(pose, navigator.remainingRoute(pose), strips_,
-                                                   obs, config_.planner);
+  const MarginPlanResult m =
+      planWithLargestMargin(pose, navigator.remainingRoute(pose), strips_, obs, config_.planner);
   const LocalPlanResult& r = m.plan;
   if (r.status != LocalPlanResult::kDirect && r.status != LocalPlanResult::kPlanned) {
     return yieldOrStop(navigator, pose, obs,
@@ -156,13 +171,19 @@ AvoidanceDecision AvoidanceSupervisor::yieldOrStop(const RouteNavigator& navigat
   AvoidanceDecision d;
   d.action = AvoidanceDecision::kStop;
   d.why = why;
-  const bool walkers = std::any_of(obstacles.begin(), obstacles.end(), [&](const auto& o) {
-    return o.moving() && std::hypot(o.x_m - pose.x, o.y_m - pose.y) <= config_.yield_range_m;
-  });
-  if (!walkers) {
+  const CircularObstacle* nearest_walker = nullptr;
+  for (const CircularObstacle& o : obstacles) {
+    const double range = std::hypot(o.x_m - pose.x, o.y_m - pose.y);
+    if (o.moving() && range <= config_.yield_range_m &&
+        (!nearest_walker ||
+         range < std::hypot(nearest_walker->x_m - pose.x, nearest_walker->y_m - pose.y)))
+      nearest_walker = &o;
+  }
+  if (!nearest_walker) {
     yield_path_.clear();
     return d;
   }
+  d.face_yaw_rad = std::atan2(nearest_walker->y_m - pose.y, nearest_walker->x_m - pose.x);
   d.yielding = true;
   d.why = "making way for a walker (" + why + ")";
   const auto distanceTo = [&](const mrpt::math::TPose2D& q) {
@@ -176,22 +197,33 @@ AvoidanceDecision AvoidanceSupervisor::yieldOrStop(const RouteNavigator& navigat
         [&](const auto& a, const auto& b) { return distanceTo(a) < distanceTo(b); });
     std::vector<mrpt::math::TPose2D> rest{pose};
     rest.insert(rest.end(), nearest + 1, yield_path_.end());
-    if (stillValid(rest, obstacles, strips_, config_.planner)) {
+    if (stillValid(rest, withErrorFraction(obstacles, yield_fraction_), strips_, config_.planner)) {
       d.action = AvoidanceDecision::kKeep;
       return d;
     }
   }
-  const YieldPlan y = planYield(pose, navigator.remainingRoute(pose), strips_, obstacles,
-                                config_.planner, config_.yield);
+  // Standing obstacles' whole circles first, then less of their r_err, as the detours do: a
+  // wide posterior beside the robot must not hold it in a walker's way.
+  YieldPlan y;
+  for (const double f : {1.0, 0.75, 0.5, 0.25, 0.0}) {
+    const YieldPlan p = planYield(pose, navigator.remainingRoute(pose), strips_,
+                                  withErrorFraction(obstacles, f), config_.planner, config_.yield);
+    if (p.found && (!y.found || p.clearance_m > y.clearance_m + 0.01)) {
+      y = p;
+      yield_fraction_ = f;
+    }
+    if (y.found && y.clearance_m >= config_.planner.sweep().required()) break;
+  }
   if (!y.found) {
     yield_path_.clear();
-    d.yielding = false;
+    d.yielding = false;  // but still facing the walker
     d.why = "no spot to make way either (" + why + ")";
     return d;
   }
   yield_path_ = y.path;
   if (distanceTo(yield_path_.back()) <= kAtSpotM) return d;
   d.action = AvoidanceDecision::kDetour;
+  d.face_yaw_rad.reset();
   d.path = toPathPoints(y.path);
   return d;
 }

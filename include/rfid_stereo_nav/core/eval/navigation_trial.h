@@ -26,17 +26,17 @@ namespace rfid_stereo_nav::core
 
 struct NavigationTrialParams
 {
-  std::string world_file;             ///< maps/*.world.yaml
-  std::string topo_file;              ///< maps/*.topo.yaml
-  std::string simulator_config_file;  ///< launch/config/simulator.yaml (robot, camera)
-  std::string localizer_config_file;  ///< launch/config/tag_localizer.yaml (filter, models)
-  std::string perception_config_file; ///< launch/config/perception.yaml
-  std::string navigator_config_file;  ///< launch/config/navigator.yaml (route, avoidance)
-  std::string landmark_config_file;   ///< launch/config/landmark_localizer.yaml
+  std::string world_file;              ///< maps/*.world.yaml
+  std::string topo_file;               ///< maps/*.topo.yaml
+  std::string simulator_config_file;   ///< launch/config/simulator.yaml (robot, camera)
+  std::string localizer_config_file;   ///< launch/config/tag_localizer.yaml (filter, models)
+  std::string perception_config_file;  ///< launch/config/perception.yaml
+  std::string navigator_config_file;   ///< launch/config/navigator.yaml (route, avoidance)
+  std::string landmark_config_file;    ///< launch/config/landmark_localizer.yaml
   std::string goal_node = "F";
-  double reader_rate_hz = 10.0;   ///< inventory cycles [Hz]
-  double camera_rate_hz = 5.0;    ///< frames processed (landmarks and perception) [Hz]
-  double max_time_s = 180.0;      ///< the run fails when the goal is not reached by then [s]
+  double reader_rate_hz = 10.0;  ///< inventory cycles [Hz]
+  double camera_rate_hz = 5.0;   ///< frames processed (landmarks and perception) [Hz]
+  double max_time_s = 180.0;     ///< the run fails when the goal is not reached by then [s]
   /// The local planner's wall-clock budget [s]; <= 0: navigator.yaml's. Tests give more, so
   /// that a busy machine cannot change what they check.
   double planning_time_s = 0.0;
@@ -53,6 +53,7 @@ struct LocalizationFix
   bool least_squares_ok = false;
   mrpt::math::TPose2D closed_form;
   bool closed_form_ok = false;  ///< all four tags of one node seen and the closed form valid
+  int closed_form_carried = 0;  ///< of the four, measured in earlier frames (see LandmarkFix)
   std::string closed_form_status;
   int markers = 0;
   bool accepted = false;  ///< by the EKF's gate

@@ -14,8 +14,8 @@
 #include "rfid_stereo_nav/core/nav/pose_ekf.h"
 #include "rfid_stereo_nav/core/perception/landmark_detector.h"
 
-#include <Eigen/Core>
 #include <mrpt/math/TPose2D.h>
+#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include <map>
@@ -39,6 +39,14 @@ struct LandmarkLocalizerParams
   int min_markers = 2;
   /// A fix whose covariance says the position is worse than this (1 sigma) is not used [m].
   double max_fix_sigma_m = 0.25;
+  /**
+   * The paper's closed form needs a node's four tags at once, and the 43 degree camera sees
+   * all four only from far off, where the markers are too small to find. Markers measured
+   * (with a stereo range) in frames this recent are carried forward by odometry to complete
+   * the four (LandmarkFix::closed_form_carried counts them) [s]; 0: this frame's only. The
+   * least squares fix uses this frame's markers alone.
+   */
+  double closed_form_memory_s = 3.0;
 
   /// Throws ConfigError naming the bad field.
   void validate() const;
@@ -51,8 +59,10 @@ struct LandmarkFix
   MarkerDetections found;
   LandmarkMeasurements measured;
   PoseEstimate least_squares;  ///< base_link in the map at the image's stamp
-  /// The paper's closed form, when the four tags of one node were measured.
+  /// The paper's closed form, when the four tags of one node were measured (in this frame,
+  /// or closed_form_carried of them within closed_form_memory_s before it).
   std::optional<ClosedFormResult> closed_form;
+  int closed_form_carried = 0;
   bool used = false;       ///< the EKF was updated with it
   EkfUpdateResult ekf;     ///< the gate's verdict when it was offered to the EKF
   std::string why_unused;  ///< empty when used
@@ -108,10 +118,15 @@ class LandmarkLocalizer
     double last_read_s = 0.0;
   };
 
+  /// The closed form over this frame's markers and the recent ones carried forward.
+  void closedForm(const LandmarkMeasurements& measured, const CameraMount2D& mount,
+                  const mrpt::math::TPose2D& odom_at_image, double stamp_s, LandmarkFix& fix);
+
   LandmarkLocalizerParams params_;
   PoseEkf ekf_;
   std::map<std::string, Remembered> landmarks_;
-  std::optional<mrpt::math::TPose2D> odom_;  // the latest odom -> base_link
+  std::map<std::string, RememberedObservation> seen_;  // each tag's latest ranged measurement
+  std::optional<mrpt::math::TPose2D> odom_;            // the latest odom -> base_link
   double odom_stamp_s_;
 };
 

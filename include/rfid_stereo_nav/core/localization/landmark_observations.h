@@ -7,6 +7,8 @@
 #include "rfid_stereo_nav/core/nav/landmark_pose.h"
 #include "rfid_stereo_nav/core/perception/landmark_detector.h"
 
+#include <mrpt/math/TPose2D.h>
+
 #include <array>
 #include <optional>
 #include <string>
@@ -46,6 +48,24 @@ LandmarkMeasurements landmarkObservations(const MarkerDetections& found,
                                           const std::vector<KnownLandmark>& known,
                                           const LandmarkNoise& noise,
                                           const PinholeIntrinsics& intrinsics);
+
+/// A marker measured in an earlier frame, with odom -> base_link at that frame's image.
+struct RememberedObservation
+{
+  LandmarkObservation observation;
+  int node_id = 0;
+  mrpt::math::TPose2D odom_at_image;
+  double stamp_s = 0.0;  ///< the image's [s]
+};
+
+/**
+ * @p r (which has a stereo range) as the camera mounted at @p mount would measure it at
+ * @p odom_now: its point moved through the odometry between the two images. The range sigma
+ * is kept, the bearing sigma is that of the point's lateral error, both sigmas seen from now.
+ * Throws std::invalid_argument when @p r has no range.
+ */
+LandmarkObservation carriedForward(const RememberedObservation& r,
+                                   const mrpt::math::TPose2D& odom_now, const CameraMount2D& mount);
 
 /// Tags 1-4 of one node, in index order, when @p m holds all four of a node (the first such
 /// node by id); what the paper's closed form needs.

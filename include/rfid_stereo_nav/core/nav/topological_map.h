@@ -17,7 +17,7 @@ namespace rfid_stereo_nav::core
 
 struct TopoNode
 {
-  std::string id;                      ///< e.g. "A"
+  std::string id;  ///< e.g. "A"
   /// 0-99 in a map file (two digits of the edge code); programmatic graphs may use up to
   /// TopologicalMap::kMaxNodeNumber.
   int number = 0;
@@ -34,7 +34,7 @@ struct TopoEdge
   /// Where the corridor turns between the two nodes (map frame [m]): the robot drives from
   /// node to node through these; empty for a straight corridor.
   std::vector<PathPoint> via;
-  std::string code;          ///< as written, "010200"
+  std::string code;  ///< as written, "010200"
 };
 
 /// A stretch of corridor the robot may drive in: the points within half_width_m of the centre
@@ -105,5 +105,8 @@ class TopologicalMap
  * corridors are given) a node or via point outside every corridor.
  */
 TopologicalMap loadTopologicalMap(const std::string& path);
+
+/// @p route (node numbers of @p map) as "A -> B -> F", for logs; unknown numbers as "?N".
+std::string routeText(const TopologicalMap& map, const std::vector<int>& route);
 
 }  // namespace rfid_stereo_nav::core

@@ -94,6 +94,13 @@ struct PersonDetectorParams
   double head_cut_max_range_m = 2.5;
   /// Such a cut segment spans at least this much height [m].
   double min_cut_visible_height_m = 0.5;
+  /**
+   * Half the width a person is taken to have where the edge of the depth image (its side, or
+   * the matcher's band without depth) cuts their segment [m]: the centre of what is seen would
+   * put them nearer the image's middle (2-3 degrees at the edge of the view, 0.25 m at 5 m).
+   * Their centre is this far from the seen edge, or the seen part's middle if that is farther.
+   */
+  double side_cut_half_width_m = 0.18;
 
   /// Throws ConfigError naming the bad field.
   void validate() const;
@@ -154,9 +161,12 @@ struct DepthSegment
   cv::Mat mask;  ///< CV_8UC1 of bbox's size
   double depth_m = 0.0;
   double top_m = 0.0, width_m = 0.0, visible_height_m = 0.0;
-  double depth_slope = 0.0;   ///< see PersonDetectorParams::max_depth_slope [1]
+  double depth_slope = 0.0;  ///< see PersonDetectorParams::max_depth_slope [1]
   /// The image's top cuts it (a near person's head above the view): no head-shoulder test.
   bool head_cut = false;
+  /// The edge of the depth cuts it on its left (-1: towards u = 0) or right (+1), or 0: the
+  /// region's border or a column without any depth beside the segment's rows.
+  int side_cut = 0;
   std::string reject_reason;  ///< empty when it passed the human model's size tests
 };
 

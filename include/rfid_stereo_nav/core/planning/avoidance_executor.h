@@ -6,6 +6,7 @@
 
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 
+#include <optional>
 #include <string>
 
 namespace rfid_stereo_nav::core
@@ -24,14 +25,21 @@ struct AvoidanceStep
 class AvoidanceExecutor
 {
  public:
-  /// @p max_blocked_s: how long the robot may stand blocked before it gives up [s], > 0.
-  explicit AvoidanceExecutor(double max_blocked_s);
+  /// @p max_blocked_s: how long the robot may stand blocked before it gives up [s], > 0;
+  /// @p max_angular_radps: the fastest it turns on the spot while standing [rad/s], > 0.
+  AvoidanceExecutor(double max_blocked_s, double max_angular_radps);
 
   /// Applies @p decision (made for @p pose at @p time_s) to @p navigator.
   AvoidanceStep apply(const AvoidanceDecision& decision, RouteNavigator& navigator,
                       const mrpt::math::TPose2D& pose, double time_s);
 
   bool blocked() const { return blocked_since_s_ >= 0.0; }
+  /// The command while blocked, at @p pose: a turn on the spot towards the decision's
+  /// face_yaw_rad (zero without one, or once facing it within kFaceToleranceRad).
+  BodyTwist standingTwist(const mrpt::math::TPose2D& pose) const;
+  static constexpr double kFaceToleranceRad = 0.05;
+  /// Turn rate per radian of heading error while facing a walker [1/s].
+  static constexpr double kFaceGainPerS = 1.5;
   /// A new goal, or a cancelled one: not blocked.
   void reset() { blocked_since_s_ = -1.0; }
   /// For the action's feedback: "following route", "avoiding", "making way for a walker
@@ -40,7 +48,9 @@ class AvoidanceExecutor
 
  private:
   double max_blocked_s_;
+  double max_angular_radps_;
   double blocked_since_s_ = -1.0;
+  std::optional<double> face_yaw_rad_;
   bool yielding_ = false;
   std::string why_;
 };

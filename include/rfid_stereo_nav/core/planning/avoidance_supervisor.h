@@ -12,6 +12,7 @@
 #include <mrpt/math/TPose2D.h>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,10 @@ struct AvoidanceDecision
   /// Making way for a walker: the detour leads to a spot beside the route, or the robot
   /// waits there (kStop), until a route exists again.
   bool yielding = false;
+  /// Standing (kStop) with a walker near: the heading to turn to on the spot [rad, map frame],
+  /// facing the nearest walker, so that the forward camera keeps them in view (a walker not
+  /// seen is only predicted, with an error that grows).
+  std::optional<double> face_yaw_rad;
   std::vector<PathPoint> path;
   double error_fraction = 1.0;  ///< of r_err the detour keeps clear of (1: R = r + r_err)
   std::string why;
@@ -110,7 +115,12 @@ class AvoidanceSupervisor
   std::vector<mrpt::math::TPose2D> yield_path_;  // to the spot while yielding; else empty
   std::map<std::string, Known> known_;
   double error_fraction_ = 1.0;  // of r_err the current detour keeps clear of
+  double yield_fraction_ = 1.0;  // of r_err the way to the yield spot keeps clear of
 };
+
+/// @p obstacles with the standing ones' r_err scaled by @p fraction (walkers keep theirs).
+std::vector<CircularObstacle> withErrorFraction(std::vector<CircularObstacle> obstacles,
+                                                double fraction);
 
 /// The topological map's corridors as the planner's strips.
 std::vector<CorridorStrip> stripsOf(const TopologicalMap& map);

@@ -1,0 +1,33 @@
+// The transforms a stereo nodelet needs at an image's stamp, looked up in TF; each returns the
+// reason when there is none (empty when found), for the nodelet to count and warn about.
+#pragma once
+
+#include "rfid_stereo_nav/core/nav/landmark_pose.h"
+
+#include <mrpt/math/TPose2D.h>
+#include <ros/time.h>
+#include <tf2_ros/buffer.h>
+#include <Eigen/Geometry>
+
+#include <string>
+
+namespace rfid_stereo_nav
+{
+
+/// @p child in @p parent at @p stamp; waits up to @p timeout_s.
+std::string lookupIsometry(const tf2_ros::Buffer& tf, const std::string& parent,
+                           const std::string& child, const ros::Time& stamp, double timeout_s,
+                           Eigen::Isometry3d& transform);
+
+/// @p child in @p parent at @p stamp, as a planar pose [m, rad]; waits up to @p timeout_s.
+std::string lookupPlanarPose(const tf2_ros::Buffer& tf, const std::string& parent,
+                             const std::string& child, const ros::Time& stamp, double timeout_s,
+                             mrpt::math::TPose2D& pose);
+
+/// The optical centre and viewing direction of @p optical_frame in @p base_frame. The camera
+/// must be level within 3 deg: the landmarks' bearings are taken in its horizontal plane.
+std::string lookupLevelCameraMount(const tf2_ros::Buffer& tf, const std::string& base_frame,
+                                   const std::string& optical_frame, const ros::Time& stamp,
+                                   double timeout_s, core::CameraMount2D& mount);
+
+}  // namespace rfid_stereo_nav

@@ -1,0 +1,54 @@
+#include "rfid_stereo_nav/ros/tf_lookups.h"
+
+#include "rfid_stereo_nav/ros/conversions.h"
+#include "rfid_stereo_nav/ros/sim_conversions.h"
+
+#include <cmath>
+
+namespace rfid_stereo_nav
+{
+
+std::string lookupIsometry(const tf2_ros::Buffer& tf, const std::string& parent,
+                           const std::string& child, const ros::Time& stamp, double timeout_s,
+                           Eigen::Isometry3d& transform)
+{
+  if (child.empty()) return "no frame_id to look up in " + parent;
+  try {
+    transform =
+        toIsometry(tf.lookupTransform(parent, child, stamp, ros::Duration(timeout_s)).transform);
+  } catch (const tf2::TransformException& e) {
+    return "no transform " + parent + " <- " + child + ": " + e.what();
+  }
+  return "";
+}
+
+std::string lookupPlanarPose(const tf2_ros::Buffer& tf, const std::string& parent,
+                             const std::string& child, const ros::Time& stamp, double timeout_s,
+                             mrpt::math::TPose2D& pose)
+{
+  try {
+    pose = toPose2D(tf.lookupTransform(parent, child, stamp, ros::Duration(timeout_s)).transform);
+  } catch (const tf2::TransformException& e) {
+    return "no transform " + parent + " -> " + child + " at the image's stamp: " + e.what();
+  }
+  return "";
+}
+
+std::string lookupLevelCameraMount(const tf2_ros::Buffer& tf, const std::string& base_frame,
+                                   const std::string& optical_frame, const ros::Time& stamp,
+                                   double timeout_s, core::CameraMount2D& mount)
+{
+  Eigen::Isometry3d optical;
+  const std::string why = lookupIsometry(tf, base_frame, optical_frame, stamp, timeout_s, optical);
+  if (!why.empty()) return why;
+  const Eigen::Vector3d axis = optical.linear().col(2);  // optical z: the viewing direction
+  if (std::abs(axis.z()) > std::sin(3.0 * M_PI / 180.0))
+    return "the camera is tilted " + std::to_string(std::asin(std::abs(axis.z())) * 180.0 / M_PI) +
+           " deg: bearings need it level (within 3 deg)";
+  mount.x_m = optical.translation().x();
+  mount.y_m = optical.translation().y();
+  mount.yaw_rad = std::atan2(axis.y(), axis.x());
+  return "";
+}
+
+}  // namespace rfid_stereo_nav
