@@ -242,3 +242,20 @@ TEST(AvoidanceExecutor, StopsGivesUpAfterMaxBlockedAndFollowsDetoursAndTheRoute)
   EXPECT_THROW(AvoidanceExecutor(0.0, 1.0), ConfigError);
   EXPECT_THROW(AvoidanceExecutor(30.0, 0.0), ConfigError);
 }
+
+TEST(AvoidanceSupervisor, TurnsOnTheSpotWhenNoForwardCurvePassesFromItsHeading)
+{
+  // The navigation trial's seed 16 (lookahead 0.35 m): the robot stood before the table facing
+  // it; the planner's curves go forward only, no tighter than 0.3 m, and none passed.
+  Fixture f;
+  f.supervisor->onObstacleSeen("table", at(2.5, -0.75, 0.1), 0.67, 0.0);
+  const TPose2D here(1.53, 0.12, -0.6);
+  const AvoidanceDecision d = f.supervisor->decide(f.navigator, here, 0.0);
+  ASSERT_EQ(d.action, AvoidanceDecision::kStop) << "a route from its own heading: " << d.why;
+  ASSERT_TRUE(d.face_yaw_rad.has_value()) << d.why;
+  EXPECT_NE(d.why.find("turning on the spot"), std::string::npos) << d.why;
+  // Turned so, it passes.
+  const TPose2D turned(here.x, here.y, *d.face_yaw_rad);
+  const AvoidanceDecision then = f.supervisor->decide(f.navigator, turned, 0.2);
+  EXPECT_EQ(then.action, AvoidanceDecision::kDetour) << then.why;
+}

@@ -148,7 +148,7 @@ AvoidanceDecision AvoidanceSupervisor::decide(const RouteNavigator& navigator,
       planWithLargestMargin(pose, navigator.remainingRoute(pose), strips_, obs, config_.planner);
   const LocalPlanResult& r = m.plan;
   if (r.status != LocalPlanResult::kDirect && r.status != LocalPlanResult::kPlanned) {
-    return yieldOrStop(navigator, pose, obs,
+    return yieldOrStop(navigator, pose, obs, r.status,
                        std::string(toString(r.status)) + (r.detail.empty() ? "" : ": " + r.detail));
   }
   yield_path_.clear();
@@ -166,6 +166,7 @@ AvoidanceDecision AvoidanceSupervisor::decide(const RouteNavigator& navigator,
 AvoidanceDecision AvoidanceSupervisor::yieldOrStop(const RouteNavigator& navigator,
                                                    const mrpt::math::TPose2D& pose,
                                                    const std::vector<CircularObstacle>& obstacles,
+                                                   LocalPlanResult::Status status,
                                                    const std::string& why)
 {
   AvoidanceDecision d;
@@ -181,6 +182,24 @@ AvoidanceDecision AvoidanceSupervisor::yieldOrStop(const RouteNavigator& navigat
   }
   if (!nearest_walker) {
     yield_path_.clear();
+    // The local planner drives forward only, on curves no tighter than turning_radius_m; a
+    // differential drive can also turn on the spot. Beside a wide circle there may be no
+    // curve from the heading it has, and one from another.
+    if (status == LocalPlanResult::kNoRoute) {
+      for (const double turn : kTurnProbesRad) {
+        const mrpt::math::TPose2D turned(pose.x, pose.y,
+                                         std::remainder(pose.phi + turn, 2.0 * M_PI));
+        const MarginPlanResult m = planWithLargestMargin(turned, navigator.remainingRoute(pose),
+                                                         strips_, obstacles, config_.planner);
+        if (m.plan.status == LocalPlanResult::kPlanned) {
+          d.face_yaw_rad = turned.phi;
+          d.why = "turning on the spot to " +
+                  std::to_string(static_cast<int>(std::lround(turned.phi * 180.0 / M_PI))) +
+                  " deg, whence a route passes (" + why + ")";
+          break;
+        }
+      }
+    }
     return d;
   }
   d.face_yaw_rad = std::atan2(nearest_walker->y_m - pose.y, nearest_walker->x_m - pose.x);

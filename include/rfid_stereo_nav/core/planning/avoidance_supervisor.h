@@ -11,6 +11,7 @@
 
 #include <mrpt/math/TPose2D.h>
 
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string>
@@ -104,11 +105,14 @@ class AvoidanceSupervisor
     std::vector<Sighting> track;  // people: the sightings of the last kVelocityWindowS
   };
 
-  /// No route (@p why): the way to a spot beside the route for walkers within yield_range_m
-  /// (or waiting there), else a stop.
+  /// No route (@p why, the plan's @p status): the way to a spot beside the route for walkers
+  /// within yield_range_m (or waiting there), else a stop; without walkers and with kNoRoute,
+  /// facing (face_yaw_rad) the first of kTurnProbesRad from which a route passes, if any.
   AvoidanceDecision yieldOrStop(const RouteNavigator& navigator, const mrpt::math::TPose2D& pose,
                                 const std::vector<CircularObstacle>& obstacles,
-                                const std::string& why);
+                                LocalPlanResult::Status status, const std::string& why);
+  /// Turns on the spot to try when no route passes from the robot's heading [rad].
+  static constexpr double kTurnProbesRad[] = {M_PI / 4, -M_PI / 4, M_PI / 2, -M_PI / 2};
 
   NavigatorConfig config_;
   std::vector<CorridorStrip> strips_;
