@@ -23,6 +23,7 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
 #include "rfid_stereo_nav/ros/conversions.h"
+#include "rfid_stereo_nav/ros/inventory_conversions.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 #include "rfid_stereo_nav/ros/perception_conversions.h"
 #include "rfid_stereo_nav/ros/sim_conversions.h"
@@ -101,11 +102,8 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   void onInventory(const RfidInventory::ConstPtr& msg)
   {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
-    for (const RfidReading& r : msg->readings) {
-      core::TagDescription d;
-      if (!r.memory.empty() && core::decodeTagMemory(r.memory, d) == core::TagMemoryStatus::kOk)
-        localizer_->onTagRead(r.tag_id, d, msg->header.stamp.toSec());
-    }
+    for (const auto& [id, d] : describedTags(*msg))
+      localizer_->onTagRead(id, d, msg->header.stamp.toSec());
     updateSubscription();
   }
 
@@ -118,10 +116,7 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
         warn("odom is " + msg->header.frame_id + " -> " + msg->child_frame_id + ", configured " +
              config_.odom_frame + " -> " + config_.base_frame);
     }
-    const geometry_msgs::Pose& p = msg->pose.pose;
-    const double yaw = 2.0 * std::atan2(p.orientation.z, p.orientation.w);
-    if (!localizer_->onOdometry(mrpt::math::TPose2D(p.position.x, p.position.y, yaw),
-                                msg->header.stamp.toSec())) {
+    if (!localizer_->onOdometry(toPose2D(msg->pose.pose), msg->header.stamp.toSec())) {
       ++odometry_out_of_order_;
       return;
     }
@@ -141,15 +136,10 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
            config_.map_frame);
       return;
     }
-    const geometry_msgs::Pose& p = msg->pose.pose;
-    const auto& c = msg->pose.covariance;
-    Eigen::Matrix3d cov;
-    cov << c[0], c[1], c[5], c[6], c[7], c[11], c[30], c[31], c[35];
+    const mrpt::math::TPose2D p = toPose2D(msg->pose.pose);
     try {
-      localizer_->reset(mrpt::math::TPose2D(p.position.x, p.position.y,
-                                            2.0 * std::atan2(p.orientation.z, p.orientation.w)),
-                        cov);
-      NODELET_INFO("pose reset to (%.2f, %.2f) by initialpose", p.position.x, p.position.y);
+      localizer_->reset(p, xyYawCovariance(msg->pose.covariance));
+      NODELET_INFO("pose reset to (%.2f, %.2f) by initialpose", p.x, p.y);
     } catch (const std::invalid_argument& e) {
       warn(std::string("initialpose ignored: ") + e.what());
     }

@@ -26,6 +26,7 @@
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/ros/conversions.h"
+#include "rfid_stereo_nav/ros/inventory_conversions.h"
 #include "rfid_stereo_nav/ros/navigation_conversions.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 
@@ -96,11 +97,7 @@ class NavigatorNodelet : public nodelet::Nodelet
   // All callbacks run on this nodelet's single-threaded queue (getNodeHandle()): no locks.
   void onInventory(const RfidInventory::ConstPtr& msg)
   {
-    for (const RfidReading& r : msg->readings) {
-      core::TagDescription d;
-      if (!r.memory.empty() && core::decodeTagMemory(r.memory, d) == core::TagMemoryStatus::kOk)
-        descriptions_[r.tag_id] = d;
-    }
+    for (const auto& [id, d] : describedTags(*msg)) descriptions_[id] = d;
   }
 
   void onEstimates(const TagEstimateArray::ConstPtr& msg)

@@ -19,6 +19,7 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/perception/perception_config.h"
 #include "rfid_stereo_nav/ros/conversions.h"
+#include "rfid_stereo_nav/ros/inventory_conversions.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 #include "rfid_stereo_nav/ros/perception_conversions.h"
 #include "rfid_stereo_nav/ros/sim_conversions.h"
@@ -91,12 +92,7 @@ class PerceptionNodelet : public nodelet::Nodelet
   void onInventory(const RfidInventory::ConstPtr& msg)
   {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
-    for (const RfidReading& r : msg->readings) {
-      core::TagDescription d;
-      if (!r.memory.empty() && core::decodeTagMemory(r.memory, d) == core::TagMemoryStatus::kOk) {
-        descriptions_[r.tag_id] = d;
-      }
-    }
+    for (const auto& [id, d] : describedTags(*msg)) descriptions_[id] = d;
   }
 
   void onEstimates(const TagEstimateArray::ConstPtr& msg)

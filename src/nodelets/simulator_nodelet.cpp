@@ -41,19 +41,6 @@
 namespace rfid_stereo_nav
 {
 
-namespace
-{
-
-/// ROS time of simulated time 0: ROS treats time 0 as "not set".
-constexpr double kEpochS = 1.0;
-
-ros::Time rosTime(double sim_s)
-{
-  return ros::Time(kEpochS + sim_s);
-}
-
-}  // namespace
-
 class SimulatorNodelet : public nodelet::Nodelet
 {
  public:
@@ -163,7 +150,7 @@ class SimulatorNodelet : public nodelet::Nodelet
     if (config_.publish_map_to_odom) {
       static_tf_.sendTransform(toTransform(world_.start_x_m, world_.start_y_m, 0.0,
                                            world_.start_yaw_rad, config_.map_frame,
-                                           config_.odom_frame, rosTime(0.0)));
+                                           config_.odom_frame, simRosTime(0.0)));
     }
     if (config_.camera.rate_hz > 0.0) {
       renderer_ =
@@ -202,28 +189,28 @@ class SimulatorNodelet : public nodelet::Nodelet
   void publishClock(double t_s)
   {
     rosgraph_msgs::Clock c;
-    c.clock = rosTime(t_s);
+    c.clock = simRosTime(t_s);
     clock_pub_.publish(c);
   }
 
   void publishGroundTruth(double t_s)
   {
     const core::SimBaseState s = robot_->baseState();
-    gt_odom_pub_.publish(toGroundTruthOdometry(s, config_.map_frame,
-                                               "ground_truth/" + config_.base_frame, rosTime(t_s)));
+    gt_odom_pub_.publish(toGroundTruthOdometry(
+        s, config_.map_frame, "ground_truth/" + config_.base_frame, simRosTime(t_s)));
     tf_.sendTransform(toTransform(s.pose.x, s.pose.y, 0.0, s.pose.phi, config_.map_frame,
-                                  "ground_truth/" + config_.base_frame, rosTime(t_s)));
+                                  "ground_truth/" + config_.base_frame, simRosTime(t_s)));
   }
 
   void publishObjects(double t_s)
   {
     const GroundTruthObjectArray a =
-        toGroundTruthObjects(world_, t_s, config_.map_frame, rosTime(t_s));
+        toGroundTruthObjects(world_, t_s, config_.map_frame, simRosTime(t_s));
     gt_objects_pub_.publish(a);
     if (gt_markers_pub_.getNumSubscribers() > 0) {
       gt_markers_pub_.publish(toWorldMarkers(world_, t_s, robot_->baseState(),
                                              config_.robot_radius_m, config_.map_frame,
-                                             rosTime(t_s)));
+                                             simRosTime(t_s)));
     }
     tf_.sendTransform(toGroundTruthTransforms(a));
   }
@@ -245,7 +232,7 @@ class SimulatorNodelet : public nodelet::Nodelet
     base.translation() = Eigen::Vector3d(job.pose.x, job.pose.y, 0.0);
     base.linear() = Eigen::AngleAxisd(job.pose.phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     renderer_->render(core::buildScene(world_, job.time_s), base * camera_in_base_, frame_);
-    camera_pub_->publish(frame_, rosTime(job.time_s));
+    camera_pub_->publish(frame_, simRosTime(job.time_s));
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& s)

@@ -191,6 +191,21 @@ geometry_msgs::PoseWithCovariance::_covariance_type planarCovariance(const std::
   return out;
 }
 
+mrpt::math::TPose2D toPose2D(const geometry_msgs::Pose& pose)
+{
+  const geometry_msgs::Quaternion& q = pose.orientation;
+  return mrpt::math::TPose2D(
+      pose.position.x, pose.position.y,
+      std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z)));
+}
+
+Eigen::Matrix3d xyYawCovariance(const geometry_msgs::PoseWithCovariance::_covariance_type& c)
+{
+  Eigen::Matrix3d out;
+  out << c[0], c[1], c[5], c[6], c[7], c[11], c[30], c[31], c[35];
+  return out;
+}
+
 geometry_msgs::PoseWithCovariance toPoseWithCovariance(const mrpt::math::TPose2D& pose,
                                                        const Eigen::Matrix3d& c)
 {

@@ -94,4 +94,15 @@ RfidInventory toMsg(const core::RfidCycle& cycle, const std::string& frame_id,
   return m;
 }
 
+std::map<std::string, core::TagDescription> describedTags(const RfidInventory& msg)
+{
+  std::map<std::string, core::TagDescription> out;
+  for (const RfidReading& r : msg.readings) {
+    core::TagDescription d;
+    if (!r.memory.empty() && core::decodeTagMemory(r.memory, d) == core::TagMemoryStatus::kOk)
+      out[r.tag_id] = d;
+  }
+  return out;
+}
+
 }  // namespace rfid_stereo_nav

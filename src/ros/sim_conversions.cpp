@@ -63,7 +63,7 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
   int id = 0;
   for (const core::WorldWall& w : world.walls) {
     Marker m = makeMarker("ground_truth walls", id++, Marker::CUBE, map_frame, stamp, 0.75f, 0.72f,
-                      0.68f, 0.9f);
+                          0.68f, 0.9f);
     const double dx = w.to.x_m - w.from.x_m, dy = w.to.y_m - w.from.y_m;
     m.pose =
         toPoseMsg(0.5 * (w.from.x_m + w.to.x_m), 0.5 * (w.from.y_m + w.to.y_m), std::atan2(dy, dx));
@@ -76,7 +76,7 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
   for (const core::WorldObstacle& o : world.obstacles) {
     const bool chair = o.description.object_class == core::ObjectClass::kChair;
     Marker m = makeMarker("ground_truth obstacles", id++, Marker::CUBE, map_frame, stamp,
-                      chair ? 0.85f : 0.6f, chair ? 0.35f : 0.45f, chair ? 0.25f : 0.25f, 0.8f);
+                          chair ? 0.85f : 0.6f, chair ? 0.35f : 0.45f, chair ? 0.25f : 0.25f, 0.8f);
     m.pose = toPoseMsg(o.x_m, o.y_m, o.yaw_rad);
     m.pose.position.z = 0.5 * o.description.height_m;
     m.scale.x = o.description.footprint_length_m;
@@ -85,8 +85,8 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
     a.markers.push_back(m);
   }
   for (const core::WorldPerson& p : world.people) {
-    Marker m = makeMarker("ground_truth people", id++, Marker::CYLINDER, map_frame, stamp, 0.3f, 0.6f,
-                      0.95f, 0.8f);
+    Marker m = makeMarker("ground_truth people", id++, Marker::CYLINDER, map_frame, stamp, 0.3f,
+                          0.6f, 0.95f, 0.8f);
     const core::Point2 at = core::personPosition(p, time_s);
     m.pose = toPoseMsg(at.x_m, at.y_m, 0.0);
     m.pose.position.z = 0.5 * p.height_m;
@@ -96,15 +96,15 @@ visualization_msgs::MarkerArray toWorldMarkers(const core::World& world, double 
   }
   for (const core::WorldLandmarkTag& l : world.landmarks) {
     Marker m = makeMarker("ground_truth landmark tags", id++, Marker::CUBE, map_frame, stamp, 0.1f,
-                      0.1f, 0.1f);
+                          0.1f, 0.1f);
     m.pose = toPoseMsg(l.x_m, l.y_m, l.facing_rad);
     m.pose.position.z = l.z_m;
     m.scale.x = 0.08;
     m.scale.y = m.scale.z = core::kTagSquareM;
     a.markers.push_back(m);
   }
-  Marker disc = makeMarker("ground_truth robot", id++, Marker::CYLINDER, map_frame, stamp, 0.95f, 0.85f,
-                       0.2f, 0.5f);
+  Marker disc = makeMarker("ground_truth robot", id++, Marker::CYLINDER, map_frame, stamp, 0.95f,
+                           0.85f, 0.2f, 0.5f);
   disc.pose = toPoseMsg(robot.pose.x, robot.pose.y, robot.pose.phi);
   disc.pose.position.z = 0.05;
   disc.scale.x = disc.scale.y = 2.0 * robot_radius_m;
@@ -192,6 +192,11 @@ Eigen::Isometry3d toIsometry(const geometry_msgs::Transform& t)
                    .normalized()
                    .toRotationMatrix();
   return m;
+}
+
+ros::Time simRosTime(double sim_s)
+{
+  return ros::Time(1.0 + sim_s);
 }
 
 }  // namespace rfid_stereo_nav

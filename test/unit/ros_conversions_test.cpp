@@ -153,3 +153,49 @@ TEST(InventoryConversions, AntennaPosesComeFromTfAndMissingOnesAreReported)
   EXPECT_EQ(back.readings.size(), 1u);
   EXPECT_EQ(back.antennas.size(), 2u);
 }
+
+TEST(RosConversions, PlanarPosesAndCovariancesRoundTrip)
+{
+  // A yaw past +-90 deg, where a sign slip in the quaternion formula would show.
+  const geometry_msgs::Pose msg = toPoseMsg(1.5, -2.0, 2.5);
+  const TPose2D p = toPose2D(msg);
+  EXPECT_DOUBLE_EQ(p.x, 1.5);
+  EXPECT_DOUBLE_EQ(p.y, -2.0);
+  EXPECT_NEAR(p.phi, 2.5, 1e-12);
+  // From tf2's own quaternion, about z only.
+  geometry_msgs::Pose q;
+  tf2::Quaternion t;
+  t.setRPY(0.0, 0.0, -3.0);
+  q.orientation.x = t.x();
+  q.orientation.y = t.y();
+  q.orientation.z = t.z();
+  q.orientation.w = t.w();
+  EXPECT_NEAR(toPose2D(q).phi, -3.0, 1e-12);
+
+  Eigen::Matrix3d c;
+  c << 0.04, 0.01, 0.002, 0.01, 0.09, -0.003, 0.002, -0.003, 0.01;
+  const geometry_msgs::PoseWithCovariance w = toPoseWithCovariance(p, c);
+  EXPECT_TRUE(xyYawCovariance(w.covariance).isApprox(c, 1e-15));
+  EXPECT_DOUBLE_EQ(w.covariance[14], 1e6);  // z: not observed
+}
+
+TEST(InventoryConversions, DescribedTagsAreThoseWhoseMemoryDecodes)
+{
+  core::TagDescription chair;
+  chair.kind = core::TagKind::kObstacle;
+  chair.radius_m = 0.32;
+  const auto bytes = core::encodeTagMemory(chair);
+  RfidInventory msg;
+  RfidReading good, unread, broken;
+  good.tag_id = "20000001";
+  good.memory.assign(bytes.begin(), bytes.end());
+  unread.tag_id = "20000002";  // read without its memory this cycle
+  broken.tag_id = "20000003";
+  broken.memory.assign(bytes.begin(), bytes.end());
+  broken.memory[5] ^= 0xFF;  // fails the memory's CRC
+  msg.readings = {good, unread, broken};
+  const auto described = describedTags(msg);
+  ASSERT_EQ(described.size(), 1u);
+  ASSERT_EQ(described.count("20000001"), 1u);
+  EXPECT_NEAR(described.at("20000001").radius_m, 0.32, 0.01);
+}

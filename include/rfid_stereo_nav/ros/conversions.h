@@ -46,6 +46,12 @@ std::string rosNameForTag(const std::string& tag_id);
 /// The planar pose (x, y, yaw) of a 3-D transform [m, rad].
 mrpt::math::TPose2D toPose2D(const geometry_msgs::Transform& transform);
 
+/// The planar pose (x, y, yaw about z) of a 3-D pose [m, rad].
+mrpt::math::TPose2D toPose2D(const geometry_msgs::Pose& pose);
+
+/// The 3x3 covariance over (x, y, yaw) of a 6x6 one (x, y, z, roll, pitch, yaw), row-major.
+Eigen::Matrix3d xyYawCovariance(const geometry_msgs::PoseWithCovariance::_covariance_type& c);
+
 /// A planar pose as a 3-D pose (z = 0, rotation about z by @p yaw_rad) [m, rad].
 geometry_msgs::Pose toPoseMsg(double x_m, double y_m, double yaw_rad);
 

@@ -2,11 +2,13 @@
 #pragma once
 
 #include "rfid_stereo_nav/core/drivers/rfid_reader.h"
+#include "rfid_stereo_nav/core/drivers/tag_memory.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <tf2/buffer_core.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,5 +41,9 @@ RfidInventory toMsg(const core::InventoryCycle& cycle, const std::string& frame_
 /// The message of a cycle the reader driver ran, stamped @p stamp (the end of the cycle).
 RfidInventory toMsg(const core::RfidCycle& cycle, const std::string& frame_id,
                     const ros::Time& stamp);
+
+/// The descriptions of the tags whose memory @p msg holds and that decode, by tag id (a tag
+/// read without its memory, or with memory that does not decode, is left out).
+std::map<std::string, core::TagDescription> describedTags(const RfidInventory& msg);
 
 }  // namespace rfid_stereo_nav

@@ -45,6 +45,10 @@ geometry_msgs::TransformStamped toTransform(double x_m, double y_m, double z_m, 
                                             const std::string& parent, const std::string& child,
                                             const ros::Time& stamp);
 
+/// The ROS time of simulated time @p sim_s [s]: simulated time 0 is ROS time 1 s, for ROS
+/// takes time 0 for "not set".
+ros::Time simRosTime(double sim_s);
+
 /**
  * CameraInfo of one camera of the stereo pair (ideal, already rectified geometry; D holds the
  * lenses' k1, k2 as plumb_bob). The right camera's P carries Tx = -fx * baseline, as
