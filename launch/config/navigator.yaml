@@ -8,6 +8,7 @@ pose_timeout_s: 1.0         # stop when the map -> base_link pose is older than 
 obstacle_timeout_s: 30.0    # an obstacle not re-estimated for this long is forgotten [s]
 person_timeout_s: 8.0       # a person is predicted on from their last sighting this long [s]
 person_error_growth_mps: 0.15 # ... their position error growing this fast (they may turn) [m/s]
+person_prediction_s: 3.0    # ... moved on at their velocity this long at most, never into a wall [s]
 max_blocked_s: 30.0         # abort when no safe route exists this long (stopped meanwhile) [s]
 max_obstacle_area_m2: 2.0   # obstacles with a larger 90% credible region are not yet avoided [m^2]
 frame: map

@@ -6,7 +6,8 @@
 //                   [--no-landmarks]
 // DIR is the package's source folder (maps/ and launch/config/ are read from it). --out-dir
 // writes per seed track_<seed>.csv (time, truth, estimate, odometry), fixes_<seed>.csv and
-// plans_<seed>.csv (every local route planned) for scripts/plot_navigation.py.
+// plans_<seed>.csv (every local route planned) for scripts/plot_navigation.py, and
+// contacts_<seed>.csv (each collision or strike as it began, with what the robot believed).
 
 #include "rfid_stereo_nav/core/common/json.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
@@ -89,6 +90,16 @@ void writeCsv(const std::string& dir, std::uint64_t seed, const NavigationTrialR
           << f.least_squares.y << ',' << f.least_squares.phi << ',' << f.closed_form_ok << ','
           << f.closed_form.x << ',' << f.closed_form.y << ',' << f.closed_form.phi << ','
           << f.accepted << '\n';
+  }
+  std::ofstream contacts(dir + "/contacts_" + s + ".csv");
+  contacts << "time_s,thing,struck,robot_x,robot_y,robot_yaw,robot_mps,thing_x,thing_y,known,"
+              "known_x,known_y,known_radius,known_vx,known_vy,decision\n";
+  for (const ContactEvent& c : r.contacts) {
+    contacts << c.time_s << ',' << c.thing_id << ',' << c.struck << ',' << c.robot.x << ','
+             << c.robot.y << ',' << c.robot.phi << ',' << c.linear_mps << ',' << c.thing_x_m << ','
+             << c.thing_y_m << ',' << c.known << ',' << c.known_x_m << ',' << c.known_y_m << ','
+             << c.known_radius_m << ',' << c.known_vx_mps << ',' << c.known_vy_mps << ",\""
+             << c.decision << "\"\n";
   }
   std::ofstream plans(dir + "/plans_" + s + ".csv");
   plans << "plan,x,y\n";

@@ -84,6 +84,37 @@ TEST(AvoidanceSupervisor, AvoidsNarrowPosteriorsStereoFirstAndWalkersWhereTheyWi
   EXPECT_FALSE(walkerAt(2.5 + c.person_timeout_s + 0.1)) << "forgotten";
 }
 
+TEST(AvoidanceSupervisor, AWalkerIsPredictedOnForALimitedTimeAndNeverIntoAWall)
+{
+  Fixture f;
+  AvoidanceSupervisor& s = *f.supervisor;
+  const NavigatorConfig c = testConfig();
+  const auto walker = [&](const std::string& id, double t) {
+    for (const CircularObstacle& o : s.obstacles(t))
+      if (o.id == id) return std::optional<CircularObstacle>(o);
+    return std::optional<CircularObstacle>();
+  };
+  // Towards the corridor's end wall (x 16) at 0.6 m/s, last seen at 13.0 m at t = 1.
+  ASSERT_TRUE(s.onPersonSeen("ahead", at(12.4, 0.0, 0.05), 0.25, 0.0));
+  ASSERT_TRUE(s.onPersonSeen("ahead", at(13.0, 0.0, 0.05), 0.25, 1.0));
+  EXPECT_NEAR(walker("ahead", 2.0)->x_m, 13.6, 1e-9) << "moved on while recently seen";
+  const double far = 1.0 + c.person_prediction_s;
+  EXPECT_NEAR(walker("ahead", far + 2.0)->x_m, 13.0 + 0.6 * c.person_prediction_s, 1e-9)
+      << "not moved on beyond person_prediction_s";
+  EXPECT_NEAR(walker("ahead", far + 2.0)->position_error_m,
+              0.1 + c.person_error_growth_mps * (far + 1.0), 1e-9)
+      << "but less and less certain";
+  // Towards the right wall (y -1.165) at 0.5 m/s: held half a body's depth before it.
+  ASSERT_TRUE(s.onPersonSeen("across", at(5.0, -0.2, 0.05), 0.25, 0.0));
+  ASSERT_TRUE(s.onPersonSeen("across", at(5.0, -0.7, 0.05), 0.25, 1.0));
+  const double y = walker("across", 1.0 + c.person_prediction_s)->y_m;
+  EXPECT_GE(y, -1.165 + AvoidanceSupervisor::kMinPersonWallClearanceM - 1e-9);
+  EXPECT_LT(y, -1.165 + AvoidanceSupervisor::kMinPersonWallClearanceM + 0.06);
+  // A "person" with their centre against a wall is something on it: not taken for them.
+  EXPECT_FALSE(s.onPersonSeen("ahead", at(13.5, 1.10, 0.05), 0.25, 1.2));
+  EXPECT_NEAR(walker("ahead", 1.2)->y_m, 0.0, 1e-9) << "the track is kept";
+}
+
 TEST(AvoidanceSupervisor, AWalkersVelocityComesFromTheirRecentTrackNotOneJitteryPair)
 {
   Fixture f;

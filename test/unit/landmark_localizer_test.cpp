@@ -224,6 +224,30 @@ TEST(LandmarkLocalizer, CarriesRecentMarkersForwardToCompleteTheClosedFormsFourT
   }
 }
 
+TEST(LandmarkLocalizer, ForgetsRememberedMarkersWhenTheClockGoesBack)
+{
+  Camera camera;
+  // As above, but the second frame is stamped before the first (a bag played again): the
+  // first frame's markers are not carried into it, so its pair alone makes no closed form.
+  const mrpt::math::TPose2D first(5.0, 0.2, 0.25), second(5.5, -0.2, -0.25);
+  const mrpt::math::TPose2D odom_first(1.0, 2.0, 0.5);
+  const mrpt::math::TPose2D odom_second =
+      composePose(odom_first, composePose(inversePose(first), second));
+  LandmarkLocalizer loc(LandmarkLocalizerParams{}, first, covariance(0.05, 0.02));
+  readNodes(loc, {"C"}, 10.0);
+  StereoFrame f = camera.at(first);
+  ASSERT_GE(loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, odom_first, 10.0)
+                .measured.observations.size(),
+            2u);
+  readNodes(loc, {"C"}, 8.75);
+  f = camera.at(second);
+  const LandmarkFix b =
+      loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, odom_second, 8.75);
+  ASSERT_GE(b.measured.observations.size(), 2u);
+  ASSERT_LT(b.measured.observations.size(), 4u);
+  EXPECT_FALSE(b.closed_form.has_value()) << "carried " << b.closed_form_carried;
+}
+
 TEST(LandmarkLocalizer, AFarFixIsRejectedByTheGate)
 {
   Camera camera;

@@ -210,15 +210,16 @@ class Trial
   {
     const bool landmarks = p_.use_landmarks && !localizer_.expectedMarkers(t).empty();
     std::vector<TrackedTag> tags;
+    const mrpt::math::TPose2D me = localizer_.pose();
     for (const TagEstimate& e : estimates_) {
       if (!e.has_description || e.state == TagState::kLost) continue;
       const TagKind k = e.description.kind;
       if (k == TagKind::kPerson) {
         // A walker's grid lags behind them: while their tag is being read, search ahead.
-        const mrpt::math::TPose2D me = localizer_.pose();
-        if (t - e.last_seen_s <= perception_.person_search.recent_s)
+        if (t - e.last_seen_s <= perception_.person_search.recent_s) {
           tags.push_back(
               searchAhead(e.tag_id, e.description, me.x, me.y, me.phi, perception_.person_search));
+        }
         continue;
       }
       if (k != TagKind::kObstacle) continue;
@@ -285,6 +286,8 @@ class Trial
   bool plan(double t)
   {
     const AvoidanceDecision d = supervisor_->decide(navigator_, localizer_.pose(), t);
+    last_decision_ = actionName(d.action) + (d.yielding ? " (yielding)" : "") +
+                     (d.why.empty() ? "" : ": " + d.why);
     if (d.yielding && !was_yielding_) ++result_.yields;
     was_yielding_ = d.yielding;
     const AvoidanceStep s = executor_.apply(d, navigator_, localizer_.pose(), t);
@@ -347,13 +350,67 @@ class Trial
     }
     const bool overlap = std::min(wall, thing) < sim_.robot_radius_m;
     if (overlap && !was_in_collision) {
-      if (struckByPerson(thing_id, wall, thing, t)) {
+      const bool struck = struckByPerson(thing_id, wall, thing, t);
+      if (struck) {
         ++result_.struck_by_people;
       } else {
         ++result_.collisions;
       }
+      result_.contacts.push_back(contact(wall < thing ? "wall" : thing_id, struck, t));
     }
     return overlap;
+  }
+
+  static std::string actionName(AvoidanceDecision::Action a)
+  {
+    switch (a) {
+      case AvoidanceDecision::kKeep:
+        return "keep";
+      case AvoidanceDecision::kDetour:
+        return "detour";
+      case AvoidanceDecision::kBackToRoute:
+        return "back to route";
+      case AvoidanceDecision::kStop:
+        return "stop";
+    }
+    return "?";
+  }
+
+  /// The record of a contact with @p thing_id beginning at @p t: the truth, and what the
+  /// avoidance believed of the thing then.
+  ContactEvent contact(const std::string& thing_id, bool struck, double t) const
+  {
+    ContactEvent c;
+    c.time_s = t;
+    c.thing_id = thing_id;
+    c.struck = struck;
+    c.robot = base_.state().pose;
+    c.linear_mps = base_.state().linear_mps;
+    c.decision = last_decision_;
+    std::string tag_id;
+    for (const WorldObstacle& o : world_.obstacles) {
+      if (o.id != thing_id) continue;
+      tag_id = o.tag_id;
+      c.thing_x_m = o.x_m;
+      c.thing_y_m = o.y_m;
+    }
+    for (const WorldPerson& person : world_.people) {
+      if (person.id != thing_id) continue;
+      tag_id = person.tag_id;
+      const Point2 q = personPosition(person, t);
+      c.thing_x_m = q.x_m;
+      c.thing_y_m = q.y_m;
+    }
+    for (const CircularObstacle& o : supervisor_->obstacles(t)) {
+      if (tag_id.empty() || o.id != tag_id) continue;
+      c.known = true;
+      c.known_x_m = o.x_m;
+      c.known_y_m = o.y_m;
+      c.known_radius_m = o.avoidanceRadius();
+      c.known_vx_mps = o.vx_mps;
+      c.known_vy_mps = o.vy_mps;
+    }
+    return c;
   }
 
   NavigationTrialParams p_;
@@ -378,6 +435,7 @@ class Trial
   AvoidanceExecutor executor_{nav_config_.max_blocked_s,
                               nav_config_.route.tracker.max_angular_radps};
   std::map<std::string, std::vector<std::uint8_t>> memories_;
+  std::string last_decision_;
   std::map<std::string, TagDescription> descriptions_;
   std::vector<TagEstimate> estimates_;
   std::string last_block_;  // why the last plan failed

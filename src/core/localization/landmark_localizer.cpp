@@ -139,7 +139,7 @@ void LandmarkLocalizer::closedForm(const LandmarkMeasurements& measured, const C
         std::any_of(measured.observations.begin(), measured.observations.end(),
                     [&](const LandmarkObservation& o) { return o.tag_id == it->first; });
     const double age = stamp_s - it->second.stamp_s;
-    if (!(age <= params_.closed_form_memory_s)) {
+    if (!(age >= 0.0 && age <= params_.closed_form_memory_s)) {
       it = seen_.erase(it);  // too old (or from a clock that went back)
       continue;
     }

@@ -74,8 +74,9 @@ void AvoidanceSupervisor::onObstacleSeen(const std::string& tag_id, const Positi
 bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const PositionEstimate& e,
                                        double radius_m, double time_s)
 {
-  // Nobody stands inside a wall: what the detector found there is something else.
-  if (wallClearance(e.x_m, e.y_m, strips_) <= 0.0) return false;
+  // Nobody stands inside a wall, or with their centre against it: what the detector found
+  // there is something else.
+  if (wallClearance(e.x_m, e.y_m, strips_) < kMinPersonWallClearanceM) return false;
   Known k{CircularObstacle{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0},
           time_s,
           true,
@@ -122,10 +123,17 @@ std::vector<CircularObstacle> AvoidanceSupervisor::obstacles(double time_s) cons
       continue;
     }
     if (age > config_.person_timeout_s) continue;
-    // Predicted to now, and less certain the longer they are unseen (a walker may turn).
+    // Predicted to now, and less certain the longer they are unseen (a walker may turn);
+    // walked on no longer than person_prediction_s, and only while clear of the walls.
     CircularObstacle now = k.circle;
-    now.x_m += k.circle.vx_mps * age;
-    now.y_m += k.circle.vy_mps * age;
+    const double horizon_s = std::clamp(age, 0.0, config_.person_prediction_s);
+    const int steps = static_cast<int>(std::ceil(horizon_s / 0.1));  // 0.1 s: 6 cm walked
+    for (int i = 1; i <= steps; ++i) {
+      const PathPoint next = k.circle.centreAt(horizon_s * i / steps);
+      if (wallClearance(next.x_m, next.y_m, strips_) < kMinPersonWallClearanceM) break;
+      now.x_m = next.x_m;
+      now.y_m = next.y_m;
+    }
     now.position_error_m += config_.person_error_growth_mps * age;
     out.push_back(now);
   }
@@ -184,13 +192,16 @@ AvoidanceDecision AvoidanceSupervisor::yieldOrStop(const RouteNavigator& navigat
     yield_path_.clear();
     // The local planner drives forward only, on curves no tighter than turning_radius_m; a
     // differential drive can also turn on the spot. Beside a wide circle there may be no
-    // curve from the heading it has, and one from another.
+    // curve from the heading it has, and one from another. Each probe is one plan, with the
+    // standing obstacles at r alone (the least any plan keeps), so that a robot boxed in
+    // spends four planning budgets, not twenty; once turned, the next tick plans with R.
     if (status == LocalPlanResult::kNoRoute) {
+      const std::vector<CircularObstacle> least = withErrorFraction(obstacles, 0.0);
       for (const double turn : kTurnProbesRad) {
         const mrpt::math::TPose2D turned(pose.x, pose.y,
                                          std::remainder(pose.phi + turn, 2.0 * M_PI));
         const MarginPlanResult m = planWithLargestMargin(turned, navigator.remainingRoute(pose),
-                                                         strips_, obstacles, config_.planner);
+                                                         strips_, least, config_.planner, {});
         if (m.plan.status == LocalPlanResult::kPlanned) {
           d.face_yaw_rad = turned.phi;
           d.why = "turning on the spot to " +

@@ -17,6 +17,7 @@ void NavigatorConfig::validate() const
   if (!(obstacle_timeout_s > 0.0)) bad("obstacle_timeout_s must be > 0");
   if (!(person_timeout_s > 0.0)) bad("person_timeout_s must be > 0");
   if (!(person_error_growth_mps >= 0.0)) bad("person_error_growth_mps must be >= 0");
+  if (!(person_prediction_s >= 0.0)) bad("person_prediction_s must be >= 0");
   if (!(max_blocked_s > 0.0)) bad("max_blocked_s must be > 0");
   if (!(yield_range_m >= 0.0)) bad("avoidance.yield_range_m must be >= 0");
   if (!(max_obstacle_area_m2 > 0.0)) bad("max_obstacle_area_m2 must be > 0");
@@ -33,6 +34,7 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
   y.get("obstacle_timeout_s", c.obstacle_timeout_s);
   y.get("person_timeout_s", c.person_timeout_s);
   y.get("person_error_growth_mps", c.person_error_growth_mps);
+  y.get("person_prediction_s", c.person_prediction_s);
   y.get("max_obstacle_area_m2", c.max_obstacle_area_m2);
   y.get("max_blocked_s", c.max_blocked_s);
   y.get("frame", c.frame);

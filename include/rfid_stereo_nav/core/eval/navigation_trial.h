@@ -66,6 +66,24 @@ struct TrackSample
   mrpt::math::TPose2D truth, estimate, odometry;  ///< base_link in the map
 };
 
+/// The start of a contact with a person or obstacle, with what the robot believed then: the
+/// record to find out why it happened.
+struct ContactEvent
+{
+  double time_s = 0.0;
+  std::string thing_id;                     ///< the world's id of what was touched, or "wall"
+  bool struck = false;                      ///< a walker reached the robot (see struck_by_people)
+  mrpt::math::TPose2D robot;                ///< true pose [m, rad, map]
+  double linear_mps = 0.0;                  ///< true forward speed [m/s]
+  double thing_x_m = 0.0, thing_y_m = 0.0;  ///< true centre [m, map]
+  /// What the avoidance knew of it: false when it was not among the obstacles avoided.
+  bool known = false;
+  double known_x_m = 0.0, known_y_m = 0.0;        ///< its predicted centre [m, map]
+  double known_radius_m = 0.0;                    ///< R = r + r_err as avoided [m]
+  double known_vx_mps = 0.0, known_vy_mps = 0.0;  ///< its velocity as predicted [m/s, map]
+  std::string decision;                           ///< the last planning tick's action, and why
+};
+
 struct NavigationTrialResult
 {
   bool success = false;
@@ -86,6 +104,7 @@ struct NavigationTrialResult
   std::vector<LocalizationFix> fixes;
   std::vector<TrackSample> track;
   std::vector<std::vector<PathPoint>> local_plans;  ///< every detour planned
+  std::vector<ContactEvent> contacts;               ///< every collision and strike, as it began
 };
 
 /// Runs one trial with every random process seeded from @p seed. Throws ConfigError for bad

@@ -68,14 +68,16 @@ class AvoidanceSupervisor
   /// An obstacle measured by stereo (fused with its posterior) at @p time_s.
   void onObstacleSeen(const std::string& tag_id, const PositionEstimate& e, double radius_m,
                       double time_s);
-  /// A person seen by stereo at @p time_s (outside the corridors: ignored, returns false);
-  /// their position and velocity are a straight-line fit to their sightings of the last
-  /// kVelocityWindowS (a single sighting's stereo error would make a walking pace of it).
+  /// A person seen by stereo at @p time_s (nearer a wall than kMinPersonWallClearanceM, or
+  /// outside the corridors: ignored, returns false); their position and velocity are a
+  /// straight-line fit to their sightings of the last kVelocityWindowS (a single sighting's
+  /// stereo error would make a walking pace of it).
   bool onPersonSeen(const std::string& tag_id, const PositionEstimate& e, double radius_m,
                     double time_s);
 
   /// What is avoided at @p time_s: obstacles, and people predicted to then (their circle
-  /// growing with the time since they were seen); people unseen for person_timeout_s are not.
+  /// growing with the time since they were seen, moved on for person_prediction_s at most
+  /// and stopped before a wall); people unseen for person_timeout_s are not.
   std::vector<CircularObstacle> obstacles(double time_s) const;
 
   /// One planning tick for @p navigator (following its route or a detour) at @p pose.
@@ -90,6 +92,10 @@ class AvoidanceSupervisor
   static constexpr double kMaxPersonSpeedMps = 1.5;
   /// Sightings of a person this recent make their track [s].
   static constexpr double kVelocityWindowS = 1.5;
+  /// A person's centre is at least this far from a wall (half a body's depth) [m]: what the
+  /// detector places nearer is something on the wall (a landmark's sign), and taken for the
+  /// person's tag it would replace their true track.
+  static constexpr double kMinPersonWallClearanceM = 0.15;
 
  private:
   struct Sighting

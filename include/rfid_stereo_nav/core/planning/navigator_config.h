@@ -29,8 +29,11 @@ struct NavigatorConfig
   /// A walker the robot turned away from (to pass them) is out of the camera's view just
   /// when they come near: they are predicted on at their last velocity for this long [s]...
   double person_timeout_s = 8.0;
-  /// ... their position error growing this fast meanwhile (a walker may turn) [m/s].
+  /// ... their position error growing this fast meanwhile (a walker may turn) [m/s]...
   double person_error_growth_mps = 0.15;
+  /// ... but moved on at that velocity for no longer than this, and never into a wall: a
+  /// corridor's walker turns back before its end, and 8 s at a walking pace is 5 m [s].
+  double person_prediction_s = 3.0;
   /// An obstacle whose 90 % credible region is larger than this is not localized yet (its
   /// first reads say only that it is near) and is not planned around [m^2].
   double max_obstacle_area_m2 = 2.0;
