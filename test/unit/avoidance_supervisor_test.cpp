@@ -143,6 +143,10 @@ TEST(AvoidanceSupervisor, AWalkersVelocityComesFromTheirRecentTrackNotOneJittery
 TEST(AvoidanceSupervisor, KeepsAClearRouteAndDetoursRoundAChair)
 {
   Fixture f;
+  EXPECT_STREQ(toString(AvoidanceDecision::kKeep), "keep");
+  EXPECT_STREQ(toString(AvoidanceDecision::kDetour), "detour");
+  EXPECT_STREQ(toString(AvoidanceDecision::kBackToRoute), "back to route");
+  EXPECT_STREQ(toString(AvoidanceDecision::kStop), "stop");
   EXPECT_EQ(f.supervisor->decide(f.navigator, f.start, 0.0).action, AvoidanceDecision::kKeep);
   f.supervisor->onObstacleSeen("chair", at(3.0, 0.0, 0.02), 0.32, 0.0);
   const AvoidanceDecision d = f.supervisor->decide(f.navigator, f.start, 0.0);

@@ -216,10 +216,9 @@ class Trial
       const TagKind k = e.description.kind;
       if (k == TagKind::kPerson) {
         // A walker's grid lags behind them: while their tag is being read, search ahead.
-        if (t - e.last_seen_s <= perception_.person_search.recent_s) {
+        if (t - e.last_seen_s <= perception_.person_search.recent_s)
           tags.push_back(
               searchAhead(e.tag_id, e.description, me.x, me.y, me.phi, perception_.person_search));
-        }
         continue;
       }
       if (k != TagKind::kObstacle) continue;
@@ -286,8 +285,9 @@ class Trial
   bool plan(double t)
   {
     const AvoidanceDecision d = supervisor_->decide(navigator_, localizer_.pose(), t);
-    last_decision_ = actionName(d.action) + (d.yielding ? " (yielding)" : "") +
-                     (d.why.empty() ? "" : ": " + d.why);
+    last_action_ = d.action;
+    last_yielding_ = d.yielding;
+    last_why_ = d.why;
     if (d.yielding && !was_yielding_) ++result_.yields;
     was_yielding_ = d.yielding;
     const AvoidanceStep s = executor_.apply(d, navigator_, localizer_.pose(), t);
@@ -361,21 +361,6 @@ class Trial
     return overlap;
   }
 
-  static std::string actionName(AvoidanceDecision::Action a)
-  {
-    switch (a) {
-      case AvoidanceDecision::kKeep:
-        return "keep";
-      case AvoidanceDecision::kDetour:
-        return "detour";
-      case AvoidanceDecision::kBackToRoute:
-        return "back to route";
-      case AvoidanceDecision::kStop:
-        return "stop";
-    }
-    return "?";
-  }
-
   /// The record of a contact with @p thing_id beginning at @p t: the truth, and what the
   /// avoidance believed of the thing then.
   ContactEvent contact(const std::string& thing_id, bool struck, double t) const
@@ -386,7 +371,8 @@ class Trial
     c.struck = struck;
     c.robot = base_.state().pose;
     c.linear_mps = base_.state().linear_mps;
-    c.decision = last_decision_;
+    c.decision = std::string(toString(last_action_)) + (last_yielding_ ? " (yielding)" : "") +
+                 (last_why_.empty() ? "" : ": " + last_why_);
     std::string tag_id;
     for (const WorldObstacle& o : world_.obstacles) {
       if (o.id != thing_id) continue;
@@ -435,10 +421,13 @@ class Trial
   AvoidanceExecutor executor_{nav_config_.max_blocked_s,
                               nav_config_.route.tracker.max_angular_radps};
   std::map<std::string, std::vector<std::uint8_t>> memories_;
-  std::string last_decision_;
   std::map<std::string, TagDescription> descriptions_;
   std::vector<TagEstimate> estimates_;
   std::string last_block_;  // why the last plan failed
+  // The last planning tick's decision, for the contact records.
+  AvoidanceDecision::Action last_action_ = AvoidanceDecision::kKeep;
+  bool last_yielding_ = false;
+  std::string last_why_;
   bool was_yielding_ = false;
   NavigationTrialResult result_;
 };

@@ -16,6 +16,21 @@ double radiusError(const PositionEstimate& e)
   return 2.0 * std::sqrt(std::max(0.0, largest));
 }
 
+const char* toString(AvoidanceDecision::Action action)
+{
+  switch (action) {
+    case AvoidanceDecision::kKeep:
+      return "keep";
+    case AvoidanceDecision::kDetour:
+      return "detour";
+    case AvoidanceDecision::kBackToRoute:
+      return "back to route";
+    case AvoidanceDecision::kStop:
+      return "stop";
+  }
+  return "?";
+}
+
 std::vector<CircularObstacle> withErrorFraction(std::vector<CircularObstacle> obstacles,
                                                 double fraction)
 {

@@ -52,6 +52,9 @@ struct AvoidanceDecision
   std::string why;
 };
 
+/// "keep", "detour", "back to route", "stop".
+const char* toString(AvoidanceDecision::Action action);
+
 class AvoidanceSupervisor
 {
  public:
