@@ -91,10 +91,16 @@ class NavigationSim(unittest.TestCase):
                         'estimate (%.2f, %.2f), truth (%.2f, %.2f)' % (e.x, e.y, p.x, p.y))
 
     def test_3_cancel_stops_the_robot(self):
+        start_x = self.truth.pose.pose.position.x
         self.client.send_goal(GoToNodeGoal(node_id='F'))
-        rospy.sleep(4.0)
-        moving = math.hypot(self.truth.twist.twist.linear.x, self.truth.twist.twist.linear.y)
-        self.assertGreater(moving, 0.1, 'not moving towards F')
+        # Progress, not a speed sampled at one instant: the robot may be turning on the spot or
+        # making way at that instant, and a loaded machine slows the first plan.
+        deadline = rospy.Time.now() + rospy.Duration(20.0)
+        while self.truth.pose.pose.position.x < start_x + 0.3 and \
+                rospy.Time.now() < deadline and not rospy.is_shutdown():
+            rospy.sleep(0.1)
+        self.assertGreater(self.truth.pose.pose.position.x, start_x + 0.3,
+                           'not moving towards F')
         # On past B, node B's and C's markers come into view: the landmark localizer has fixed
         # the pose from them by x 6.
         deadline = rospy.Time.now() + rospy.Duration(20.0)
