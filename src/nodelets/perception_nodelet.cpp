@@ -105,32 +105,27 @@ class PerceptionNodelet : public nodelet::Nodelet
     updateSubscription();
   }
 
-  /// The tags worth looking for now: obstacles and people, not lost, state high enough, with
-  /// a description from their memory; people read lately ahead of the robot at @p base (map),
-  /// when given, for their static posterior lags a walker.
+  /// The tags worth looking for now (core::tagsToLookFor): obstacles and people, not lost,
+  /// state high enough, with a description from their memory; people read lately searched
+  /// ahead of the robot at @p base (map), when given.
   std::vector<core::TrackedTag> trackedTagsLocked(
       const std::optional<mrpt::math::TPose2D>& base = std::nullopt) const
   {
-    std::vector<core::TrackedTag> tags;
     if (!estimates_ ||
         (ros::Time::now() - estimates_received_).toSec() > config_.max_estimate_age_s)
-      return tags;
+      return {};
+    std::vector<core::KnownTag> known;
+    const ros::Time now = ros::Time::now();
     for (const TagEstimate& e : estimates_->estimates) {
-      const bool wanted =
-          e.kind == TagEstimate::KIND_OBSTACLE || e.kind == TagEstimate::KIND_PERSON;
       const auto d = descriptions_.find(e.tag_id);
-      if (!wanted || e.state == TagEstimate::STATE_LOST || e.state < config_.min_tag_state ||
+      if (e.state == TagEstimate::STATE_LOST || e.state < config_.min_tag_state ||
           d == descriptions_.end())
         continue;
-      const core::SearchRegionParams& ahead = config_.person_search;
-      if (base && e.kind == TagEstimate::KIND_PERSON &&
-          (ros::Time::now() - e.last_seen).toSec() <= ahead.recent_s) {
-        tags.push_back(core::searchAhead(e.tag_id, d->second, base->x, base->y, base->phi, ahead));
-      } else {
-        tags.push_back(toTrackedTag(e, d->second));
-      }
+      known.push_back(toKnownTag(e, d->second, now));
     }
-    return tags;
+    std::optional<core::BaseInMap> at;
+    if (base) at = core::BaseInMap{base->x, base->y, base->phi};
+    return core::tagsToLookFor(known, at, config_.person_search);
   }
 
   // Lazy: the camera's 9 MB/s are only taken while there is something to look for and

@@ -148,16 +148,18 @@ void StereoRectifier::rectify(cv::Mat& left, cv::Mat& right) const
   right = r;
 }
 
-core::TrackedTag toTrackedTag(const TagEstimate& e, const core::TagDescription& description)
+core::KnownTag toKnownTag(const TagEstimate& e, const core::TagDescription& description,
+                          const ros::Time& now)
 {
-  core::TrackedTag t;
-  t.tag_id = e.tag_id;
-  t.description = description;
-  t.posterior.mean_m = Eigen::Vector2d(e.pose.pose.position.x, e.pose.pose.position.y);
+  core::KnownTag k;
+  k.tag_id = e.tag_id;
+  k.description = description;
+  k.posterior.mean_m = Eigen::Vector2d(e.pose.pose.position.x, e.pose.pose.position.y);
   const auto& c = e.pose.covariance;
-  t.posterior.cov_m2 << c[0], c[1], c[6], c[7];
-  t.region_area_m2 = e.area90_m2;
-  return t;
+  k.posterior.cov_m2 << c[0], c[1], c[6], c[7];
+  k.area90_m2 = e.area90_m2;
+  k.since_read_s = (now - e.last_seen).toSec();
+  return k;
 }
 
 DetectedObject toMsg(const core::ObstacleDetection& d)

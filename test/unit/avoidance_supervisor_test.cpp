@@ -135,9 +135,30 @@ TEST(AvoidanceSupervisor, AWalkersVelocityComesFromTheirRecentTrackNotOneJittery
   EXPECT_NEAR(w.vx_mps, -0.6, 0.15);
   EXPECT_NEAR(w.vy_mps, 0.09, 0.15);
   EXPECT_NEAR(w.x_m, 12.0 - 0.6 * 2.0, 0.1);
-  // A detection 3 m away 0.2 s later is not the same walker's step: the track starts anew.
+  // A detection 3 m away 0.2 s later is not the same walker's step: someone else the search
+  // held, avoided too, under their own track; the walker's track goes on.
   ASSERT_TRUE(s.onPersonSeen("walker", at(7.0, 0.0, 0.05), 0.25, 2.2));
-  EXPECT_DOUBLE_EQ(s.obstacles(2.2).at(0).vx_mps, 0.0);
+  std::vector<CircularObstacle> o = s.obstacles(2.2);
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_EQ(o[0].id, "walker");
+  EXPECT_NEAR(o[0].vx_mps, -0.6, 0.15);
+  EXPECT_EQ(o[1].id, std::string("walker") + AvoidanceSupervisor::kOtherPersonSuffix);
+  EXPECT_NEAR(o[1].x_m, 7.0, 1e-9);
+  EXPECT_DOUBLE_EQ(o[1].vx_mps, 0.0);
+  // Each sighting continues the track that predicts it: the walker's step, the other's place.
+  ASSERT_TRUE(s.onPersonSeen("walker", at(10.55, -0.2, 0.05), 0.25, 2.4));
+  ASSERT_TRUE(s.onPersonSeen("walker", at(7.02, 0.01, 0.05), 0.25, 2.6));
+  o = s.obstacles(2.6);
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_NEAR(o[0].vx_mps, -0.6, 0.15) << "the walker's track, continued";
+  EXPECT_NEAR(o[1].x_m, 7.0, 0.05) << "the other person's, standing";
+  // Unseen for longer than the hold, the walker may be anywhere: a sighting neither track
+  // reaches restarts the tag's track there.
+  ASSERT_TRUE(s.onPersonSeen("walker", at(1.0, 0.5, 0.05), 0.25, 2.4 + 3.5));
+  o = s.obstacles(5.9);
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_NEAR(o[0].x_m, 1.0, 1e-9);
+  EXPECT_DOUBLE_EQ(o[0].vx_mps, 0.0);
 }
 
 TEST(AvoidanceSupervisor, KeepsAClearRouteAndDetoursRoundAChair)

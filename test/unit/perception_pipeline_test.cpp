@@ -4,14 +4,14 @@
 // without one; regions behind the camera, too large posteriors and views without depth give
 // no detection and say why.
 #include "rfid_stereo_nav/core/perception/perception_pipeline.h"
+#include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/perception/roi_depth.h"
 #include "rfid_stereo_nav/core/perception/search_region.h"
-#include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/sim/camera_mount.h"
 #include "rfid_stereo_nav/core/sim/perception_scenes.h"
 #include "rfid_stereo_nav/core/sim/scene.h"
-#include "rfid_stereo_nav/core/sim/world.h"
 #include "rfid_stereo_nav/core/sim/stereo_renderer.h"
+#include "rfid_stereo_nav/core/sim/world.h"
 
 #include <gtest/gtest.h>
 
@@ -168,8 +168,7 @@ TEST(PerceptionPipeline, FindsAWalkerInTheRegionAheadOnceForTwoPersonTagsReadAtO
     ++found;
     EXPECT_EQ(r.people[0].tag_id, "a");
     EXPECT_EQ(r.tags[1].outcome, TagOutcome::kNoPerson);
-    EXPECT_LT(std::hypot(r.people[0].pose.x_m - s.true_x_m, r.people[0].pose.y_m - s.true_y_m),
-              0.3)
+    EXPECT_LT(std::hypot(r.people[0].pose.x_m - s.true_x_m, r.people[0].pose.y_m - s.true_y_m), 0.3)
         << seed;
   }
   EXPECT_GE(found, 4);
@@ -357,8 +356,42 @@ TEST(PerceptionPipeline, DisparitiesBeyondTheImagesWidthGiveNoDepthNotAThrow)
         << downscale;
     EXPECT_EQ(cv::countNonZero(d.depth_m == d.depth_m), 0) << downscale;  // all NaN
     // A search that fits still gives depth.
-    d = depthInRoi(frame.left, frame.right, cv::Rect(200, 100, 240, 200), pinhole,
-                   cam.baseline_m, DisparityRange{0, 64}, StereoMatcherParams{}, downscale);
+    d = depthInRoi(frame.left, frame.right, cv::Rect(200, 100, 240, 200), pinhole, cam.baseline_m,
+                   DisparityRange{0, 64}, StereoMatcherParams{}, downscale);
     EXPECT_GT(cv::countNonZero(d.depth_m == d.depth_m), 1000) << downscale;
   }
+}
+
+TEST(SearchRegion, ObstaclesAtTheirPosteriorPeopleReadLatelyAheadAndNothingElse)
+{
+  SearchRegionParams p;
+  p.recent_s = 10.0;
+  const auto known = [](const std::string& id, TagKind kind, double since_read_s) {
+    KnownTag k;
+    k.tag_id = id;
+    k.description.kind = kind;
+    k.posterior.mean_m = Eigen::Vector2d(3.0, -0.5);
+    k.posterior.cov_m2 = 0.04 * Eigen::Matrix2d::Identity();
+    k.area90_m2 = 0.75;
+    k.since_read_s = since_read_s;
+    return k;
+  };
+  const std::vector<KnownTag> tags{
+      known("chair", TagKind::kObstacle, 30.0), known("walker", TagKind::kPerson, 2.0),
+      known("gone", TagKind::kPerson, 12.0), known("landmark", TagKind::kLandmark, 0.0)};
+  const BaseInMap base{1.0, 0.0, 0.0};
+  std::vector<TrackedTag> t = tagsToLookFor(tags, base, p);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t[0].tag_id, "chair");
+  EXPECT_FALSE(t[0].search_region);
+  EXPECT_NEAR(t[0].posterior.mean_m.y(), -0.5, 1e-12);
+  EXPECT_NEAR(t[0].region_area_m2, 0.75, 1e-12);
+  EXPECT_EQ(t[1].tag_id, "walker");
+  EXPECT_TRUE(t[1].search_region);
+  EXPECT_NEAR(t[1].posterior.mean_m.x(), 1.0 + 0.5 * (p.near_m + p.far_m), 1e-9);
+  // Without the robot's pose a walker is looked for where their posterior says.
+  t = tagsToLookFor(tags, std::nullopt, p);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_FALSE(t[1].search_region);
+  EXPECT_NEAR(t[1].posterior.mean_m.x(), 3.0, 1e-12);
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "rfid_stereo_nav/core/perception/perception_pipeline.h"
+#include "rfid_stereo_nav/core/perception/search_region.h"
 
 #include <image_geometry/stereo_camera_model.h>
 #include <rfid_stereo_nav/DetectedObjectArray.h>
@@ -65,8 +66,9 @@ class StereoRectifier
   image_geometry::StereoCameraModel model_;
 };
 
-/// What the nodelet knows of a tag from rfid/tag_estimates and the tag's memory.
-core::TrackedTag toTrackedTag(const TagEstimate& estimate, const core::TagDescription& description);
+/// What the nodelet knows of a tag from rfid/tag_estimates and the tag's memory, at @p now.
+core::KnownTag toKnownTag(const TagEstimate& estimate, const core::TagDescription& description,
+                          const ros::Time& now);
 
 /// The message of @p detection, map frame (see msg/DetectedObject.msg for every field).
 DetectedObject toMsg(const core::ObstacleDetection& detection);

@@ -209,28 +209,18 @@ class Trial
   void cameraFrame(double t)
   {
     const bool landmarks = p_.use_landmarks && !localizer_.expectedMarkers(t).empty();
-    std::vector<TrackedTag> tags;
-    const mrpt::math::TPose2D me = localizer_.pose();
+    std::vector<KnownTag> known;
     for (const TagEstimate& e : estimates_) {
       if (!e.has_description || e.state == TagState::kLost) continue;
-      const TagKind k = e.description.kind;
-      if (k == TagKind::kPerson) {
-        // A walker's grid lags behind them: while their tag is being read, search ahead.
-        if (t - e.last_seen_s <= perception_.person_search.recent_s)
-          tags.push_back(
-              searchAhead(e.tag_id, e.description, me.x, me.y, me.phi, perception_.person_search));
-        continue;
-      }
-      if (k != TagKind::kObstacle) continue;
-      TrackedTag tag;
-      tag.tag_id = e.tag_id;
-      tag.description = e.description;
-      tag.posterior.mean_m = Eigen::Vector2d(e.x_m, e.y_m);
-      tag.posterior.cov_m2 << e.posterior.cov_xx_m2, e.posterior.cov_xy_m2, e.posterior.cov_xy_m2,
+      KnownTag k{e.tag_id, e.description, {}, e.posterior.credible_area_m2, t - e.last_seen_s};
+      k.posterior.mean_m = Eigen::Vector2d(e.x_m, e.y_m);
+      k.posterior.cov_m2 << e.posterior.cov_xx_m2, e.posterior.cov_xy_m2, e.posterior.cov_xy_m2,
           e.posterior.cov_yy_m2;
-      tag.region_area_m2 = e.posterior.credible_area_m2;
-      tags.push_back(tag);
+      known.push_back(std::move(k));
     }
+    const mrpt::math::TPose2D me = localizer_.pose();
+    const std::vector<TrackedTag> tags =
+        tagsToLookFor(known, BaseInMap{me.x, me.y, me.phi}, perception_.person_search);
     if (!landmarks && tags.empty()) return;
     const mrpt::math::TPose2D truth = base_.state().pose;
     const Scene scene = buildScene(world_, t);

@@ -15,8 +15,8 @@ void SearchRegionParams::validate() const
   if (!(recent_s > 0.0)) throw ConfigError("search region: recent_s must be > 0");
 }
 
-TrackedTag searchAhead(const std::string& tag_id, const TagDescription& description,
-                       double x_m, double y_m, double yaw_rad, const SearchRegionParams& params)
+TrackedTag searchAhead(const std::string& tag_id, const TagDescription& description, double x_m,
+                       double y_m, double yaw_rad, const SearchRegionParams& params)
 {
   params.validate();
   const Eigen::Vector2d origin(x_m, y_m);
@@ -39,6 +39,34 @@ TrackedTag searchAhead(const std::string& tag_id, const TagDescription& descript
   const Eigen::Vector2d var(length * length / 12.0, 4.0 * w * w / 12.0);
   t.posterior.cov_m2 = axes * var.asDiagonal() * axes.transpose();
   return t;
+}
+
+std::vector<TrackedTag> tagsToLookFor(const std::vector<KnownTag>& tags,
+                                      const std::optional<BaseInMap>& base,
+                                      const SearchRegionParams& params)
+{
+  params.validate();
+  std::vector<TrackedTag> out;
+  for (const KnownTag& k : tags) {
+    const TagKind kind = k.description.kind;
+    if (kind == TagKind::kPerson) {
+      if (!(k.since_read_s <= params.recent_s)) continue;
+      if (base) {
+        out.push_back(
+            searchAhead(k.tag_id, k.description, base->x_m, base->y_m, base->yaw_rad, params));
+        continue;
+      }
+    } else if (kind != TagKind::kObstacle) {
+      continue;
+    }
+    TrackedTag t;
+    t.tag_id = k.tag_id;
+    t.description = k.description;
+    t.posterior = k.posterior;
+    t.region_area_m2 = k.area90_m2;
+    out.push_back(std::move(t));
+  }
+  return out;
 }
 
 }  // namespace rfid_stereo_nav::core

@@ -92,12 +92,13 @@ bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const Position
   // Nobody stands inside a wall, or with their centre against it: what the detector found
   // there is something else.
   if (wallClearance(e.x_m, e.y_m, strips_) < kMinPersonWallClearanceM) return false;
-  Known k{CircularObstacle{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0},
+  const std::string id = trackFor(tag_id, e, time_s);
+  Known k{CircularObstacle{id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0},
           time_s,
           true,
           true,
           {}};
-  const auto last = known_.find(tag_id);
+  const auto last = known_.find(id);
   if (last != known_.end() && last->second.person) {
     for (const Sighting& s : last->second.track) {
       const double dt = time_s - s.t_s;
@@ -124,8 +125,56 @@ bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const Position
       k.circle.y_m = (sy - k.circle.vy_mps * st) / n;
     }
   }
-  known_[tag_id] = std::move(k);
+  known_[id] = std::move(k);
   return true;
+}
+
+std::string AvoidanceSupervisor::trackFor(const std::string& tag_id, const PositionEstimate& e,
+                                          double time_s) const
+{
+  const std::string other = tag_id + kOtherPersonSuffix;
+  // How far the sighting is from where the track predicts its person, if they could have got
+  // there: a walker's pace since the track was last seen, and both positions' errors.
+  const auto reach = [&](const std::string& id) -> std::optional<double> {
+    const auto it = known_.find(id);
+    if (it == known_.end() || !it->second.person) return std::nullopt;
+    const double age = time_s - it->second.seen_s;
+    if (age < 0.0 || age > config_.person_timeout_s) return std::nullopt;
+    const CircularObstacle p = predicted(it->second, time_s);
+    const double distance = std::hypot(e.x_m - p.x_m, e.y_m - p.y_m);
+    if (distance > kGateSpeedMps * age + p.position_error_m + radiusError(e) + kGateMarginM)
+      return std::nullopt;
+    return distance;
+  };
+  const std::optional<double> mine = reach(tag_id), theirs = reach(other);
+  if (mine && (!theirs || *mine <= *theirs)) return tag_id;
+  if (theirs) return other;
+  // Someone the tag's recent track cannot have become: another person the search region
+  // held (a tag reads only that one of them is near). They are avoided as well, under
+  // their own track, and the tag's track goes on being predicted.
+  const auto it = known_.find(tag_id);
+  if (it != known_.end() && it->second.person && time_s - it->second.seen_s >= 0.0 &&
+      time_s - it->second.seen_s <= kTrackHoldS)
+    return other;
+  return tag_id;
+}
+
+CircularObstacle AvoidanceSupervisor::predicted(const Known& k, double time_s) const
+{
+  // Less certain the longer they are unseen (a walker may turn); walked on no longer than
+  // person_prediction_s, and only while clear of the walls.
+  const double age = std::max(0.0, time_s - k.seen_s);
+  CircularObstacle now = k.circle;
+  const double horizon_s = std::min(age, config_.person_prediction_s);
+  const int steps = static_cast<int>(std::ceil(horizon_s / 0.1));  // 0.1 s: 6 cm walked
+  for (int i = 1; i <= steps; ++i) {
+    const PathPoint next = k.circle.centreAt(horizon_s * i / steps);
+    if (wallClearance(next.x_m, next.y_m, strips_) < kMinPersonWallClearanceM) break;
+    now.x_m = next.x_m;
+    now.y_m = next.y_m;
+  }
+  now.position_error_m += config_.person_error_growth_mps * age;
+  return now;
 }
 
 std::vector<CircularObstacle> AvoidanceSupervisor::obstacles(double time_s) const
@@ -137,20 +186,7 @@ std::vector<CircularObstacle> AvoidanceSupervisor::obstacles(double time_s) cons
       if (age <= config_.obstacle_timeout_s) out.push_back(k.circle);
       continue;
     }
-    if (age > config_.person_timeout_s) continue;
-    // Predicted to now, and less certain the longer they are unseen (a walker may turn);
-    // walked on no longer than person_prediction_s, and only while clear of the walls.
-    CircularObstacle now = k.circle;
-    const double horizon_s = std::clamp(age, 0.0, config_.person_prediction_s);
-    const int steps = static_cast<int>(std::ceil(horizon_s / 0.1));  // 0.1 s: 6 cm walked
-    for (int i = 1; i <= steps; ++i) {
-      const PathPoint next = k.circle.centreAt(horizon_s * i / steps);
-      if (wallClearance(next.x_m, next.y_m, strips_) < kMinPersonWallClearanceM) break;
-      now.x_m = next.x_m;
-      now.y_m = next.y_m;
-    }
-    now.position_error_m += config_.person_error_growth_mps * age;
-    out.push_back(now);
+    if (age <= config_.person_timeout_s) out.push_back(predicted(k, time_s));
   }
   return out;
 }

@@ -5,6 +5,10 @@
 
 #include "rfid_stereo_nav/core/perception/perception_pipeline.h"
 
+#include <optional>
+#include <string>
+#include <vector>
+
 namespace rfid_stereo_nav::core
 {
 
@@ -30,7 +34,38 @@ struct SearchRegionParams
  * corners (search_region set), the "posterior" a Gaussian with the rectangle's centre and
  * spread, so that the pipeline's gate takes whoever is in it.
  */
-TrackedTag searchAhead(const std::string& tag_id, const TagDescription& description,
-                       double x_m, double y_m, double yaw_rad, const SearchRegionParams& params);
+TrackedTag searchAhead(const std::string& tag_id, const TagDescription& description, double x_m,
+                       double y_m, double yaw_rad, const SearchRegionParams& params);
+
+/// Where base_link is in the map [m, m, rad] (the perception tier does not use MRPT).
+struct BaseInMap
+{
+  double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
+};
+
+/// A tag the reader's tracker knows, with what its memory says: the input of tagsToLookFor.
+struct KnownTag
+{
+  std::string tag_id;
+  TagDescription description;
+  /// Its Bayes posterior: mean and covariance [m, m^2] and 90 % credible area [m^2].
+  PlanarGaussian posterior;
+  double area90_m2 = 0.0;
+  /// Since the reader last read it [s].
+  double since_read_s = 0.0;
+};
+
+/**
+ * What the camera looks for, of @p tags (those the caller trusts: not lost, a description):
+ * obstacles where their posterior says; people read within recent_s ahead of the robot at
+ * @p base (base_link in the map: searchAhead), for their static posterior lags a walker, or
+ * at their posterior while the robot's pose is not known. People not read that long are not
+ * looked for: where they stood then says nothing of where they are. Landmarks are the
+ * landmark localizer's. Shared by the perception nodelet and the navigation trial, so that
+ * what is evaluated is what runs.
+ */
+std::vector<TrackedTag> tagsToLookFor(const std::vector<KnownTag>& tags,
+                                      const std::optional<BaseInMap>& base,
+                                      const SearchRegionParams& params);
 
 }  // namespace rfid_stereo_nav::core

@@ -99,6 +99,15 @@ class AvoidanceSupervisor
   /// detector places nearer is something on the wall (a landmark's sign), and taken for the
   /// person's tag it would replace their true track.
   static constexpr double kMinPersonWallClearanceM = 0.15;
+  /// A person's track is continued by sightings a walker at this pace reaches [m/s] ...
+  static constexpr double kGateSpeedMps = 1.0;
+  /// ... with this much more for the detector's placement [m].
+  static constexpr double kGateMarginM = 0.3;
+  /// A tag's track seen this recently is not replaced by a sighting it cannot reach [s].
+  static constexpr double kTrackHoldS = 3.0;
+  /// The id of the track of someone else found in a tag's search region: the tag's id and
+  /// this.
+  static constexpr const char* kOtherPersonSuffix = "/other";
 
  private:
   struct Sighting
@@ -114,6 +123,14 @@ class AvoidanceSupervisor
     std::vector<Sighting> track;  // people: the sightings of the last kVelocityWindowS
   };
 
+  /// Where @p k's person is predicted at @p time_s (see obstacles()).
+  CircularObstacle predicted(const Known& k, double time_s) const;
+  /// The track a sighting under @p tag_id at @p time_s continues: the tag's own, or that of
+  /// another person its search region held (tag_id + kOtherPersonSuffix), whichever predicts
+  /// it nearer within what a walker reaches (kGateSpeedMps since that track was seen, both
+  /// errors, kGateMarginM); a sighting neither reaches starts the other person's track while
+  /// the tag's own was seen within kTrackHoldS, else restarts the tag's.
+  std::string trackFor(const std::string& tag_id, const PositionEstimate& e, double time_s) const;
   /// No route (@p why, the plan's @p status): the way to a spot beside the route for walkers
   /// within yield_range_m (or waiting there), else a stop; without walkers and with kNoRoute,
   /// facing (face_yaw_rad) the first of kTurnProbesRad from which a route passes, if any.
