@@ -11,6 +11,7 @@ person_error_growth_mps: 0.15 # ... their position error growing this fast (they
 person_prediction_s: 3.0    # ... moved on at their velocity this long at most, never into a wall [s]
 max_blocked_s: 30.0         # abort when no safe route exists this long (stopped meanwhile) [s]
 max_obstacle_area_m2: 2.0   # obstacles with a larger 90% credible region are not yet avoided [m^2]
+max_obstacle_error_m: 1.0   # ... nor those with a larger r_err (a long, thin posterior) [m]
 frame: map
 base_frame: base_link
 
@@ -31,6 +32,7 @@ avoidance:                  # paper section 5: R = r + r_err, local routes with 
   clearance_margin_m: 0.10
   turning_radius_m: 0.3     # smallest radius of the Dubins curves [m]
   planning_time_s: 0.05     # wall-clock budget of one local plan [s]
+  planning_iterations: 0    # > 0: an OMPL search also stops after this many iterations (0: the clock only)
   rejoin_distance_m: 1.0    # the local route rejoins the route this far past the circle [m]
   interpolation_step_m: 0.05 # spacing of the local route's poses [m]
   nominal_speed_mps: 0.4    # to predict where walking people are when the robot gets there [m/s]

@@ -3,8 +3,13 @@
 // people avoidance. Prints a line per seed and, as its last line, one JSON object of figures.
 //
 //   eval_navigation --root DIR [--seeds 20] [--first-seed 1] [--goal F] [--out-dir DIR]
-//                   [--no-landmarks]
-// DIR is the package's source folder (maps/ and launch/config/ are read from it). --out-dir
+//                   [--no-landmarks] [--planning-iterations 2000]
+// DIR is the package's source folder (maps/ and launch/config/ are read from it).
+// --planning-iterations bounds each OMPL search by work rather than by navigator.yaml's
+// wall-clock budget, so that a run repeats exactly on a busy machine; 0: the wall clock, as on
+// the robot. The default, 2000, is less than the median 2,700 iterations that the 50 ms budget
+// gave the 468 searches of seed 1 that ran out of time on the 2-core build machine, and more
+// than every search that succeeded there used but one (2,015; median 36). --out-dir
 // writes per seed track_<seed>.csv (time, truth, estimate, odometry), fixes_<seed>.csv and
 // plans_<seed>.csv (every local route planned) for scripts/plot_navigation.py, and
 // contacts_<seed>.csv (each collision or strike as it began, with what the robot believed).
@@ -27,11 +32,13 @@ using namespace rfid_stereo_nav::core;
 namespace
 {
 
+constexpr unsigned kDefaultPlanningIterations = 2000;  // see the header comment
+
 [[noreturn]] void usage(const std::string& why)
 {
   std::cerr << "eval_navigation: " << why
             << "\nusage: eval_navigation --root DIR [--seeds N] [--first-seed S] [--goal NODE]"
-               " [--out-dir DIR] [--no-landmarks]\n";
+               " [--out-dir DIR] [--no-landmarks] [--planning-iterations N]\n";
   std::exit(2);
 }
 
@@ -116,6 +123,7 @@ int main(int argc, char** argv)
   int seeds = 20;
   std::uint64_t first_seed = 1;
   NavigationTrialParams params;
+  params.planning_iterations = kDefaultPlanningIterations;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -134,6 +142,10 @@ int main(int argc, char** argv)
       out_dir = value();
     } else if (a == "--no-landmarks") {
       params.use_landmarks = false;
+    } else if (a == "--planning-iterations") {
+      const long n = std::atol(value().c_str());
+      if (n < 0) usage("--planning-iterations must be >= 0");
+      params.planning_iterations = static_cast<unsigned>(n);
     } else {
       usage("unknown argument " + a);
     }

@@ -58,6 +58,8 @@ TEST(AvoidanceSupervisor, AvoidsNarrowPosteriorsStereoFirstAndWalkersWhereTheyWi
   Fixture f;
   AvoidanceSupervisor& s = *f.supervisor;
   s.onPosterior("wide", at(3.0, 0.0, 1.0), 9.0, 0.3, 0.0);  // 90 % region 9 m^2: not yet
+  // Long and thin, 0.43 m^2 but r_err 1.2 m along the corridor: not yet either.
+  s.onPosterior("thin", PositionEstimate{4.0, 0.0, 0.36, 0.0, 0.0025}, 0.43, 0.32, 0.0);
   s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 0.0);
   ASSERT_EQ(s.obstacles(0.0).size(), 1u);
   EXPECT_NEAR(s.obstacles(0.0)[0].position_error_m, 0.2, 1e-9);  // 2 sigma
@@ -104,6 +106,10 @@ TEST(AvoidanceSupervisor, AWalkerIsPredictedOnForALimitedTimeAndNeverIntoAWall)
   EXPECT_NEAR(walker("ahead", far + 2.0)->position_error_m,
               0.1 + c.person_error_growth_mps * (far + 1.0), 1e-9)
       << "but less and less certain";
+  // A clock that went back (a bag played again from its start) neither walks them backwards
+  // nor makes them more certain than their last sighting.
+  EXPECT_NEAR(walker("ahead", 0.5)->x_m, 13.0, 1e-9);
+  EXPECT_NEAR(walker("ahead", 0.5)->position_error_m, 0.1, 1e-9);
   // Towards the right wall (y -1.165) at 0.5 m/s: held half a body's depth before it.
   ASSERT_TRUE(s.onPersonSeen("across", at(5.0, -0.2, 0.05), 0.25, 0.0));
   ASSERT_TRUE(s.onPersonSeen("across", at(5.0, -0.7, 0.05), 0.25, 1.0));
@@ -205,19 +211,20 @@ TEST(AvoidanceSupervisor, MakesWayForAWalkerTheCorridorCannotShareAndWaitsUntilT
   s.onPersonSeen("walker", at(-0.5, 0.0, 0.02), 0.45, 9.6);
   s.onPersonSeen("walker", at(-0.74, 0.0, 0.02), 0.45, 10.0);
   d = s.decide(f.navigator, there, 10.0);
-  EXPECT_NE(d.action, AvoidanceDecision::kStop) << d.why;
+  EXPECT_EQ(d.action, AvoidanceDecision::kBackToRoute) << d.why;
   EXPECT_FALSE(d.yielding);
 }
 
 TEST(AvoidanceSupervisor, MakesWayBesideAWidePosteriorRatherThanWaitInTheWalkersPath)
 {
-  // As in the navigation trial's seed 13: a chair known only by its first reads (R = 0.32 +
-  // 1.03 m) to the right ahead, its circle 0.2 m from the robot, the visitor coming down the
-  // robot's line. With the chair's whole circle every way to the right came nearer it, and the
-  // only spot left was to the left, half a metre from the walker's line.
+  // As in the navigation trial's seed 13: a chair known only by its first reads (there R =
+  // 0.32 + 1.03 m; here 0.98, within max_obstacle_error_m) to the right ahead, its circle
+  // 0.25 m from the robot, the visitor coming down the robot's line. With the chair's whole
+  // circle every way to the right came nearer it, and the only spot left was to the left, half
+  // a metre from the walker's line.
   Fixture f;
   AvoidanceSupervisor& s = *f.supervisor;
-  s.onPosterior("chair", at(9.0, -0.9, 0.515), 1.5, 0.32, 0.0);
+  s.onPosterior("chair", at(9.0, -0.9, 0.49), 1.5, 0.32, 0.0);
   s.onPersonSeen("walker", at(12.25, 0.3, 0.02), 0.25, 0.0);
   s.onPersonSeen("walker", at(12.0, 0.3, 0.02), 0.25, 0.4);
   const TPose2D here(8.0, 0.3, 0.0);
@@ -314,4 +321,31 @@ TEST(AvoidanceSupervisor, TurnsOnTheSpotWhenNoForwardCurvePassesFromItsHeading)
   const TPose2D turned(here.x, here.y, *d.face_yaw_rad);
   const AvoidanceDecision then = f.supervisor->decide(f.navigator, turned, 0.2);
   EXPECT_EQ(then.action, AvoidanceDecision::kDetour) << then.why;
+}
+
+TEST(AvoidanceSupervisor, LooksAtAnObstacleTheReadsAlonePlaceBeforeTryingOtherHeadings)
+{
+  // The evaluation's seed 7: stopped before the table, which the reads alone placed (r_err
+  // 0.45 m), the robot turned to where a route passed with r alone, faced the wall, and the
+  // camera never measured the table. Here even r alone closes the corridor.
+  Fixture f;
+  f.supervisor->onPosterior("table", at(3.0, 0.0, 0.225), 0.8, 0.67, 0.0);
+  const AvoidanceDecision d = f.supervisor->decide(f.navigator, TPose2D(1.0, 0.0, 1.2), 0.0);
+  ASSERT_EQ(d.action, AvoidanceDecision::kStop) << d.why;
+  ASSERT_TRUE(d.face_yaw_rad.has_value()) << d.why;
+  EXPECT_NEAR(*d.face_yaw_rad, 0.0, 1e-9) << "towards the table";
+  EXPECT_NE(d.why.find("looking at 'table'"), std::string::npos) << d.why;
+  // In view, it is looked at for kLookDwellS (five camera frames), then no longer.
+  const TPose2D facing(1.0, 0.0, 0.0);
+  EXPECT_NE(f.supervisor->decide(f.navigator, facing, 0.2).why.find("looking"), std::string::npos);
+  const double done = 0.2 + AvoidanceSupervisor::kLookDwellS;
+  const AvoidanceDecision then = f.supervisor->decide(f.navigator, facing, done);
+  EXPECT_EQ(then.action, AvoidanceDecision::kStop);
+  EXPECT_EQ(then.why.find("looking"), std::string::npos) << then.why;
+  // A stop of its own: once a route passed, a new block looks again.
+  f.supervisor->onObstacleSeen("table", at(3.0, -0.9, 0.02), 0.3, done + 0.2);
+  EXPECT_NE(f.supervisor->decide(f.navigator, facing, done + 0.4).action, AvoidanceDecision::kStop);
+  f.supervisor->onObstacleSeen("table", at(3.0, 0.0, 0.225), 0.67, done + 0.6);
+  EXPECT_NE(f.supervisor->decide(f.navigator, facing, done + 0.8).why.find("looking"),
+            std::string::npos);
 }

@@ -141,8 +141,8 @@ TEST(LocalPlanner, PlansAroundAChairOnTheRouteForEverySeed)
       for (unsigned seed = 1; seed <= 20; ++seed) {
         params.seed = seed;
         const LocalPlanResult r = planAroundObstacles(kStart, kRoute, kCorridor, obstacles, params);
-        SCOPED_TRACE("y_c " + std::to_string(y_c) + " r_err " + std::to_string(r_err) +
-                     " seed " + std::to_string(seed));
+        SCOPED_TRACE("y_c " + std::to_string(y_c) + " r_err " + std::to_string(r_err) + " seed " +
+                     std::to_string(seed));
         ASSERT_EQ(r.status, LocalPlanResult::kPlanned) << toString(r.status) << ": " << r.detail;
         times_ms.push_back(1e3 * r.planning_time_s);
         ASSERT_GE(r.path.size(), 3u);
@@ -170,6 +170,32 @@ TEST(LocalPlanner, PlansAroundAChairOnTheRouteForEverySeed)
             << " m, worst curvature " << worst_curvature << " 1/m\n";
 }
 
+TEST(LocalPlanner, AWorkBudgetBoundsTheSearchWhateverTheClockAllows)
+{
+  // The rejoin point lies 6 m ahead and a tree extension is at most 1 m long: one iteration
+  // cannot reach it, however long the clock allows.
+  LocalPlannerParams params = testParams();
+  params.planning_time_s = 10.0;
+  params.planning_iterations = 1;
+  const std::vector<CircularObstacle> obstacles{chair(5.0, 0.0, 0.08)};
+  const LocalPlanResult starved = planAroundObstacles(kStart, kRoute, kCorridor, obstacles, params);
+  EXPECT_EQ(starved.status, LocalPlanResult::kNoRoute) << toString(starved.status);
+  EXPECT_NE(starved.detail.find("OMPL found no exact solution"), std::string::npos)
+      << starved.detail;
+  EXPECT_LT(starved.planning_time_s, 1.0);
+  // The evaluation's budget (eval_navigation --planning-iterations) plans the chair's detour
+  // for every seed.
+  params.planning_iterations = 2000;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    params.seed = seed;
+    const LocalPlanResult r = planAroundObstacles(kStart, kRoute, kCorridor, obstacles, params);
+    EXPECT_EQ(r.status, LocalPlanResult::kPlanned) << seed << ": " << r.detail;
+    EXPECT_GE(sampledClearance(r.path, obstacles, params.nominal_speed_mps),
+              params.robot_radius_m + params.clearance_margin_m)
+        << seed;
+  }
+}
+
 TEST(LocalPlanner, TwoChairsOnTheRoute)
 {
   LocalPlannerParams params = testParams();
@@ -188,8 +214,7 @@ TEST(LocalPlanner, BlockedCorridorStopsWithoutAPath)
   // R = 1.0 + 0.1 leaves 0.065 m at either wall: no room for a 0.25 m robot.
   CircularObstacle wide = chair(5.0, 0.0, 0.1);
   wide.radius_m = 1.0;
-  const LocalPlanResult r =
-      planAroundObstacles(kStart, kRoute, kCorridor, {wide}, testParams());
+  const LocalPlanResult r = planAroundObstacles(kStart, kRoute, kCorridor, {wide}, testParams());
   EXPECT_EQ(r.status, LocalPlanResult::kNoRoute);
   EXPECT_TRUE(r.path.empty());
   EXPECT_NE(r.detail.find("chair"), std::string::npos) << r.detail;
@@ -228,8 +253,7 @@ TEST(LocalPlanner, BadParametersAndInput)
   params = LocalPlannerParams{};
   EXPECT_EQ(planAroundObstacles(kStart, {}, kCorridor, {}, params).status,
             LocalPlanResult::kBadInput);
-  EXPECT_EQ(planAroundObstacles(kStart, kRoute, {}, {}, params).status,
-            LocalPlanResult::kBadInput);
+  EXPECT_EQ(planAroundObstacles(kStart, kRoute, {}, {}, params).status, LocalPlanResult::kBadInput);
   EXPECT_EQ(planAroundObstacles(kStart, kRoute, kCorridor, {chair(5, 0, -1.0)}, params).status,
             LocalPlanResult::kBadInput);
   const LocalPlanResult r =

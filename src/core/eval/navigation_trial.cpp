@@ -78,7 +78,12 @@ class Trial
     if (!(p.reader_rate_hz > 0 && p.camera_rate_hz > 0 && p.max_time_s > 0))
       throw ConfigError("navigation trial: rates and times must be > 0");
     nav_config_.planner.seed = static_cast<unsigned>(seed);
-    if (p.planning_time_s > 0.0) nav_config_.planner.planning_time_s = p.planning_time_s;
+    nav_config_.planner.planning_iterations = p.planning_iterations;
+    if (p.planning_time_s > 0.0) {
+      nav_config_.planner.planning_time_s = p.planning_time_s;
+    } else if (p.planning_iterations > 0) {
+      nav_config_.planner.planning_time_s = kWorkBudgetClockS;
+    }
     supervisor_ = std::make_unique<AvoidanceSupervisor>(nav_config_, stripsOf(navigator_.map()));
     for (const auto& [tag_id, bytes] : world_.tagMemories()) {
       TagDescription d;

@@ -63,9 +63,11 @@ void AvoidanceSupervisor::onPosterior(const std::string& tag_id, const PositionE
     it->second.seen_s = std::max(it->second.seen_s, time_s);
     return;
   }
-  // A first read says only that the tag is near: not yet where to avoid. (A posterior that
-  // widened again, e.g. after reads that contradict it, is not trusted either.)
-  if (!(area90_m2 <= config_.max_obstacle_area_m2)) {
+  // A first read says only that the tag is near, reads from one stretch of the route only
+  // how far: not yet where to avoid. (A posterior that widened again, e.g. after reads that
+  // contradict it, is not trusted either.)
+  if (!(area90_m2 <= config_.max_obstacle_area_m2) ||
+      !(radiusError(e) <= config_.max_obstacle_error_m)) {
     known_.erase(tag_id);
     return;
   }
@@ -133,29 +135,32 @@ std::string AvoidanceSupervisor::trackFor(const std::string& tag_id, const Posit
                                           double time_s) const
 {
   const std::string other = tag_id + kOtherPersonSuffix;
-  // How far the sighting is from where the track predicts its person, if they could have got
-  // there: a walker's pace since the track was last seen, and both positions' errors.
-  const auto reach = [&](const std::string& id) -> std::optional<double> {
+  // A person's track still predicted at time_s, if there is one.
+  const auto track = [&](const std::string& id) -> const Known* {
     const auto it = known_.find(id);
-    if (it == known_.end() || !it->second.person) return std::nullopt;
+    if (it == known_.end() || !it->second.person) return nullptr;
     const double age = time_s - it->second.seen_s;
-    if (age < 0.0 || age > config_.person_timeout_s) return std::nullopt;
-    const CircularObstacle p = predicted(it->second, time_s);
+    return age >= 0.0 && age <= config_.person_timeout_s ? &it->second : nullptr;
+  };
+  // How far the sighting is from where @p k predicts its person, if they could have got
+  // there: a walker's pace since the track was last seen, and both positions' errors.
+  const auto reach = [&](const Known* k) -> std::optional<double> {
+    if (!k) return std::nullopt;
+    const CircularObstacle p = predicted(*k, time_s);
     const double distance = std::hypot(e.x_m - p.x_m, e.y_m - p.y_m);
-    if (distance > kGateSpeedMps * age + p.position_error_m + radiusError(e) + kGateMarginM)
+    const double walked_m = kGateSpeedMps * (time_s - k->seen_s);
+    if (distance > walked_m + p.position_error_m + radiusError(e) + kGateMarginM)
       return std::nullopt;
     return distance;
   };
-  const std::optional<double> mine = reach(tag_id), theirs = reach(other);
+  const Known* own = track(tag_id);
+  const std::optional<double> mine = reach(own), theirs = reach(track(other));
   if (mine && (!theirs || *mine <= *theirs)) return tag_id;
   if (theirs) return other;
   // Someone the tag's recent track cannot have become: another person the search region
   // held (a tag reads only that one of them is near). They are avoided as well, under
   // their own track, and the tag's track goes on being predicted.
-  const auto it = known_.find(tag_id);
-  if (it != known_.end() && it->second.person && time_s - it->second.seen_s >= 0.0 &&
-      time_s - it->second.seen_s <= kTrackHoldS)
-    return other;
+  if (own && time_s - own->seen_s <= kTrackHoldS) return other;
   return tag_id;
 }
 
@@ -207,10 +212,11 @@ AvoidanceDecision AvoidanceSupervisor::decide(const RouteNavigator& navigator,
       planWithLargestMargin(pose, navigator.remainingRoute(pose), strips_, obs, config_.planner);
   const LocalPlanResult& r = m.plan;
   if (r.status != LocalPlanResult::kDirect && r.status != LocalPlanResult::kPlanned) {
-    return yieldOrStop(navigator, pose, obs, r.status,
+    return yieldOrStop(navigator, pose, obs, time_s, r.status,
                        std::string(toString(r.status)) + (r.detail.empty() ? "" : ": " + r.detail));
   }
   yield_path_.clear();
+  in_view_since_.clear();
   error_fraction_ = m.error_fraction;
   d.error_fraction = m.error_fraction;
   if (r.status == LocalPlanResult::kDirect) {
@@ -222,10 +228,30 @@ AvoidanceDecision AvoidanceSupervisor::decide(const RouteNavigator& navigator,
   return d;
 }
 
+const CircularObstacle* AvoidanceSupervisor::toLookAt(
+    const mrpt::math::TPose2D& pose, const std::vector<CircularObstacle>& obstacles, double time_s)
+{
+  const CircularObstacle* nearest = nullptr;
+  double nearest_m = kLookRangeM;
+  for (const CircularObstacle& o : obstacles) {
+    if (o.moving() || o.position_error_m <= kLookErrorM) continue;
+    const double range = std::hypot(o.x_m - pose.x, o.y_m - pose.y);
+    if (range > nearest_m) continue;
+    const double off =
+        std::remainder(std::atan2(o.y_m - pose.y, o.x_m - pose.x) - pose.phi, 2.0 * M_PI);
+    if (std::abs(off) <= kInViewRad) in_view_since_.try_emplace(o.id, time_s);
+    const auto looked = in_view_since_.find(o.id);
+    if (looked != in_view_since_.end() && time_s - looked->second >= kLookDwellS) continue;
+    nearest = &o;
+    nearest_m = range;
+  }
+  return nearest;
+}
+
 AvoidanceDecision AvoidanceSupervisor::yieldOrStop(const RouteNavigator& navigator,
                                                    const mrpt::math::TPose2D& pose,
                                                    const std::vector<CircularObstacle>& obstacles,
-                                                   LocalPlanResult::Status status,
+                                                   double time_s, LocalPlanResult::Status status,
                                                    const std::string& why)
 {
   AvoidanceDecision d;
@@ -241,6 +267,12 @@ AvoidanceDecision AvoidanceSupervisor::yieldOrStop(const RouteNavigator& navigat
   }
   if (!nearest_walker) {
     yield_path_.clear();
+    if (const CircularObstacle* o = toLookAt(pose, obstacles, time_s)) {
+      d.face_yaw_rad = std::atan2(o->y_m - pose.y, o->x_m - pose.x);
+      d.why = "looking at '" + o->id + "', which the reads place only within " +
+              std::to_string(std::lround(100.0 * o->position_error_m)) + " cm (" + why + ")";
+      return d;
+    }
     // The local planner drives forward only, on curves no tighter than turning_radius_m; a
     // differential drive can also turn on the spot. Beside a wide circle there may be no
     // curve from the heading it has, and one from another. Each probe is one plan, with the

@@ -5,6 +5,7 @@
 #include <ompl/base/StateSampler.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/util/Console.h>
@@ -146,8 +147,7 @@ class ClearanceChecker : public ob::StateValidityChecker
  public:
   ClearanceChecker(const ob::SpaceInformationPtr& si, const mrpt::math::TPose2D& from,
                    double start_time_s, const std::vector<CorridorStrip>& strips,
-                   const std::vector<CircularObstacle>& obstacles,
-                   const LocalPlannerParams& params)
+                   const std::vector<CircularObstacle>& obstacles, const LocalPlannerParams& params)
       : ob::StateValidityChecker(si),
         from_(from),
         start_time_s_(start_time_s),
@@ -155,8 +155,7 @@ class ClearanceChecker : public ob::StateValidityChecker
         obstacles_(obstacles),
         params_(params),
         required_m_(params.robot_radius_m + params.clearance_margin_m + kDiscretisationPad_m)
-  {
-  }
+  {}
 
   bool isValid(const ob::State* state) const override
   {
@@ -197,8 +196,8 @@ double seconds(std::chrono::steady_clock::duration d)
 }  // namespace
 
 DubinsSegment planDubinsSegment(const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to,
-                                double start_time_s, double time_budget_s,
-                                const PlanningBox& box, const std::vector<CorridorStrip>& strips,
+                                double start_time_s, double time_budget_s, const PlanningBox& box,
+                                const std::vector<CorridorStrip>& strips,
                                 const std::vector<CircularObstacle>& obstacles,
                                 const LocalPlannerParams& params)
 {
@@ -236,13 +235,21 @@ DubinsSegment planDubinsSegment(const mrpt::math::TPose2D& from, const mrpt::mat
   goal->setYaw(to.phi);
   setup.setStartAndGoalStates(start, goal);
 
-  const ob::PlannerStatus status = setup.solve(time_budget_s);
+  // The wall clock, and the work budget when there is one (see planning_iterations).
+  const auto until = [&params](double seconds_left, ob::IterationTerminationCondition& work) {
+    const ob::PlannerTerminationCondition clock =
+        ob::timedPlannerTerminationCondition(seconds_left);
+    return params.planning_iterations > 0 ? ob::plannerOrTerminationCondition(clock, work) : clock;
+  };
+  ob::IterationTerminationCondition search_work(params.planning_iterations);
+  const ob::PlannerStatus status = setup.solve(until(time_budget_s, search_work));
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     out.detail = std::string("OMPL found no exact solution (") + status.asString() + ")";
     return out;
   }
   const double left_s = time_budget_s - seconds(std::chrono::steady_clock::now() - t0);
-  if (left_s > 0.0) setup.simplifySolution(left_s);
+  ob::IterationTerminationCondition shortening_work(params.planning_iterations);
+  if (left_s > 0.0) setup.simplifySolution(until(left_s, shortening_work));
 
   og::PathGeometric path = setup.getSolutionPath();
   const unsigned count = static_cast<unsigned>(

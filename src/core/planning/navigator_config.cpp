@@ -21,6 +21,7 @@ void NavigatorConfig::validate() const
   if (!(max_blocked_s > 0.0)) bad("max_blocked_s must be > 0");
   if (!(yield_range_m >= 0.0)) bad("avoidance.yield_range_m must be >= 0");
   if (!(max_obstacle_area_m2 > 0.0)) bad("max_obstacle_area_m2 must be > 0");
+  if (!(max_obstacle_error_m > 0.0)) bad("max_obstacle_error_m must be > 0");
   if (frame.empty() || base_frame.empty()) bad("frame and base_frame must not be empty");
 }
 
@@ -36,6 +37,7 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
   y.get("person_error_growth_mps", c.person_error_growth_mps);
   y.get("person_prediction_s", c.person_prediction_s);
   y.get("max_obstacle_area_m2", c.max_obstacle_area_m2);
+  y.get("max_obstacle_error_m", c.max_obstacle_error_m);
   y.get("max_blocked_s", c.max_blocked_s);
   y.get("frame", c.frame);
   y.get("base_frame", c.base_frame);
@@ -66,6 +68,11 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
     a.get("timing_slack_s", p.timing_slack_s);
     a.get("yield_max_horizon_s", c.yield.max_horizon_s);
     a.get("yield_range_m", c.yield_range_m);
+    int iterations = static_cast<int>(p.planning_iterations);
+    if (a.get("planning_iterations", iterations)) {
+      if (iterations < 0) a.fail("planning_iterations", "must be >= 0");
+      p.planning_iterations = static_cast<unsigned>(iterations);
+    }
     int seed = static_cast<int>(p.seed);
     if (a.get("seed", seed)) {
       if (seed < 0) a.fail("seed", "must be >= 0");

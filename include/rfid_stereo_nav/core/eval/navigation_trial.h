@@ -24,6 +24,10 @@
 namespace rfid_stereo_nav::core
 {
 
+/// The wall-clock budget of one local plan when a work budget bounds it [s]: ample for the
+/// slowest searches measured (36 us per RRT iteration), so that it never cuts one short.
+constexpr double kWorkBudgetClockS = 1.0;
+
 struct NavigationTrialParams
 {
   std::string world_file;              ///< maps/*.world.yaml
@@ -37,9 +41,13 @@ struct NavigationTrialParams
   double reader_rate_hz = 10.0;  ///< inventory cycles [Hz]
   double camera_rate_hz = 5.0;   ///< frames processed (landmarks and perception) [Hz]
   double max_time_s = 180.0;     ///< the run fails when the goal is not reached by then [s]
-  /// The local planner's wall-clock budget [s]; <= 0: navigator.yaml's. Tests give more, so
-  /// that a busy machine cannot change what they check.
+  /// The local planner's wall-clock budget [s]; <= 0: navigator.yaml's, or kWorkBudgetClockS
+  /// with planning_iterations.
   double planning_time_s = 0.0;
+  /// > 0: each OMPL search and shortening stops after this many iterations
+  /// (LocalPlannerParams::planning_iterations), and the wall clock only at planning_time_s,
+  /// so that a run repeats exactly however busy the machine is. 0: the robot's wall clock.
+  unsigned planning_iterations = 0;
   /// Use the landmark fixes (false: odometry only, for comparison).
   bool use_landmarks = true;
 };

@@ -43,9 +43,10 @@ struct AvoidanceDecision
   /// Making way for a walker: the detour leads to a spot beside the route, or the robot
   /// waits there (kStop), until a route exists again.
   bool yielding = false;
-  /// Standing (kStop) with a walker near: the heading to turn to on the spot [rad, map frame],
-  /// facing the nearest walker, so that the forward camera keeps them in view (a walker not
-  /// seen is only predicted, with an error that grows).
+  /// Standing (kStop): the heading to turn to on the spot [rad, map frame]. With a walker near,
+  /// facing the nearest, so that the forward camera keeps them in view (a walker not seen is
+  /// only predicted, with an error that grows); else facing an obstacle the reads alone place
+  /// (the camera measures it), or a heading from which a route passes.
   std::optional<double> face_yaw_rad;
   std::vector<PathPoint> path;
   double error_fraction = 1.0;  ///< of r_err the detour keeps clear of (1: R = r + r_err)
@@ -64,7 +65,8 @@ class AvoidanceSupervisor
   /**
    * An obstacle tag's posterior at @p time_s: position, covariance and 90 % credible area
    * [m^2]; @p radius_m is r from its memory. Not planned around while the area exceeds
-   * max_obstacle_area_m2. A stereo sighting of the same tag takes precedence.
+   * max_obstacle_area_m2 or its r_err max_obstacle_error_m. A stereo sighting of the same tag
+   * takes precedence.
    */
   void onPosterior(const std::string& tag_id, const PositionEstimate& e, double area90_m2,
                    double radius_m, double time_s);
@@ -103,11 +105,19 @@ class AvoidanceSupervisor
   static constexpr double kGateSpeedMps = 1.0;
   /// ... with this much more for the detector's placement [m].
   static constexpr double kGateMarginM = 0.3;
-  /// A tag's track seen this recently is not replaced by a sighting it cannot reach [s].
+  /// A tag's track seen this recently (and still predicted: person_timeout_s) is not replaced
+  /// by a sighting it cannot reach [s].
   static constexpr double kTrackHoldS = 3.0;
   /// The id of the track of someone else found in a tag's search region: the tag's id and
   /// this.
   static constexpr const char* kOtherPersonSuffix = "/other";
+  /// Stopped with no walker near, standing obstacles whose r_err exceeds kLookErrorM within
+  /// kLookRangeM are looked at (toLookAt) until within kInViewRad of the heading for
+  /// kLookDwellS.
+  static constexpr double kLookErrorM = 0.25;  ///< stereo-measured chairs: 0.05-0.1 m [m]
+  static constexpr double kLookRangeM = 5.0;   ///< the perception's reach [m]
+  static constexpr double kInViewRad = 0.3;    ///< inside the camera's 0.375 rad half view [rad]
+  static constexpr double kLookDwellS = 1.0;   ///< five frames of the 5 Hz camera [s]
 
  private:
   struct Sighting
@@ -132,11 +142,19 @@ class AvoidanceSupervisor
   /// the tag's own was seen within kTrackHoldS, else restarts the tag's.
   std::string trackFor(const std::string& tag_id, const PositionEstimate& e, double time_s) const;
   /// No route (@p why, the plan's @p status): the way to a spot beside the route for walkers
-  /// within yield_range_m (or waiting there), else a stop; without walkers and with kNoRoute,
-  /// facing (face_yaw_rad) the first of kTurnProbesRad from which a route passes, if any.
+  /// within yield_range_m (or waiting there), else a stop; without walkers, facing
+  /// (face_yaw_rad) what toLookAt gives, else with kNoRoute the first of kTurnProbesRad from
+  /// which a route passes, if any.
   AvoidanceDecision yieldOrStop(const RouteNavigator& navigator, const mrpt::math::TPose2D& pose,
-                                const std::vector<CircularObstacle>& obstacles,
+                                const std::vector<CircularObstacle>& obstacles, double time_s,
                                 LocalPlanResult::Status status, const std::string& why);
+  /// Stopped with no walker to make way for: the nearest standing obstacle within
+  /// kLookRangeM whose r_err exceeds kLookErrorM and that the camera has not yet had within
+  /// kInViewRad of the heading for kLookDwellS in this stop, if any. Until the camera
+  /// measures it, a posterior from reads alone may close the corridor for good; turned
+  /// elsewhere (the probes), the camera would never see it.
+  const CircularObstacle* toLookAt(const mrpt::math::TPose2D& pose,
+                                   const std::vector<CircularObstacle>& obstacles, double time_s);
   /// Turns on the spot to try when no route passes from the robot's heading [rad].
   static constexpr double kTurnProbesRad[] = {M_PI / 4, -M_PI / 4, M_PI / 2, -M_PI / 2};
 
@@ -144,7 +162,8 @@ class AvoidanceSupervisor
   std::vector<CorridorStrip> strips_;
   std::vector<mrpt::math::TPose2D> yield_path_;  // to the spot while yielding; else empty
   std::map<std::string, Known> known_;
-  double error_fraction_ = 1.0;  // of r_err the current detour keeps clear of
+  std::map<std::string, double> in_view_since_;  // this stop: when each was first in view [s]
+  double error_fraction_ = 1.0;                  // of r_err the current detour keeps clear of
   double yield_fraction_ = 1.0;  // of r_err the way to the yield spot keeps clear of
 };
 

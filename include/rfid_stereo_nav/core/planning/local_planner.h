@@ -23,6 +23,14 @@ struct LocalPlannerParams
   double turning_radius_m = 0.3;     ///< smallest radius of the Dubins curves [m]
   /// Wall-clock budget of one local plan (search plus shortening) [s].
   double planning_time_s = 0.04;
+  /**
+   * Work budget of each OMPL search, on top of planning_time_s: the search stops after this
+   * many RRT iterations and the shortening after as many of its steps, or at planning_time_s,
+   * whichever comes first (0: at planning_time_s alone). The evaluation sets it with a
+   * wall-clock budget it never reaches, so that a run repeats exactly however busy the machine
+   * is; on the robot the wall clock is what bounds the control loop.
+   */
+  unsigned planning_iterations = 0;
   /// The local route rejoins the global one this far past the avoidance circle [m].
   double rejoin_distance_m = 1.0;
   double interpolation_step_m = 0.05;  ///< spacing of the returned local poses [m]
@@ -121,13 +129,11 @@ struct MarginPlanResult
  * shrinks that circle to leave it its clearance; a start nearer a wall than the margin (not
  * touching it) plans with the margin it has. Bad input is returned at once.
  */
-MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
-                                       const std::vector<PathPoint>& route,
-                                       const std::vector<CorridorStrip>& strips,
-                                       const std::vector<CircularObstacle>& obstacles,
-                                       const LocalPlannerParams& params,
-                                       const std::vector<double>& fractions = {0.75, 0.5, 0.25,
-                                                                               0.0});
+MarginPlanResult planWithLargestMargin(
+    const mrpt::math::TPose2D& start, const std::vector<PathPoint>& route,
+    const std::vector<CorridorStrip>& strips, const std::vector<CircularObstacle>& obstacles,
+    const LocalPlannerParams& params,
+    const std::vector<double>& fractions = {0.75, 0.5, 0.25, 0.0});
 
 /**
  * Whether @p remaining_path (the part of a plan still ahead, its first pose where the robot is

@@ -37,6 +37,12 @@ struct NavigatorConfig
   /// An obstacle whose 90 % credible region is larger than this is not localized yet (its
   /// first reads say only that it is near) and is not planned around [m^2].
   double max_obstacle_area_m2 = 2.0;
+  /// Nor is one whose r_err (2 sigma along its longest axis) exceeds this [m]: reads from one
+  /// stretch of the route leave a posterior long and thin, small in area but saying little of
+  /// where along its length the obstacle is; at its mean even r alone may close the corridor
+  /// (2.33 m wide) to a robot that then stands still and learns nothing more. Driving on,
+  /// the reads narrow it, and the camera measures it.
+  double max_obstacle_error_m = 1.0;
   /// Gives up on a goal (aborts) when no safe route exists for this long; it stops and
   /// waits meanwhile (a person may step aside) [s].
   double max_blocked_s = 30.0;
