@@ -7,9 +7,8 @@
 // DIR is the package's source folder (maps/ and launch/config/ are read from it).
 // --planning-iterations bounds each OMPL search by work rather than by navigator.yaml's
 // wall-clock budget, so that a run repeats exactly on a busy machine; 0: the wall clock, as on
-// the robot. The default, 2000, is less than the median 2,700 iterations that the 50 ms budget
-// gave the 468 searches of seed 1 that ran out of time on the 2-core build machine, and more
-// than every search that succeeded there used but one (2,015; median 36). --out-dir
+// the robot. The default is kEvaluationPlanningIterations (core/eval/navigation_trial.h, which
+// says how it was chosen). --out-dir
 // writes per seed track_<seed>.csv (time, truth, estimate, odometry), fixes_<seed>.csv and
 // plans_<seed>.csv (every local route planned) for scripts/plot_navigation.py, and
 // contacts_<seed>.csv (each collision or strike as it began, with what the robot believed).
@@ -31,8 +30,6 @@ using namespace rfid_stereo_nav::core;
 
 namespace
 {
-
-constexpr unsigned kDefaultPlanningIterations = 2000;  // see the header comment
 
 [[noreturn]] void usage(const std::string& why)
 {
@@ -123,7 +120,7 @@ int main(int argc, char** argv)
   int seeds = 20;
   std::uint64_t first_seed = 1;
   NavigationTrialParams params;
-  params.planning_iterations = kDefaultPlanningIterations;
+  params.planning_iterations = kEvaluationPlanningIterations;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {

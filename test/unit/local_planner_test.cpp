@@ -5,6 +5,7 @@
 #include "rfid_stereo_nav/core/planning/local_planner.h"
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/eval/navigation_trial.h"
 
 #include <gtest/gtest.h>
 
@@ -185,7 +186,7 @@ TEST(LocalPlanner, AWorkBudgetBoundsTheSearchWhateverTheClockAllows)
   EXPECT_LT(starved.planning_time_s, 1.0);
   // The evaluation's budget (eval_navigation --planning-iterations) plans the chair's detour
   // for every seed.
-  params.planning_iterations = 2000;
+  params.planning_iterations = kEvaluationPlanningIterations;
   for (unsigned seed = 1; seed <= 10; ++seed) {
     params.seed = seed;
     const LocalPlanResult r = planAroundObstacles(kStart, kRoute, kCorridor, obstacles, params);

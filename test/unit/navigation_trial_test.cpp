@@ -26,7 +26,7 @@ NavigationTrialParams corridorTrial(const std::string& goal)
   p.landmark_config_file = root + "/launch/config/landmark_localizer.yaml";
   p.goal_node = goal;
   // A work budget, not the robot's 50 ms: a busy machine must not change the result.
-  p.planning_iterations = 2000;
+  p.planning_iterations = kEvaluationPlanningIterations;
   return p;
 }
 

@@ -27,6 +27,11 @@ namespace rfid_stereo_nav::core
 /// The wall-clock budget of one local plan when a work budget bounds it [s]: ample for the
 /// slowest searches measured (36 us per RRT iteration), so that it never cuts one short.
 constexpr double kWorkBudgetClockS = 1.0;
+/// The work budget the evaluation and its tests plan with (NavigationTrialParams::
+/// planning_iterations): less than the median 2,700 RRT iterations that the robot's 50 ms gave
+/// the 468 searches of seed 1 that ran out of time on the 2-core build machine, more than all
+/// but one successful search there used (2,015; median 36).
+constexpr unsigned kEvaluationPlanningIterations = 2000;
 
 struct NavigationTrialParams
 {
