@@ -13,7 +13,7 @@ base_frame: base_link
 max_rate_hz: 5.0             # at most this many stereo frames processed [Hz]
 sync_queue_size: 5           # left/right image + camera_info synchroniser queue [messages]
 tf_timeout_s: 0.1            # wait this long for the odometry at an image's stamp [s]
-publish_rate_hz: 20.0        # map -> odom broadcast [Hz]
+publish_rate_hz: 20.0        # map -> odom broadcast, at most once per odometry message [Hz]
 transform_tolerance_s: 0.1   # map -> odom stamped this far ahead (as AMCL does) [s]
 
 initial_pose:                # where the robot is put down; rviz's 2D Pose Estimate resets it

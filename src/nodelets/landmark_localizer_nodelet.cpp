@@ -102,8 +102,15 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   void onInventory(const RfidInventory::ConstPtr& msg)
   {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
-    for (const auto& [id, d] : describedTags(*msg))
-      localizer_->onTagRead(id, d, msg->header.stamp.toSec());
+    const double stamp_s = msg->header.stamp.toSec();
+    const std::map<std::string, core::TagDescription> described = describedTags(*msg);
+    for (const RfidReading& r : msg->readings) {
+      const auto d = described.find(r.tag_id);
+      if (d != described.end())
+        localizer_->onTagRead(r.tag_id, d->second, stamp_s);
+      else
+        localizer_->onTagSeen(r.tag_id, stamp_s);
+    }
     updateSubscription();
   }
 
@@ -228,7 +235,7 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
       ++fixes_used_;
       last_fix_ = stamp;
     } else if (!fix.measured.observations.empty()) {
-      ++unused_[fix.why_unused.substr(0, fix.why_unused.find_first_of("(0123456789"))];
+      ++unused_[core::toString(fix.unused)];
     }
   }
 
@@ -236,6 +243,9 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     if (odom_stamp_.isZero()) return;  // no odometry yet: nothing to hang the map on
+    // Once per odometry stamp: tf2 drops (and warns of) a second transform at the same stamp.
+    if (odom_stamp_ == broadcast_stamp_) return;
+    broadcast_stamp_ = odom_stamp_;
     const mrpt::math::TPose2D t = localizer_->mapToOdom();
     tf_broadcaster_.sendTransform(
         toTransform(t.x, t.y, 0.0, t.phi, config_.map_frame, config_.odom_frame,
@@ -287,7 +297,7 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   diagnostic_updater::Updater diagnostics_;
   bool subscribed_ = false;
   bool odom_frame_checked_ = false;
-  ros::Time odom_stamp_, last_processed_, last_fix_;
+  ros::Time odom_stamp_, broadcast_stamp_, last_processed_, last_fix_;
   std::uint64_t frames_ = 0, fixes_used_ = 0, odometry_out_of_order_ = 0;
   std::map<std::string, std::uint64_t> unused_, skipped_;
   WarningThrottle warnings_{kWarnPeriodS};

@@ -9,6 +9,7 @@ import actionlib
 import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseWithCovarianceStamped
 from nav_msgs.msg import Odometry, Path
 from rfid_stereo_nav.msg import GoToNodeAction, GoToNodeGoal
@@ -25,6 +26,8 @@ class NavigationSim(unittest.TestCase):
         cls.route = None
         cls.fixes = []
         cls.estimate = None
+        cls.localizer_status = 'no diagnostics from the landmark localizer'
+        rospy.Subscriber('/diagnostics', DiagnosticArray, cls.on_diagnostics)
         rospy.Subscriber('/ground_truth/odom', Odometry, cls.on_truth)
         rospy.Subscriber('/localization/landmark_pose', PoseWithCovarianceStamped, cls.fixes.append)
         rospy.Subscriber('/localization/pose', PoseWithCovarianceStamped, cls.on_estimate)
@@ -46,6 +49,14 @@ class NavigationSim(unittest.TestCase):
     @classmethod
     def on_estimate(cls, msg):
         cls.estimate = msg
+
+    @classmethod
+    def on_diagnostics(cls, msg):
+        # Kept to say why, should the localizer give no fix.
+        for status in msg.status:
+            if 'landmark localization' in status.name:
+                cls.localizer_status = '%s: %s' % (status.message, ', '.join(
+                    '%s %s' % (kv.key, kv.value) for kv in status.values))
 
     @classmethod
     def on_route(cls, msg):
@@ -101,14 +112,15 @@ class NavigationSim(unittest.TestCase):
             rospy.sleep(0.1)
         self.assertGreater(self.truth.pose.pose.position.x, start_x + 0.3,
                            'not moving towards F')
-        # On past B, node B's and C's markers come into view: the landmark localizer has fixed
-        # the pose from them by x 6.
-        deadline = rospy.Time.now() + rospy.Duration(20.0)
-        while (not self.fixes or self.truth.pose.pose.position.x < 6.0) and \
+        # On past B, the markers of C and D come into view once the reader has read their tags
+        # (from about 2.5 m: by then the nearer pair of each node is already out of the camera's
+        # 43 deg view, so a fix may wait for D's): the localizer has fixed the pose by x 13.
+        deadline = rospy.Time.now() + rospy.Duration(60.0)
+        while not self.fixes and self.truth.pose.pose.position.x < 13.0 and \
                 rospy.Time.now() < deadline and not rospy.is_shutdown():
             rospy.sleep(0.1)
-        self.assertGreater(len(self.fixes), 0, 'no landmark fix from A to x %.1f'
-                           % self.truth.pose.pose.position.x)
+        self.assertGreater(len(self.fixes), 0, 'no landmark fix from A to x %.1f (%s)'
+                           % (self.truth.pose.pose.position.x, self.localizer_status))
         self.client.cancel_goal()
         self.assertTrue(self.client.wait_for_result(rospy.Duration(10.0)))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)

@@ -93,6 +93,7 @@ TEST(LandmarkLocalizer, FixesThePoseFromRenderedMarkers)
     const LandmarkFix fix =
         loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, {0, 0, 0}, 0.0);
     ASSERT_TRUE(fix.used) << i << ": " << fix.why_unused;
+    EXPECT_EQ(fix.unused, FixUnused::kNone);
     EXPECT_GE(fix.measured.observations.size(), 3u);
     errors_m.push_back(positionError(fix.least_squares.pose, truth));
     errors_deg.push_back(std::abs(wrapAngle(fix.least_squares.pose.phi - truth.phi)) * 180 / M_PI);
@@ -121,6 +122,7 @@ TEST(LandmarkLocalizer, LooksOnlyForMarkersTheReaderRead)
   LandmarkFix fix = loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, {0, 0, 0}, 0.0);
   EXPECT_FALSE(fix.used);
   EXPECT_NE(fix.why_unused.find("no landmark"), std::string::npos) << fix.why_unused;
+  EXPECT_EQ(fix.unused, FixUnused::kNoLandmarkRead);
 
   // An obstacle's tag is not a landmark.
   TagDescription chair;
@@ -134,8 +136,24 @@ TEST(LandmarkLocalizer, LooksOnlyForMarkersTheReaderRead)
   for (const LandmarkObservation& o : fix.measured.observations)
     EXPECT_EQ(o.tag_id.substr(0, 6), "100004") << "a marker of node C was used";
   EXPECT_GT(fix.found.rejected_not_expected, 0) << "C's markers are in view too";
+  EXPECT_EQ(fix.used, fix.unused == FixUnused::kNone) << fix.why_unused;
   // Read long ago: no longer looked for.
   EXPECT_TRUE(loc.expectedMarkers(10.0).empty());
+}
+
+TEST(LandmarkLocalizer, KeepsLookingForALandmarkReadAgainWithoutItsMemory)
+{
+  // The reader's driver attaches a tag's memory only every few seconds; the reads between
+  // still say the tag is near.
+  LandmarkLocalizer loc(LandmarkLocalizerParams{}, {11.0, 0.0, 0.0}, covariance(0.1, 0.05));
+  EXPECT_FALSE(loc.onTagSeen("10000401", 0.0)) << "never described: it cannot be placed";
+  EXPECT_TRUE(loc.expectedMarkers(0.0).empty());
+  readNodes(loc, {"D"}, 0.0);
+  const double timeout_s = LandmarkLocalizerParams{}.landmark_timeout_s;
+  EXPECT_TRUE(loc.onTagSeen("10000401", 8.0));
+  EXPECT_TRUE(loc.onTagSeen("10000401", 3.0)) << "a late, older read is still a read";
+  EXPECT_EQ(loc.expectedMarkers(8.0 + timeout_s - 0.5), (std::vector<int>{41}));
+  EXPECT_TRUE(loc.expectedMarkers(8.0 + timeout_s + 0.5).empty());
 }
 
 TEST(LandmarkLocalizer, MovesAnOlderFixForwardByTheOdometry)
@@ -262,7 +280,25 @@ TEST(LandmarkLocalizer, AFarFixIsRejectedByTheGate)
   EXPECT_EQ(fix.least_squares.status, PoseStatus::kOk);
   EXPECT_FALSE(fix.used);
   EXPECT_NE(fix.why_unused.find("gate"), std::string::npos) << fix.why_unused;
+  EXPECT_EQ(fix.unused, FixUnused::kGated);
   EXPECT_NEAR(loc.pose().x, 3.2, 1e-9);
+}
+
+TEST(LandmarkLocalizer, SaysWhyAFrameWithTooFewMarkersGivesNoFix)
+{
+  Camera camera;
+  const mrpt::math::TPose2D truth(5.2, 0.1, 0.05);
+  LandmarkLocalizerParams params;
+  params.min_markers = 9;  // more than two nodes' eight markers
+  LandmarkLocalizer loc(params, truth, covariance(0.1, 0.05));
+  readNodes(loc, {"C", "D"}, 0.0);
+  const StereoFrame f = camera.at(truth);
+  const LandmarkFix fix =
+      loc.onStereo(f.left, &f.right, camera.intrinsics(), kMount, {0, 0, 0}, 0.0);
+  EXPECT_FALSE(fix.used);
+  EXPECT_FALSE(fix.measured.observations.empty());
+  EXPECT_EQ(fix.unused, FixUnused::kTooFewMarkers) << fix.why_unused;
+  EXPECT_STREQ(toString(fix.unused), "too few markers found");
 }
 
 TEST(LandmarkLocalizer, RejectsBadParameters)

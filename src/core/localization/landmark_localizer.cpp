@@ -26,6 +26,25 @@ void LandmarkLocalizerParams::validate() const
     throw ConfigError("closed_form_memory_s must be >= 0 (0: this frame's markers only)");
 }
 
+const char* toString(FixUnused reason)
+{
+  switch (reason) {
+    case FixUnused::kNone:
+      return "used";
+    case FixUnused::kNoLandmarkRead:
+      return "no landmark read lately";
+    case FixUnused::kTooFewMarkers:
+      return "too few markers found";
+    case FixUnused::kNoLeastSquares:
+      return "no least squares pose";
+    case FixUnused::kTooUncertain:
+      return "too uncertain";
+    case FixUnused::kGated:
+      return "rejected by the EKF's gate";
+  }
+  return "unknown";
+}
+
 LandmarkLocalizer::LandmarkLocalizer(const LandmarkLocalizerParams& params,
                                      const mrpt::math::TPose2D& pose,
                                      const Eigen::Matrix3d& covariance)
@@ -47,6 +66,14 @@ bool LandmarkLocalizer::onTagRead(const std::string& tag_id, const TagDescriptio
   Remembered& r = landmarks_[tag_id];
   r.description = description;
   r.last_read_s = std::max(r.last_read_s, stamp_s);
+  return true;
+}
+
+bool LandmarkLocalizer::onTagSeen(const std::string& tag_id, double stamp_s)
+{
+  const auto it = landmarks_.find(tag_id);
+  if (it == landmarks_.end()) return false;
+  it->second.last_read_s = std::max(it->second.last_read_s, stamp_s);
   return true;
 }
 
@@ -82,6 +109,7 @@ LandmarkFix LandmarkLocalizer::onStereo(const cv::Mat& left, const cv::Mat* righ
   fix.stamp_s = stamp_s;
   const std::vector<int> expected = expectedMarkers(stamp_s);
   if (expected.empty()) {
+    fix.unused = FixUnused::kNoLandmarkRead;
     fix.why_unused = "no landmark with a marker read in the last " +
                      std::to_string(params_.landmark_timeout_s) + " s";
     return fix;
@@ -93,6 +121,7 @@ LandmarkFix LandmarkLocalizer::onStereo(const cv::Mat& left, const cv::Mat* righ
   const std::vector<LandmarkObservation>& obs = fix.measured.observations;
   closedForm(fix.measured, mount, odom_at_image, stamp_s, fix);
   if (static_cast<int>(obs.size()) < params_.min_markers) {
+    fix.unused = FixUnused::kTooFewMarkers;
     fix.why_unused = std::to_string(obs.size()) + " of " + std::to_string(expected.size()) +
                      " expected markers found, fewer than min_markers " +
                      std::to_string(params_.min_markers);
@@ -107,6 +136,7 @@ LandmarkFix LandmarkLocalizer::onStereo(const cv::Mat& left, const cv::Mat* righ
       localizeFromLandmarks(obs, mount, prior, params_.least_squares, params_.closed_form);
   const PoseEstimate& ls = fix.least_squares;
   if (ls.status != PoseStatus::kOk) {
+    fix.unused = FixUnused::kNoLeastSquares;
     fix.why_unused = std::string("least squares: ") + toString(ls.status) +
                      (ls.detail.empty() ? "" : " (" + ls.detail + ")");
     return fix;
@@ -116,12 +146,14 @@ LandmarkFix LandmarkLocalizer::onStereo(const cv::Mat& left, const cv::Mat* righ
                .eigenvalues()
                .maxCoeff()));
   if (!(sigma_m <= params_.max_fix_sigma_m)) {
+    fix.unused = FixUnused::kTooUncertain;
     fix.why_unused = "position sigma " + std::to_string(sigma_m) + " m above max_fix_sigma_m";
     return fix;
   }
   fix.ekf = ekf_.update(composePose(ls.pose, image_to_now), ls.covariance);
   fix.used = fix.ekf.accepted;
   if (!fix.used) {
+    fix.unused = FixUnused::kGated;
     fix.why_unused =
         "rejected by the EKF's gate (Mahalanobis^2 " + std::to_string(fix.ekf.mahalanobis2) + ")";
   }

@@ -52,6 +52,18 @@ struct LandmarkLocalizerParams
   void validate() const;
 };
 
+/// Why a frame's fix was not given to the EKF (a count per reason goes to the diagnostics).
+enum class FixUnused
+{
+  kNone,            ///< it was used
+  kNoLandmarkRead,  ///< no landmark with a marker read within landmark_timeout_s
+  kTooFewMarkers,   ///< fewer than min_markers of the expected markers found
+  kNoLeastSquares,  ///< the least squares pose failed (degenerate, ill-conditioned, ...)
+  kTooUncertain,    ///< its position sigma is above max_fix_sigma_m
+  kGated,           ///< the EKF's gate rejected it
+};
+const char* toString(FixUnused reason);
+
 /// What one stereo frame gave.
 struct LandmarkFix
 {
@@ -63,9 +75,10 @@ struct LandmarkFix
   /// or closed_form_carried of them within closed_form_memory_s before it).
   std::optional<ClosedFormResult> closed_form;
   int closed_form_carried = 0;
-  bool used = false;       ///< the EKF was updated with it
-  EkfUpdateResult ekf;     ///< the gate's verdict when it was offered to the EKF
-  std::string why_unused;  ///< empty when used
+  bool used = false;    ///< the EKF was updated with it
+  EkfUpdateResult ekf;  ///< the gate's verdict when it was offered to the EKF
+  FixUnused unused = FixUnused::kNone;
+  std::string why_unused;  ///< the reason with its figures; empty when used
 };
 
 class LandmarkLocalizer
@@ -82,6 +95,10 @@ class LandmarkLocalizer
   /// A tag the reader read at @p stamp_s [s] with its decoded memory. Landmarks with a marker
   /// are remembered; other tags are ignored (returns false).
   bool onTagRead(const std::string& tag_id, const TagDescription& description, double stamp_s);
+  /// A tag read at @p stamp_s [s] without its memory: the driver attaches the memory only
+  /// every few seconds, and the tag is as near in the reads between. Refreshes a landmark read
+  /// with its memory before; returns false for a tag never described (it cannot be placed).
+  bool onTagSeen(const std::string& tag_id, double stamp_s);
   /// The marker ids of the landmarks read within landmark_timeout_s before @p now_s: while
   /// this is empty the camera need not be looked at.
   std::vector<int> expectedMarkers(double now_s) const;

@@ -20,10 +20,10 @@ struct LandmarkLocalizerConfig
   std::string map_frame = "map";
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
-  double max_rate_hz = 5.0;           ///< at most this many stereo frames processed [Hz]
-  int sync_queue_size = 5;            ///< left/right image + camera_info synchroniser [messages]
-  double tf_timeout_s = 0.1;          ///< wait this long for a transform at an image's stamp [s]
-  double publish_rate_hz = 20.0;      ///< map -> odom broadcast [Hz]
+  double max_rate_hz = 5.0;       ///< at most this many stereo frames processed [Hz]
+  int sync_queue_size = 5;        ///< left/right image + camera_info synchroniser [messages]
+  double tf_timeout_s = 0.1;      ///< wait this long for a transform at an image's stamp [s]
+  double publish_rate_hz = 20.0;  ///< map -> odom broadcast, once per odometry at most [Hz]
   /// map -> odom is stamped this far ahead, so that lookups at the newest odom stamp find it
   /// (AMCL's transform_tolerance) [s].
   double transform_tolerance_s = 0.1;
