@@ -182,16 +182,8 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
         (stamp - last_processed_).toSec() < 1.0 / config_.max_rate_hz)
       return;
     StereoCalibration calib;
-    std::string why = stereoCalibrationFromInfo(*lc, *rc, calib);
-    if (why.empty()) why = checkImageSize(*li, *lc, "left");
-    if (why.empty()) why = checkImageSize(*ri, *rc, "right");
     cv::Mat left, right;
-    if (why.empty()) why = imageToBgr(*li, left);
-    if (why.empty()) why = imageToBgr(*ri, right);
-    if (why.empty() && calib.needs_rectification) {
-      why = rectifier_.configure(*lc, *rc);
-      if (why.empty()) rectifier_.rectify(left, right);
-    }
+    std::string why = stereoPairFromMsgs(*li, *lc, *ri, *rc, rectifier_, calib, left, right);
     core::CameraMount2D mount;
     mrpt::math::TPose2D odom_at_image;
     if (why.empty())

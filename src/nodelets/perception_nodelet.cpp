@@ -165,16 +165,9 @@ class PerceptionNodelet : public nodelet::Nodelet
       return;
     }
     StereoCalibration calib;
-    std::string why = stereoCalibrationFromInfo(*lc, *rc, calib);
-    if (why.empty()) why = checkImageSize(*li, *lc, "left");
-    if (why.empty()) why = checkImageSize(*ri, *rc, "right");
     core::StereoInput in;
-    if (why.empty()) why = imageToBgr(*li, in.left_bgr);
-    if (why.empty()) why = imageToBgr(*ri, in.right_bgr);
-    if (why.empty() && calib.needs_rectification) {
-      why = rectifier_.configure(*lc, *rc);
-      if (why.empty()) rectifier_.rectify(in.left_bgr, in.right_bgr);
-    }
+    std::string why =
+        stereoPairFromMsgs(*li, *lc, *ri, *rc, rectifier_, calib, in.left_bgr, in.right_bgr);
     if (why.empty())
       why = lookupIsometry(*tf_buffer_, config_.map_frame, li->header.frame_id, stamp,
                            config_.tf_timeout_s, in.optical_in_map);

@@ -148,6 +148,25 @@ void StereoRectifier::rectify(cv::Mat& left, cv::Mat& right) const
   right = r;
 }
 
+std::string stereoPairFromMsgs(const sensor_msgs::Image& left_image,
+                               const sensor_msgs::CameraInfo& left_info,
+                               const sensor_msgs::Image& right_image,
+                               const sensor_msgs::CameraInfo& right_info,
+                               StereoRectifier& rectifier, StereoCalibration& calib, cv::Mat& left,
+                               cv::Mat& right)
+{
+  std::string why = stereoCalibrationFromInfo(left_info, right_info, calib);
+  if (why.empty()) why = checkImageSize(left_image, left_info, "left");
+  if (why.empty()) why = checkImageSize(right_image, right_info, "right");
+  if (why.empty()) why = imageToBgr(left_image, left);
+  if (why.empty()) why = imageToBgr(right_image, right);
+  if (why.empty() && calib.needs_rectification) {
+    why = rectifier.configure(left_info, right_info);
+    if (why.empty()) rectifier.rectify(left, right);
+  }
+  return why;
+}
+
 core::KnownTag toKnownTag(const TagEstimate& e, const core::TagDescription& description,
                           const ros::Time& now)
 {

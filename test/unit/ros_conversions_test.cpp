@@ -2,7 +2,9 @@
 #include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/inventory_conversions.h"
+#include "rfid_stereo_nav/ros/perception_conversions.h"
 
+#include <cv_bridge/cv_bridge.h>
 #include <gtest/gtest.h>
 #include <tf2/LinearMath/Quaternion.h>
 
@@ -198,4 +200,54 @@ TEST(InventoryConversions, DescribedTagsAreThoseWhoseMemoryDecodes)
   ASSERT_EQ(described.size(), 1u);
   ASSERT_EQ(described.count("20000001"), 1u);
   EXPECT_NEAR(described.at("20000001").radius_m, 0.32, 0.01);
+}
+
+namespace
+{
+
+/// A rectified pair's camera_info: 640 x 480, fx 810, 12 cm baseline (right: Tx = -fx * b).
+sensor_msgs::CameraInfo rectifiedInfo(bool right)
+{
+  sensor_msgs::CameraInfo info;
+  info.width = 640;
+  info.height = 480;
+  info.K = {810.0, 0.0, 319.5, 0.0, 810.0, 239.5, 0.0, 0.0, 1.0};
+  info.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+  info.P = {810.0, 0.0, 319.5, right ? -810.0 * 0.12 : 0.0, 0.0, 810.0, 239.5, 0.0, 0.0,
+            0.0,   1.0, 0.0};
+  return info;
+}
+
+sensor_msgs::Image bgrImage(int width, int height)
+{
+  return *cv_bridge::CvImage(std_msgs::Header(), "bgr8",
+                             cv::Mat(height, width, CV_8UC3, cv::Scalar(10, 20, 30)))
+              .toImageMsg();
+}
+
+}  // namespace
+
+TEST(PerceptionConversions, AStereoMessageSetBecomesARectifiedPairOrSaysWhyNot)
+{
+  StereoRectifier rectifier;
+  StereoCalibration calib;
+  cv::Mat left, right;
+  const sensor_msgs::CameraInfo li = rectifiedInfo(false), ri = rectifiedInfo(true);
+  EXPECT_EQ(stereoPairFromMsgs(bgrImage(640, 480), li, bgrImage(640, 480), ri, rectifier, calib,
+                               left, right),
+            "");
+  EXPECT_NEAR(calib.baseline_m, 0.12, 1e-12);
+  EXPECT_DOUBLE_EQ(calib.camera.fx, 810.0);
+  EXPECT_FALSE(calib.needs_rectification);
+  ASSERT_EQ(left.size(), cv::Size(640, 480));
+  EXPECT_EQ(left.type(), CV_8UC3);
+  EXPECT_EQ(left.at<cv::Vec3b>(0, 0), cv::Vec3b(10, 20, 30));
+  // A right image of another size than its info says.
+  const std::string why = stereoPairFromMsgs(bgrImage(640, 480), li, bgrImage(320, 240), ri,
+                                             rectifier, calib, left, right);
+  EXPECT_NE(why.find("right"), std::string::npos) << why;
+  // Swapped infos: a negative baseline.
+  EXPECT_NE(stereoPairFromMsgs(bgrImage(640, 480), ri, bgrImage(640, 480), li, rectifier, calib,
+                               left, right),
+            "");
 }

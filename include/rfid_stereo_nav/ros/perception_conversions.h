@@ -66,6 +66,18 @@ class StereoRectifier
   image_geometry::StereoCameraModel model_;
 };
 
+/**
+ * One synchronised stereo message set as a rectified BGR pair (@p left, @p right) and its
+ * calibration, or a sentence saying why not (bad infos, image sizes or encodings, a calibration
+ * image_geometry refuses). @p rectifier keeps its maps between calls.
+ */
+std::string stereoPairFromMsgs(const sensor_msgs::Image& left_image,
+                               const sensor_msgs::CameraInfo& left_info,
+                               const sensor_msgs::Image& right_image,
+                               const sensor_msgs::CameraInfo& right_info,
+                               StereoRectifier& rectifier, StereoCalibration& calib, cv::Mat& left,
+                               cv::Mat& right);
+
 /// What the nodelet knows of a tag from rfid/tag_estimates and the tag's memory, at @p now.
 core::KnownTag toKnownTag(const TagEstimate& estimate, const core::TagDescription& description,
                           const ros::Time& now);

@@ -18,9 +18,9 @@ namespace rfid_stereo_nav::core
 struct CircularObstacle
 {
   std::string id;
-  double x_m = 0.0, y_m = 0.0;  ///< centre at time 0 [m]
-  double radius_m = 0.0;        ///< circumscribed radius r [m]
-  double position_error_m = 0.0;  ///< position error r_err of the localization [m]
+  double x_m = 0.0, y_m = 0.0;        ///< centre at time 0 [m]
+  double radius_m = 0.0;              ///< circumscribed radius r [m]
+  double position_error_m = 0.0;      ///< position error r_err of the localization [m]
   double vx_mps = 0.0, vy_mps = 0.0;  ///< constant velocity (people; 0 for furniture) [m/s]
 
   /// R = r + r_err: the circle the robot's disc must stay out of [m].
@@ -40,8 +40,8 @@ struct CircularObstacle
  */
 struct CorridorStrip
 {
-  PathPoint from, to;          ///< centre line [m]
-  double half_width_m = 0.0;   ///< distance from the centre line to the walls [m]
+  PathPoint from, to;         ///< centre line [m]
+  double half_width_m = 0.0;  ///< distance from the centre line to the walls [m]
 };
 
 /// Empty when the strips and obstacles are usable, else what is wrong with which element.

@@ -37,8 +37,8 @@ struct DubinsSegment
  * straight-line distance / nominal_speed_mps). The caller verifies the result.
  */
 DubinsSegment planDubinsSegment(const mrpt::math::TPose2D& from, const mrpt::math::TPose2D& to,
-                                double start_time_s, double time_budget_s,
-                                const PlanningBox& box, const std::vector<CorridorStrip>& strips,
+                                double start_time_s, double time_budget_s, const PlanningBox& box,
+                                const std::vector<CorridorStrip>& strips,
                                 const std::vector<CircularObstacle>& obstacles,
                                 const LocalPlannerParams& params);
 
