@@ -141,6 +141,8 @@ add_library(rfid_stereo_nav_core_perception
   src/core/perception/disparity_io.cpp
   src/core/perception/hog_people.cpp
   src/core/perception/landmark_detector.cpp
+  src/core/perception/near_field.cpp
+  src/core/perception/near_field_config.cpp
   src/core/perception/obstacle_measurement.cpp
   src/core/perception/obstacle_pose.cpp
   src/core/perception/perception_config.cpp
@@ -176,6 +178,7 @@ add_library(rfid_stereo_nav_core_planning
   src/core/planning/dubins_segment.cpp
   src/core/planning/local_planner.cpp
   src/core/planning/navigator_config.cpp
+  src/core/planning/near_field_limit.cpp
   src/core/planning/yield_planner.cpp)
 target_include_directories(rfid_stereo_nav_core_planning SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(rfid_stereo_nav_core_planning PUBLIC rfid_stereo_nav_core_nav
@@ -219,6 +222,7 @@ add_library(rfid_stereo_nav_nodelets
   src/nodelets/base_driver_nodelet.cpp
   src/nodelets/landmark_localizer_nodelet.cpp
   src/nodelets/navigator_nodelet.cpp
+  src/nodelets/near_field_nodelet.cpp
   src/nodelets/perception_nodelet.cpp
   src/nodelets/rfid_reader_nodelet.cpp
   src/nodelets/simulator_nodelet.cpp
@@ -319,7 +323,7 @@ if(CATKIN_ENABLE_TESTING)
   rsn_strict(stereo_renderer_test)
 
   foreach(t stereo_matcher obstacle_detection obstacle_measurement perception_pipeline
-      person_detector landmark_detector)
+      person_detector landmark_detector near_field)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp)
     target_link_libraries(${t}_test rfid_stereo_nav_core_perception rfid_stereo_nav_core_render
       ${GTEST_MAIN_LIBRARIES})
@@ -331,7 +335,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(landmark_detector_test PRIVATE
     RSN_LANDMARK_DETECT="$<TARGET_FILE:landmark_detect>")
 
-  foreach(t avoidance_geometry dubins_curve local_planner yield_planner)
+  foreach(t avoidance_geometry dubins_curve local_planner yield_planner near_field_limit)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_planning ${GTEST_MAIN_LIBRARIES})
     rsn_strict(${t}_test)

@@ -58,4 +58,11 @@
       fused with odometry by an EKF; publishes localization/pose and TF map -> odom.
     </description>
   </class>
+  <class name="rfid_stereo_nav/near_field" type="rfid_stereo_nav::NearFieldNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>
+      The nearest thing ahead in the band the robot sweeps, from the whole stereo pair
+      shrunk: near_field/range (sensor_msgs/Range), which the navigator does not drive into.
+    </description>
+  </class>
 </library>

@@ -43,3 +43,8 @@ avoidance:                  # paper section 5: R = r + r_err, local routes with 
   yield_max_horizon_s: 20.0 # the spot stays clear of their path until they passed, or this long [s]
   yield_range_m: 6.0        # walkers farther than this are not made way for (0: never) [m]
   seed: 1                   # OMPL's random numbers
+
+near_field:                 # the last look ahead (launch/config/near_field.yaml measures it)
+  stop_gap_m: 0.30          # no forward motion at this gap or less between the disc and the nearest thing ahead [m]
+  slow_gap_m: 0.90          # forward speed falls linearly from full at this gap to 0 at stop_gap_m [m]
+  max_age_s: 0.6            # an older near-field reading (or none) stops forward motion [s]

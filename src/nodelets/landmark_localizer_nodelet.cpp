@@ -178,9 +178,7 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     const ros::Time stamp = li->header.stamp;
-    if (!last_processed_.isZero() && stamp > last_processed_ &&
-        (stamp - last_processed_).toSec() < 1.0 / config_.max_rate_hz)
-      return;
+    if (aboveRateCap(stamp, last_processed_, config_.max_rate_hz)) return;
     StereoCalibration calib;
     cv::Mat left, right;
     std::string why = stereoPairFromMsgs(*li, *lc, *ri, *rc, rectifier_, calib, left, right);

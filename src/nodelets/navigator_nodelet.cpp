@@ -6,7 +6,10 @@
 //
 // Subscribes: rfid/tag_estimates (rfid_stereo_nav/TagEstimateArray: obstacle posteriors),
 //             rfid/inventory (tag memory: r of each obstacle), perception/obstacles and
-//             perception/people (rfid_stereo_nav/DetectedObjectArray, stereo)
+//             perception/people (rfid_stereo_nav/DetectedObjectArray, stereo),
+//             near_field/range (sensor_msgs/Range in ~base_frame: the nearest thing ahead; no
+//             forward motion within navigator.yaml's near_field.stop_gap_m of it, nor without
+//             a reading younger than near_field.max_age_s)
 // Action:     go_to_node (rfid_stereo_nav/GoToNode): goal node id; feedback: the last node
 //             passed, the nodes ahead, the distance left [m], what it is doing; cancel stops
 //             the robot.
@@ -25,6 +28,7 @@
 #include "rfid_stereo_nav/core/planning/avoidance_executor.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
+#include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/inventory_conversions.h"
 #include "rfid_stereo_nav/ros/navigation_conversions.h"
@@ -38,10 +42,13 @@
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
 #include <ros/ros.h>
+#include <sensor_msgs/Range.h>
 #include <tf2_ros/transform_listener.h>
 #include <visualization_msgs/MarkerArray.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -77,6 +84,7 @@ class NavigatorNodelet : public nodelet::Nodelet
     inventory_sub_ = nh.subscribe("rfid/inventory", 50, &NavigatorNodelet::onInventory, this);
     obstacles_sub_ = nh.subscribe("perception/obstacles", 5, &NavigatorNodelet::onObstacles, this);
     people_sub_ = nh.subscribe("perception/people", 5, &NavigatorNodelet::onPeople, this);
+    near_field_sub_ = nh.subscribe("near_field/range", 5, &NavigatorNodelet::onNearField, this);
     obstacle_markers_pub_ =
         nh.advertise<visualization_msgs::MarkerArray>("navigation/obstacles", 1);
 
@@ -118,6 +126,20 @@ class NavigatorNodelet : public nodelet::Nodelet
     for (const DetectedObject& o : msg->objects)
       supervisor_->onObstacleSeen(o.tag_id, toPositionEstimate(o.pose), o.radius_m,
                                   msg->header.stamp.toSec());
+  }
+
+  void onNearField(const sensor_msgs::Range::ConstPtr& msg)
+  {
+    if (msg->header.frame_id != config_.base_frame) {
+      NODELET_WARN_THROTTLE(5.0, "near_field/range in frame '%s' ignored: give it in %s",
+                            msg->header.frame_id.c_str(), config_.base_frame.c_str());
+      return;
+    }
+    // REP 117: -inf nearer than min_range (at least that near), +inf nothing within range.
+    near_ahead_m_ = msg->range == -std::numeric_limits<float>::infinity()
+                        ? static_cast<double>(msg->min_range)
+                        : static_cast<double>(msg->range);
+    near_stamp_ = msg->header.stamp;
   }
 
   void onPeople(const DetectedObjectArray::ConstPtr& msg)
@@ -228,10 +250,20 @@ class NavigatorNodelet : public nodelet::Nodelet
       return;
     }
     // Without a safe route it stands, turning at most to keep a walker in view.
-    const core::BodyTwist twist =
+    const core::BodyTwist planned =
         executor_->blocked() ? executor_->standingTwist(*now) : navigator_->step(*now);
+    const double age_s = near_stamp_.isZero() ? -1.0 : (ros::Time::now() - near_stamp_).toSec();
+    const core::BodyTwist twist = core::limitForNearField(
+        planned, near_ahead_m_, age_s, config_.planner.robot_radius_m, config_.near_field);
     publishTwist(twist);
-    publishFeedback(*now, executor_->state(*navigator_));
+    std::string state = executor_->state(*navigator_);
+    if (planned.linear_mps > 0.0 && twist.linear_mps <= 0.0) {
+      state = age_s < 0.0 || age_s > config_.near_field.max_age_s
+                  ? "held: no near-field reading (is near_field running?)"
+                  : "held: something " + std::to_string(near_ahead_m_) + " m ahead";
+      NODELET_WARN_THROTTLE(5.0, "%s", state.c_str());
+    }
+    publishFeedback(*now, state);
     if (navigator_->arrived()) {
       GoToNodeResult result;
       result.success = true;
@@ -284,7 +316,9 @@ class NavigatorNodelet : public nodelet::Nodelet
   std::unique_ptr<core::RouteNavigator> navigator_;
   std::unique_ptr<core::AvoidanceSupervisor> supervisor_;
   std::map<std::string, core::TagDescription> descriptions_;
-  ros::Subscriber estimates_sub_, inventory_sub_, obstacles_sub_, people_sub_;
+  ros::Subscriber estimates_sub_, inventory_sub_, obstacles_sub_, people_sub_, near_field_sub_;
+  double near_ahead_m_ = std::numeric_limits<double>::infinity();
+  ros::Time near_stamp_;  // of the last near-field reading; zero: none yet
   ros::Publisher obstacle_markers_pub_;
   ros::Timer plan_timer_;
   std::unique_ptr<core::AvoidanceExecutor> executor_;

@@ -159,8 +159,7 @@ class PerceptionNodelet : public nodelet::Nodelet
   {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     const ros::Time stamp = li->header.stamp;
-    if (!last_processed_.isZero() && stamp > last_processed_ &&
-        (stamp - last_processed_).toSec() < 1.0 / config_.max_rate_hz) {
+    if (aboveRateCap(stamp, last_processed_, config_.max_rate_hz)) {
       ++skipped_["rate cap"];
       return;
     }

@@ -148,6 +148,11 @@ void StereoRectifier::rectify(cv::Mat& left, cv::Mat& right) const
   right = r;
 }
 
+bool aboveRateCap(const ros::Time& stamp, const ros::Time& last, double max_rate_hz)
+{
+  return !last.isZero() && stamp > last && (stamp - last).toSec() < 1.0 / max_rate_hz;
+}
+
 std::string stereoPairFromMsgs(const sensor_msgs::Image& left_image,
                                const sensor_msgs::CameraInfo& left_info,
                                const sensor_msgs::Image& right_image,

@@ -3,7 +3,7 @@
 // people avoidance. Prints a line per seed and, as its last line, one JSON object of figures.
 //
 //   eval_navigation --root DIR [--seeds 20] [--first-seed 1] [--goal F] [--out-dir DIR]
-//                   [--no-landmarks] [--planning-iterations 2000]
+//                   [--no-landmarks] [--no-near-field] [--planning-iterations 2000]
 // DIR is the package's source folder (maps/ and launch/config/ are read from it).
 // --planning-iterations bounds each OMPL search by work rather than by navigator.yaml's
 // wall-clock budget, so that a run repeats exactly on a busy machine; 0: the wall clock, as on
@@ -35,7 +35,7 @@ namespace
 {
   std::cerr << "eval_navigation: " << why
             << "\nusage: eval_navigation --root DIR [--seeds N] [--first-seed S] [--goal NODE]"
-               " [--out-dir DIR] [--no-landmarks] [--planning-iterations N]\n";
+               " [--out-dir DIR] [--no-landmarks] [--no-near-field] [--planning-iterations N]\n";
   std::exit(2);
 }
 
@@ -139,6 +139,8 @@ int main(int argc, char** argv)
       out_dir = value();
     } else if (a == "--no-landmarks") {
       params.use_landmarks = false;
+    } else if (a == "--no-near-field") {
+      params.use_near_field = false;
     } else if (a == "--planning-iterations") {
       const long n = std::atol(value().c_str());
       if (n < 0) usage("--planning-iterations must be >= 0");
@@ -156,9 +158,10 @@ int main(int argc, char** argv)
   params.perception_config_file = root + "/launch/config/perception.yaml";
   params.navigator_config_file = root + "/launch/config/navigator.yaml";
   params.landmark_config_file = root + "/launch/config/landmark_localizer.yaml";
+  params.near_field_config_file = root + "/launch/config/near_field.yaml";
 
   int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0, yields = 0;
-  double min_clearance = 1e9, min_wall = 1e9;
+  double min_clearance = 1e9, min_wall = 1e9, near_field_stop_s = 0.0;
   std::vector<double> times, clearances;
   Errors ls, cf, ekf;
   int fixes = 0, cf_fixes = 0, cf_single_frame = 0, cf_attempts = 0, rejected = 0;
@@ -178,6 +181,7 @@ int main(int argc, char** argv)
     replans += r.replans;
     stops += r.stops;
     yields += r.yields;
+    near_field_stop_s += r.near_field_stop_s;
     min_clearance = std::min(min_clearance, r.min_clearance_m);
     min_wall = std::min(min_wall, r.min_wall_clearance_m);
     clearances.push_back(r.min_clearance_m);
@@ -200,12 +204,12 @@ int main(int argc, char** argv)
     for (const TrackSample& t : r.track) ekf.add(t.estimate, t.truth);
     std::printf(
         "seed %3llu: %-8s %5.1f s  collisions %d (struck %d)  clearance %.2f m (%s)  walls %.2f m  "
-        "detours %d  replans %d  stops %d  yields %d  fixes %zu  fix error %.3f m  "
-        "goal error %.2f m%s%s\n",
+        "detours %d  replans %d  stops %d  yields %d  near-field stop %.1f s  fixes %zu  "
+        "fix error %.3f m  goal error %.2f m%s%s\n",
         static_cast<unsigned long long>(seed), r.success ? "arrived" : "FAILED", r.time_s,
         r.collisions, r.struck_by_people, r.min_clearance_m, r.min_clearance_to.c_str(),
-        r.min_wall_clearance_m, r.detours, r.replans, r.stops, r.yields, r.fixes.size(),
-        mean(seed_ls.position_m), r.final_error_m, r.success ? "" : "  ",
+        r.min_wall_clearance_m, r.detours, r.replans, r.stops, r.yields, r.near_field_stop_s,
+        r.fixes.size(), mean(seed_ls.position_m), r.final_error_m, r.success ? "" : "  ",
         r.success ? "" : r.outcome.c_str());
     std::fflush(stdout);
     if (!out_dir.empty()) writeCsv(out_dir, seed, r);
@@ -237,6 +241,7 @@ int main(int argc, char** argv)
   j.add("replans", replans);
   j.add("stops", stops);
   j.add("yields", yields);
+  j.add("near_field_stop_s", near_field_stop_s);
   std::cout << j.str() << std::endl;
   return 0;
 }

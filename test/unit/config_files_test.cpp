@@ -3,10 +3,12 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/drivers/rfid_reader_config.h"
 #include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
+#include "rfid_stereo_nav/core/perception/near_field_config.h"
 #include "rfid_stereo_nav/core/perception/perception_config.h"
 #include "rfid_stereo_nav/core/perception/person_detector.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
+#include "rfid_stereo_nav/core/sim/camera_mount.h"
 #include "rfid_stereo_nav/core/sim/scene.h"
 #include "rfid_stereo_nav/core/sim/simulator_config.h"
 
@@ -93,6 +95,21 @@ TEST(ConfigFiles, EveryShippedConfigLoads)
       ASSERT_NO_THROW(c = loadLandmarkLocalizerConfig(f)) << f;
       // The printed markers are the renderer's: 8 of the 10 cells of the tag square.
       EXPECT_NEAR(c.localizer.markers.marker_size_m, 0.8 * kTagSquareM, 1e-6) << f;
+    } else if (name == "near_field.yaml") {
+      NearFieldConfig c;
+      ASSERT_NO_THROW(c = loadNearFieldConfig(f)) << f;
+      // The band covers the disc the avoidance keeps clear.
+      const NavigatorConfig nav =
+          loadNavigatorConfig(std::string(RSN_SOURCE_DIR) + "/launch/config/navigator.yaml");
+      EXPECT_GE(c.near_field.half_width_m, nav.planner.robot_radius_m) << f;
+      // Nearer than its disparity search reaches, the near field reads that nearest depth: the
+      // navigator must stop there already, or it would drive on into what is nearer still.
+      const SimulatorConfig sim =
+          loadSimulatorConfig(std::string(RSN_SOURCE_DIR) + "/launch/config/simulator.yaml");
+      const double nearest_ahead_m =
+          CameraMount{}.x_m + sim.camera.model.fx() / c.near_field.downscale *
+                                  sim.camera.model.baseline_m / c.near_field.num_disparities;
+      EXPECT_LE(nearest_ahead_m - nav.planner.robot_radius_m, nav.near_field.stop_gap_m) << f;
     } else if (name == "person_model.yaml") {
       PersonModel m;
       ASSERT_NO_THROW(m = loadPersonModel(f)) << f;

@@ -24,6 +24,7 @@ NavigationTrialParams corridorTrial(const std::string& goal)
   p.perception_config_file = root + "/launch/config/perception.yaml";
   p.navigator_config_file = root + "/launch/config/navigator.yaml";
   p.landmark_config_file = root + "/launch/config/landmark_localizer.yaml";
+  p.near_field_config_file = root + "/launch/config/near_field.yaml";
   p.goal_node = goal;
   // A work budget, not the robot's 50 ms: a busy machine must not change the result.
   p.planning_iterations = kEvaluationPlanningIterations;

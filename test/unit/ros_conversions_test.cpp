@@ -227,6 +227,15 @@ sensor_msgs::Image bgrImage(int width, int height)
 
 }  // namespace
 
+TEST(PerceptionConversions, TheRateCapSkipsFramesTooSoonAfterTheLast)
+{
+  const ros::Time last(10.0);
+  EXPECT_FALSE(aboveRateCap(ros::Time(10.1), ros::Time(), 5.0)) << "none processed yet";
+  EXPECT_TRUE(aboveRateCap(ros::Time(10.1), last, 5.0));
+  EXPECT_FALSE(aboveRateCap(ros::Time(10.2), last, 5.0));
+  EXPECT_FALSE(aboveRateCap(ros::Time(9.0), last, 5.0)) << "a bag played again";
+}
+
 TEST(PerceptionConversions, AStereoMessageSetBecomesARectifiedPairOrSaysWhyNot)
 {
   StereoRectifier rectifier;

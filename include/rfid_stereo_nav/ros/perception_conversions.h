@@ -66,6 +66,11 @@ class StereoRectifier
   image_geometry::StereoCameraModel model_;
 };
 
+/// True when a frame at @p stamp comes sooner after the last one processed (@p last; zero:
+/// none yet) than @p max_rate_hz [Hz] allows. A stamp that goes back (a bag played again) is
+/// processed.
+bool aboveRateCap(const ros::Time& stamp, const ros::Time& last, double max_rate_hz);
+
 /**
  * One synchronised stereo message set as a rectified BGR pair (@p left, @p right) and its
  * calibration, or a sentence saying why not (bad infos, image sizes or encodings, a calibration

@@ -5,12 +5,14 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/eval/clearance.h"
 #include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
+#include "rfid_stereo_nav/core/perception/near_field_config.h"
 #include "rfid_stereo_nav/core/perception/perception_config.h"
 #include "rfid_stereo_nav/core/perception/perception_pipeline.h"
 #include "rfid_stereo_nav/core/perception/search_region.h"
 #include "rfid_stereo_nav/core/planning/avoidance_executor.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
+#include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 #include "rfid_stereo_nav/core/sim/camera_mount.h"
 #include "rfid_stereo_nav/core/sim/rfid_scene.h"
@@ -22,6 +24,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -127,8 +130,16 @@ class Trial
           break;
         }
       }
-      const BodyTwist target = executor_.blocked() ? executor_.standingTwist(localizer_.pose())
-                                                   : navigator_.step(localizer_.pose());
+      BodyTwist target = executor_.blocked() ? executor_.standingTwist(localizer_.pose())
+                                             : navigator_.step(localizer_.pose());
+      if (p_.use_near_field) {
+        const BodyTwist limited =
+            limitForNearField(target, near_ahead_m_, near_stamp_s_ < 0.0 ? -1.0 : t - near_stamp_s_,
+                              nav_config_.planner.robot_radius_m, nav_config_.near_field);
+        if (limited.linear_mps < target.linear_mps && limited.linear_mps <= 0.0)
+          result_.near_field_stop_s += dt;
+        target = limited;
+      }
       current = drive_.rampTowards(current, drive_.clampVelocity(target), dt);
       step(current, t, dt);
       in_collision = measure(t + dt, in_collision);
@@ -226,12 +237,21 @@ class Trial
     const mrpt::math::TPose2D me = localizer_.pose();
     const std::vector<TrackedTag> tags =
         tagsToLookFor(known, BaseInMap{me.x, me.y, me.phi}, perception_.person_search);
-    if (!landmarks && tags.empty()) return;
+    if (!landmarks && tags.empty() && !p_.use_near_field) return;
     const mrpt::math::TPose2D truth = base_.state().pose;
     const Scene scene = buildScene(world_, t);
     StereoFrame frame;
     renderer_.render(scene, leftOpticalInMap(truth.x, truth.y, truth.phi), frame);
     const StereoCameraModel& cam = sim_.camera.model;
+    if (p_.use_near_field) {
+      const auto wall = mapWalls(strips_, localizer_.pose(), near_config_.wall_margin_m);
+      near_ahead_m_ = near_field_
+                          .measure(frame.left, frame.right,
+                                   PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()},
+                                   cam.baseline_m, leftOpticalInMap(0.0, 0.0, 0.0), wall)
+                          .ahead_m;
+      near_stamp_s_ = t;
+    }
     if (landmarks) localize(t, frame, truth);
     if (!tags.empty()) {
       // The robot knows its camera only where it believes itself to be.
@@ -415,6 +435,11 @@ class Trial
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
   AvoidanceExecutor executor_{nav_config_.max_blocked_s,
                               nav_config_.route.tracker.max_angular_radps};
+  NearFieldConfig near_config_ = loadNearFieldConfig(p_.near_field_config_file);
+  NearField near_field_{near_config_.near_field};
+  std::vector<CorridorStrip> strips_ = stripsOf(navigator_.map());
+  double near_ahead_m_ = std::numeric_limits<double>::infinity();
+  double near_stamp_s_ = -1.0;  // of the last near-field reading; none yet
   std::map<std::string, std::vector<std::uint8_t>> memories_;
   std::map<std::string, TagDescription> descriptions_;
   std::vector<TagEstimate> estimates_;

@@ -10,6 +10,7 @@ void NavigatorConfig::validate() const
   route.validate();
   planner.validate();
   yield.validate();
+  near_field.validate();
   auto bad = [](const std::string& what) { throw ConfigError("navigator: " + what); };
   if (!(rate_hz > 0.0)) bad("rate_hz must be > 0");
   if (!(planning_rate_hz > 0.0)) bad("planning_rate_hz must be > 0");
@@ -79,6 +80,13 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
       p.seed = static_cast<unsigned>(seed);
     }
     a.finish();
+  }
+  if (y.has("near_field")) {
+    const YamlParams n = y.child("near_field");
+    n.get("stop_gap_m", c.near_field.stop_gap_m);
+    n.get("slow_gap_m", c.near_field.slow_gap_m);
+    n.get("max_age_s", c.near_field.max_age_s);
+    n.finish();
   }
   y.finish();
   validateIn(c, path);

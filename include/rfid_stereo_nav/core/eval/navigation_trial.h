@@ -42,6 +42,7 @@ struct NavigationTrialParams
   std::string perception_config_file;  ///< launch/config/perception.yaml
   std::string navigator_config_file;   ///< launch/config/navigator.yaml (route, avoidance)
   std::string landmark_config_file;    ///< launch/config/landmark_localizer.yaml
+  std::string near_field_config_file;  ///< launch/config/near_field.yaml
   std::string goal_node = "F";
   double reader_rate_hz = 10.0;  ///< inventory cycles [Hz]
   double camera_rate_hz = 5.0;   ///< frames processed (landmarks and perception) [Hz]
@@ -55,6 +56,9 @@ struct NavigationTrialParams
   unsigned planning_iterations = 0;
   /// Use the landmark fixes (false: odometry only, for comparison).
   bool use_landmarks = true;
+  /// Limit the forward speed by the near field of every frame (core/perception/near_field.h;
+  /// false: the detectors alone, for comparison).
+  bool use_near_field = true;
 };
 
 /// One landmark pose fix, with the truth at that moment.
@@ -114,6 +118,8 @@ struct NavigationTrialResult
   double final_error_m = 0.0;         ///< truth to the goal node at the end [m]
   int detours = 0, replans = 0, stops = 0;
   int yields = 0;  ///< times it made way for a walker (moved aside or waited)
+  /// Time the near field held the robot back from driving forwards as commanded [s].
+  double near_field_stop_s = 0.0;
   std::vector<LocalizationFix> fixes;
   std::vector<TrackSample> track;
   std::vector<std::vector<PathPoint>> local_plans;  ///< every detour planned

@@ -5,6 +5,7 @@
 
 #include "rfid_stereo_nav/core/nav/route_navigator.h"
 #include "rfid_stereo_nav/core/planning/local_planner.h"
+#include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/core/planning/yield_planner.h"
 
 #include <string>
@@ -18,6 +19,8 @@ struct NavigatorConfig
   LocalPlannerParams planner;
   /// Where to wait when no route passes a walker (avoidance.yield_max_horizon_s).
   YieldParams yield;
+  /// No driving into what the near field sees close ahead (near_field).
+  NearFieldLimitParams near_field;
   /// Walkers farther than this are not made way for [m].
   double yield_range_m = 6.0;
   double rate_hz = 20.0;          ///< control rate [Hz]

@@ -1,0 +1,53 @@
+// The last safety layer of the navigator: whatever the route and the avoidance say, the robot
+// does not drive forwards into what the near field (core/perception/near_field.h) sees close
+// ahead. It slows as the gap closes and stops at stop_gap_m; turning on the spot and backing
+// are left alone. ROS-free.
+#pragma once
+
+#include "rfid_stereo_nav/core/base/diff_drive.h"
+#include "rfid_stereo_nav/core/planning/avoidance_geometry.h"
+
+#include <mrpt/math/TPose2D.h>
+#include <Eigen/Core>
+
+#include <functional>
+#include <vector>
+
+namespace rfid_stereo_nav::core
+{
+
+struct NearFieldLimitParams
+{
+  /// No forward motion while the gap between the robot's disc and the nearest thing ahead is
+  /// this or less [m]. The near field reads things nearer than its disparity search reaches
+  /// (about 0.59 m ahead of base_link) at that distance, so with the 0.30 m disc a gap of
+  /// 0.30 m still stops the robot for anything nearer.
+  double stop_gap_m = 0.30;
+  /// The forward speed falls linearly from full at this gap to 0 at stop_gap_m [m].
+  double slow_gap_m = 0.90;
+  /// A reading older than this (or none) stops forward motion: no look, no drive [s].
+  double max_age_s = 0.6;
+
+  /// Throws ConfigError naming the bad field.
+  void validate() const;
+};
+
+/**
+ * @p command limited by the near field's reading: @p ahead_m [m] ahead of base_link
+ * (+infinity: nothing near), taken @p age_s [s] ago (negative or NaN: no reading), for a
+ * robot disc of @p robot_radius_m [m].
+ */
+BodyTwist limitForNearField(const BodyTwist& command, double ahead_m, double age_s,
+                            double robot_radius_m, const NearFieldLimitParams& params);
+
+/**
+ * Which points (in base_link, for NearField::measure) are the map's walls for a robot at
+ * @p base_in_map: those less than @p margin_m inside @p strips (the free space), or outside
+ * them. The planner keeps its clearance from walls already; a near field that stopped for them
+ * would stop the robot short of every yield spot beside a wall. @p margin_m < 0: none.
+ */
+std::function<bool(const Eigen::Vector3d&)> mapWalls(const std::vector<CorridorStrip>& strips,
+                                                     const mrpt::math::TPose2D& base_in_map,
+                                                     double margin_m);
+
+}  // namespace rfid_stereo_nav::core

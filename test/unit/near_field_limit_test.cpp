@@ -1,0 +1,90 @@
+#include "rfid_stereo_nav/core/planning/near_field_limit.h"
+#include "rfid_stereo_nav/core/common/yaml_params.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+using namespace rfid_stereo_nav::core;
+
+namespace
+{
+constexpr double kRadiusM = 0.30;
+const BodyTwist kForward{0.4, 0.2};
+}  // namespace
+
+TEST(NearFieldLimit, NothingNearLeavesTheCommandAlone)
+{
+  const NearFieldLimitParams p;
+  const BodyTwist t =
+      limitForNearField(kForward, std::numeric_limits<double>::infinity(), 0.1, kRadiusM, p);
+  EXPECT_DOUBLE_EQ(t.linear_mps, 0.4);
+  EXPECT_DOUBLE_EQ(t.angular_radps, 0.2);
+  EXPECT_DOUBLE_EQ(
+      limitForNearField(kForward, kRadiusM + p.slow_gap_m, 0.1, kRadiusM, p).linear_mps, 0.4);
+}
+
+TEST(NearFieldLimit, SlowsAsTheGapClosesAndStopsAtTheStopGap)
+{
+  const NearFieldLimitParams p;
+  const double half_way = kRadiusM + 0.5 * (p.stop_gap_m + p.slow_gap_m);
+  EXPECT_NEAR(limitForNearField(kForward, half_way, 0.1, kRadiusM, p).linear_mps, 0.2, 1e-12);
+  const BodyTwist stopped = limitForNearField(kForward, kRadiusM + p.stop_gap_m, 0.1, kRadiusM, p);
+  EXPECT_DOUBLE_EQ(stopped.linear_mps, 0.0);
+  EXPECT_DOUBLE_EQ(stopped.angular_radps, 0.2) << "turning on the spot stays allowed";
+  EXPECT_DOUBLE_EQ(limitForNearField(kForward, 0.1, 0.1, kRadiusM, p).linear_mps, 0.0);
+}
+
+TEST(NearFieldLimit, BackingAndTurningAreNotLimited)
+{
+  const NearFieldLimitParams p;
+  const BodyTwist back{-0.1, 0.5};
+  const BodyTwist t = limitForNearField(back, 0.35, 0.1, kRadiusM, p);
+  EXPECT_DOUBLE_EQ(t.linear_mps, -0.1);
+  EXPECT_DOUBLE_EQ(t.angular_radps, 0.5);
+}
+
+TEST(NearFieldLimit, NoFreshReadingNoDrivingForwards)
+{
+  const NearFieldLimitParams p;
+  const double clear = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(limitForNearField(kForward, clear, p.max_age_s + 0.01, kRadiusM, p).linear_mps,
+                   0.0);
+  EXPECT_DOUBLE_EQ(limitForNearField(kForward, clear, -1.0, kRadiusM, p).linear_mps, 0.0)
+      << "no reading yet";
+  EXPECT_DOUBLE_EQ(
+      limitForNearField(kForward, std::numeric_limits<double>::quiet_NaN(), 0.1, kRadiusM, p)
+          .linear_mps,
+      0.0);
+}
+
+TEST(NearFieldLimit, RejectsBadParameters)
+{
+  NearFieldLimitParams p;
+  p.slow_gap_m = p.stop_gap_m;
+  EXPECT_THROW(p.validate(), ConfigError);
+  p = NearFieldLimitParams{};
+  p.max_age_s = 0.0;
+  EXPECT_THROW(p.validate(), ConfigError);
+  p = NearFieldLimitParams{};
+  p.stop_gap_m = -0.1;
+  EXPECT_THROW(p.validate(), ConfigError);
+}
+
+TEST(NearFieldLimit, TheMapsWallsAreWhereTheRobotBelievesItself)
+{
+  // One corridor along x, 2 m wide.
+  const std::vector<CorridorStrip> strips{{PathPoint{0.0, 0.0}, PathPoint{10.0, 0.0}, 1.0}};
+  const auto walls = mapWalls(strips, mrpt::math::TPose2D(5.0, 0.5, 0.0), 0.10);
+  EXPECT_FALSE(walls(Eigen::Vector3d(1.0, 0.0, 1.0))) << "0.5 m from the left wall";
+  EXPECT_TRUE(walls(Eigen::Vector3d(1.0, 0.45, 1.0))) << "5 cm from it";
+  EXPECT_TRUE(walls(Eigen::Vector3d(1.0, 0.8, 1.0))) << "beyond it";
+  // Facing the left wall from the middle: 0.95 m ahead is 5 cm from it.
+  const auto facing = mapWalls(strips, mrpt::math::TPose2D(5.0, 0.0, M_PI / 2), 0.10);
+  EXPECT_TRUE(facing(Eigen::Vector3d(0.95, 0.0, 1.0)));
+  EXPECT_FALSE(facing(Eigen::Vector3d(0.5, 0.0, 1.0)));
+  const auto none = mapWalls(strips, mrpt::math::TPose2D(5.0, 0.0, M_PI / 2), -1.0);
+  EXPECT_FALSE(none(Eigen::Vector3d(3.0, 0.0, 1.0)));
+}
