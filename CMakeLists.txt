@@ -203,6 +203,7 @@ rsn_strict(rfid_stereo_nav_core_eval_navigation)
 
 # ---------------------------------------------------------------- ros tier
 add_library(rfid_stereo_nav_ros
+  src/ros/avoidance_feeds.cpp
   src/ros/conversions.cpp
   src/ros/inventory_conversions.cpp
   src/ros/navigation_conversions.cpp
@@ -210,10 +211,11 @@ add_library(rfid_stereo_nav_ros
   src/ros/perception_conversions.cpp
   src/ros/sim_conversions.cpp
   src/ros/stereo_frame_publisher.cpp
+  src/ros/stereo_subscription.cpp
   src/ros/tf_lookups.cpp)
 target_link_libraries(rfid_stereo_nav_ros PUBLIC rfid_stereo_nav_core_rfid rfid_stereo_nav_core_base
   rfid_stereo_nav_core_render rfid_stereo_nav_core_perception rfid_stereo_nav_core_nav
-  ${catkin_LIBRARIES})
+  rfid_stereo_nav_core_planning ${catkin_LIBRARIES})
 add_dependencies(rfid_stereo_nav_ros ${PROJECT_NAME}_generate_messages_cpp)
 rsn_strict(rfid_stereo_nav_ros)
 

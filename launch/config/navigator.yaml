@@ -9,7 +9,7 @@ obstacle_timeout_s: 30.0    # an obstacle not re-estimated for this long is forg
 person_timeout_s: 8.0       # a person is predicted on from their last sighting this long [s]
 person_error_growth_mps: 0.15 # ... their position error growing this fast (they may turn) [m/s]
 person_prediction_s: 3.0    # ... moved on at their velocity this long at most, never into a wall [s]
-max_blocked_s: 30.0         # abort when no safe route exists this long (stopped meanwhile) [s]
+max_blocked_s: 30.0         # abort when no safe route exists, or the near field holds the robot, this long [s]
 max_obstacle_area_m2: 2.0   # obstacles with a larger 90% credible region are not yet avoided [m^2]
 max_obstacle_error_m: 1.0   # ... nor those with a larger r_err (a long, thin posterior) [m]
 frame: map

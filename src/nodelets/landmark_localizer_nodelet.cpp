@@ -27,15 +27,13 @@
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 #include "rfid_stereo_nav/ros/perception_conversions.h"
 #include "rfid_stereo_nav/ros/sim_conversions.h"
+#include "rfid_stereo_nav/ros/stereo_subscription.h"
 #include "rfid_stereo_nav/ros/tf_lookups.h"
 #include "rfid_stereo_nav/ros/warning_throttle.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
-#include <message_filters/subscriber.h>
-#include <message_filters/sync_policies/approximate_time.h>
-#include <message_filters/synchronizer.h>
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <rfid_stereo_nav/RfidInventory.h>
@@ -56,7 +54,6 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
 {
   using Image = sensor_msgs::Image;
   using Info = sensor_msgs::CameraInfo;
-  using Policy = message_filters::sync_policies::ApproximateTime<Image, Info, Image, Info>;
   using PoseCov = geometry_msgs::PoseWithCovarianceStamped;
   static constexpr double kWarnPeriodS = 5.0;
 
@@ -85,10 +82,10 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
         nh.subscribe("rfid/inventory", 50, &LandmarkLocalizerNodelet::onInventory, this);
     odom_sub_ = nh.subscribe("odom", 50, &LandmarkLocalizerNodelet::onOdometry, this);
     initial_sub_ = nh.subscribe("initialpose", 2, &LandmarkLocalizerNodelet::onInitialPose, this);
-    sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(
-        Policy(static_cast<std::uint32_t>(config_.sync_queue_size)), left_image_, left_info_,
-        right_image_, right_info_);
-    sync_->registerCallback(&LandmarkLocalizerNodelet::onStereo, this);
+    stereo_ = std::make_unique<StereoSubscription>(
+        nh, static_cast<std::uint32_t>(config_.sync_queue_size),
+        [this](const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
+               const Info::ConstPtr& rc) { onStereo(li, lc, ri, rc); });
     tf_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate_hz),
                                [this](const ros::TimerEvent&) { broadcastMapToOdom(); });
     timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
@@ -157,20 +154,7 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     const bool wanted = !localizer_->expectedMarkers(ros::Time::now().toSec()).empty();
-    if (wanted == subscribed_) return;
-    subscribed_ = wanted;
-    if (wanted) {
-      ros::NodeHandle& nh = getNodeHandle();
-      left_image_.subscribe(nh, "stereo/left/image_raw", 2);
-      left_info_.subscribe(nh, "stereo/left/camera_info", 2);
-      right_image_.subscribe(nh, "stereo/right/image_raw", 2);
-      right_info_.subscribe(nh, "stereo/right/camera_info", 2);
-    } else {
-      left_image_.unsubscribe();
-      left_info_.unsubscribe();
-      right_image_.unsubscribe();
-      right_info_.unsubscribe();
-    }
+    stereo_->setWanted(wanted);
   }
 
   void onStereo(const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
@@ -260,8 +244,9 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     if (odom_stamp_.isZero()) {
       status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no odometry yet: no map -> odom");
     } else {
-      status.summary(diagnostic_msgs::DiagnosticStatus::OK,
-                     subscribed_ ? "looking for landmarks" : "idle (no landmark read lately)");
+      status.summary(diagnostic_msgs::DiagnosticStatus::OK, stereo_->subscribed()
+                                                                ? "looking for landmarks"
+                                                                : "idle (no landmark read lately)");
     }
     status.add("frames processed", frames_);
     status.add("fixes used", fixes_used_);
@@ -279,13 +264,10 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Publisher pose_pub_, fix_pub_, closed_form_pub_;
   ros::Subscriber inventory_sub_, odom_sub_, initial_sub_;
-  message_filters::Subscriber<Image> left_image_, right_image_;
-  message_filters::Subscriber<Info> left_info_, right_info_;
-  std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
+  std::unique_ptr<StereoSubscription> stereo_;
   StereoRectifier rectifier_;
   ros::Timer timer_, tf_timer_;
   diagnostic_updater::Updater diagnostics_;
-  bool subscribed_ = false;
   bool odom_frame_checked_ = false;
   ros::Time odom_stamp_, broadcast_stamp_, last_processed_, last_fix_;
   std::uint64_t frames_ = 0, fixes_used_ = 0, odometry_out_of_order_ = 0;

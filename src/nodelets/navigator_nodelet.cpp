@@ -9,7 +9,8 @@
 //             perception/people (rfid_stereo_nav/DetectedObjectArray, stereo),
 //             near_field/range (sensor_msgs/Range in ~base_frame: the nearest thing ahead; no
 //             forward motion within navigator.yaml's near_field.stop_gap_m of it, nor without
-//             a reading younger than near_field.max_age_s)
+//             a reading younger than near_field.max_age_s; held for max_blocked_s, the goal
+//             is aborted)
 // Action:     go_to_node (rfid_stereo_nav/GoToNode): goal node id; feedback: the last node
 //             passed, the nodes ahead, the distance left [m], what it is doing; cancel stops
 //             the robot.
@@ -29,18 +30,16 @@
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/core/planning/near_field_limit.h"
+#include "rfid_stereo_nav/ros/avoidance_feeds.h"
 #include "rfid_stereo_nav/ros/conversions.h"
-#include "rfid_stereo_nav/ros/inventory_conversions.h"
 #include "rfid_stereo_nav/ros/navigation_conversions.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
+#include "rfid_stereo_nav/ros/tf_lookups.h"
 
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
 #include <nodelet/nodelet.h>
-#include <rfid_stereo_nav/DetectedObjectArray.h>
-#include <rfid_stereo_nav/RfidInventory.h>
-#include <rfid_stereo_nav/TagEstimateArray.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Range.h>
 #include <tf2_ros/transform_listener.h>
@@ -49,7 +48,6 @@
 
 #include <cmath>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 
@@ -76,14 +74,14 @@ class NavigatorNodelet : public nodelet::Nodelet
     } catch (const core::ConfigError& e) {
       failStartup(getName(), e.what());
     }
+    near_field_ =
+        std::make_unique<core::NearFieldGate>(config_.planner.robot_radius_m, config_.near_field);
     supervisor_ =
         std::make_unique<core::AvoidanceSupervisor>(config_, core::stripsOf(navigator_->map()));
     executor_ = std::make_unique<core::AvoidanceExecutor>(config_.max_blocked_s,
                                                           config_.route.tracker.max_angular_radps);
-    estimates_sub_ = nh.subscribe("rfid/tag_estimates", 5, &NavigatorNodelet::onEstimates, this);
-    inventory_sub_ = nh.subscribe("rfid/inventory", 50, &NavigatorNodelet::onInventory, this);
-    obstacles_sub_ = nh.subscribe("perception/obstacles", 5, &NavigatorNodelet::onObstacles, this);
-    people_sub_ = nh.subscribe("perception/people", 5, &NavigatorNodelet::onPeople, this);
+    feeds_ = std::make_unique<AvoidanceFeeds>(*supervisor_);
+    feeds_->subscribe(nh);
     near_field_sub_ = nh.subscribe("near_field/range", 5, &NavigatorNodelet::onNearField, this);
     obstacle_markers_pub_ =
         nh.advertise<visualization_msgs::MarkerArray>("navigation/obstacles", 1);
@@ -103,52 +101,15 @@ class NavigatorNodelet : public nodelet::Nodelet
   }
 
   // All callbacks run on this nodelet's single-threaded queue (getNodeHandle()): no locks.
-  void onInventory(const RfidInventory::ConstPtr& msg)
-  {
-    for (const auto& [id, d] : describedTags(*msg)) descriptions_[id] = d;
-  }
-
-  void onEstimates(const TagEstimateArray::ConstPtr& msg)
-  {
-    for (const TagEstimate& e : msg->estimates) {
-      const auto d = descriptions_.find(e.tag_id);
-      // Without its memory there is no r to avoid: it is only "near".
-      if (e.kind != TagEstimate::KIND_OBSTACLE || e.state == TagEstimate::STATE_LOST ||
-          d == descriptions_.end())
-        continue;
-      supervisor_->onPosterior(e.tag_id, toPositionEstimate(e.pose), e.area90_m2,
-                               d->second.radius_m, msg->header.stamp.toSec());
-    }
-  }
-
-  void onObstacles(const DetectedObjectArray::ConstPtr& msg)
-  {
-    for (const DetectedObject& o : msg->objects)
-      supervisor_->onObstacleSeen(o.tag_id, toPositionEstimate(o.pose), o.radius_m,
-                                  msg->header.stamp.toSec());
-  }
-
   void onNearField(const sensor_msgs::Range::ConstPtr& msg)
   {
-    if (msg->header.frame_id != config_.base_frame) {
-      NODELET_WARN_THROTTLE(5.0, "near_field/range in frame '%s' ignored: give it in %s",
-                            msg->header.frame_id.c_str(), config_.base_frame.c_str());
+    std::string why;
+    const std::optional<double> ahead_m = nearFieldAheadM(*msg, config_.base_frame, &why);
+    if (!ahead_m) {
+      NODELET_WARN_THROTTLE(5.0, "near_field/range ignored: %s", why.c_str());
       return;
     }
-    // REP 117: -inf nearer than min_range (at least that near), +inf nothing within range.
-    near_ahead_m_ = msg->range == -std::numeric_limits<float>::infinity()
-                        ? static_cast<double>(msg->min_range)
-                        : static_cast<double>(msg->range);
-    near_stamp_ = msg->header.stamp;
-  }
-
-  void onPeople(const DetectedObjectArray::ConstPtr& msg)
-  {
-    for (const DetectedObject& o : msg->objects) {
-      supervisor_->onPersonSeen(o.tag_id, toPositionEstimate(o.stereo_pose),
-                                std::max(0.25, 0.5 * static_cast<double>(o.width_m)),
-                                msg->header.stamp.toSec());
-    }
+    near_field_->onReading(*ahead_m, msg->header.stamp.toSec());
   }
 
   /// The planning tick: the path ahead against what is known; a detour, or a stop.
@@ -167,15 +128,19 @@ class NavigatorNodelet : public nodelet::Nodelet
                    100.0 * d.error_fraction);
     if (s.block_began) NODELET_WARN("stopped: %s", d.why.c_str());
     if (s.blocked) publishTwist(executor_->standingTwist(*now));
-    if (s.gave_up) {
-      GoToNodeResult result;
-      result.final_node = navigator_->currentNode();
-      result.message =
-          "no safe route for " + std::to_string(config_.max_blocked_s) + " s: " + d.why;
-      navigator_->cancel();
-      executor_->reset();
-      finish(false, result);
-    }
+    if (s.gave_up)
+      abandon("no safe route for " + std::to_string(config_.max_blocked_s) + " s: " + d.why);
+  }
+
+  /// Aborts the goal: the robot stops where it is.
+  void abandon(const std::string& why)
+  {
+    GoToNodeResult result;
+    result.final_node = navigator_->currentNode();
+    result.message = why;
+    navigator_->cancel();
+    executor_->reset();
+    finish(false, result);
   }
 
   void publishObstacles(double now_s)
@@ -188,22 +153,12 @@ class NavigatorNodelet : public nodelet::Nodelet
   /// The robot's pose in the map, or nothing (and a warning) when TF has none or a stale one.
   std::optional<mrpt::math::TPose2D> pose()
   {
-    try {
-      const geometry_msgs::TransformStamped t =
-          buffer_.lookupTransform(config_.frame, config_.base_frame, ros::Time(0));
-      const double age_s = (ros::Time::now() - t.header.stamp).toSec();
-      if (age_s > config_.pose_timeout_s) {
-        NODELET_WARN_THROTTLE(2.0, "pose %s -> %s is %.2f s old (~pose_timeout_s %.2f): stopped",
-                              config_.frame.c_str(), config_.base_frame.c_str(), age_s,
-                              config_.pose_timeout_s);
-        return std::nullopt;
-      }
-      return toPose2D(t.transform);
-    } catch (const tf2::TransformException& e) {
-      NODELET_WARN_THROTTLE(2.0, "no pose %s -> %s: %s", config_.frame.c_str(),
-                            config_.base_frame.c_str(), e.what());
-      return std::nullopt;
-    }
+    mrpt::math::TPose2D now;
+    const std::string why = lookupLatestPlanarPose(buffer_, config_.frame, config_.base_frame,
+                                                   ros::Time::now(), config_.pose_timeout_s, now);
+    if (why.empty()) return now;
+    NODELET_WARN_THROTTLE(2.0, "%s: stopped", why.c_str());
+    return std::nullopt;
   }
 
   void onGoal()
@@ -252,16 +207,17 @@ class NavigatorNodelet : public nodelet::Nodelet
     // Without a safe route it stands, turning at most to keep a walker in view.
     const core::BodyTwist planned =
         executor_->blocked() ? executor_->standingTwist(*now) : navigator_->step(*now);
-    const double age_s = near_stamp_.isZero() ? -1.0 : (ros::Time::now() - near_stamp_).toSec();
-    const core::BodyTwist twist = core::limitForNearField(
-        planned, near_ahead_m_, age_s, config_.planner.robot_radius_m, config_.near_field);
-    publishTwist(twist);
+    const core::NearFieldLimited limited = near_field_->limit(planned, ros::Time::now().toSec());
+    publishTwist(limited.twist);
     std::string state = executor_->state(*navigator_);
-    if (planned.linear_mps > 0.0 && twist.linear_mps <= 0.0) {
-      state = age_s < 0.0 || age_s > config_.near_field.max_age_s
-                  ? "held: no near-field reading (is near_field running?)"
-                  : "held: something " + std::to_string(near_ahead_m_) + " m ahead";
+    if (limited.hold != core::NearFieldHold::kNone) {
+      state = near_field_->describe(limited.hold);
       NODELET_WARN_THROTTLE(5.0, "%s", state.c_str());
+      if (near_field_->heldForS() > config_.max_blocked_s) {
+        abandon("held by the near field for " + std::to_string(config_.max_blocked_s) +
+                " s: " + state);
+        return;
+      }
     }
     publishFeedback(*now, state);
     if (navigator_->arrived()) {
@@ -297,13 +253,7 @@ class NavigatorNodelet : public nodelet::Nodelet
 
   void stop() { cmd_pub_.publish(geometry_msgs::Twist()); }
 
-  void publishTwist(const core::BodyTwist& twist)
-  {
-    geometry_msgs::Twist cmd;
-    cmd.linear.x = twist.linear_mps;
-    cmd.angular.z = twist.angular_radps;
-    cmd_pub_.publish(cmd);
-  }
+  void publishTwist(const core::BodyTwist& twist) { cmd_pub_.publish(toTwistMsg(twist)); }
 
   void publishRoute()
   {
@@ -315,10 +265,9 @@ class NavigatorNodelet : public nodelet::Nodelet
   core::NavigatorConfig config_;
   std::unique_ptr<core::RouteNavigator> navigator_;
   std::unique_ptr<core::AvoidanceSupervisor> supervisor_;
-  std::map<std::string, core::TagDescription> descriptions_;
-  ros::Subscriber estimates_sub_, inventory_sub_, obstacles_sub_, people_sub_, near_field_sub_;
-  double near_ahead_m_ = std::numeric_limits<double>::infinity();
-  ros::Time near_stamp_;  // of the last near-field reading; zero: none yet
+  std::unique_ptr<AvoidanceFeeds> feeds_;
+  ros::Subscriber near_field_sub_;
+  std::unique_ptr<core::NearFieldGate> near_field_;
   ros::Publisher obstacle_markers_pub_;
   ros::Timer plan_timer_;
   std::unique_ptr<core::AvoidanceExecutor> executor_;

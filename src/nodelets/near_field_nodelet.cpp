@@ -20,13 +20,11 @@
 #include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 #include "rfid_stereo_nav/ros/perception_conversions.h"
+#include "rfid_stereo_nav/ros/stereo_subscription.h"
 #include "rfid_stereo_nav/ros/tf_lookups.h"
 #include "rfid_stereo_nav/ros/warning_throttle.h"
 
 #include <diagnostic_updater/diagnostic_updater.h>
-#include <message_filters/subscriber.h>
-#include <message_filters/sync_policies/approximate_time.h>
-#include <message_filters/synchronizer.h>
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -51,7 +49,6 @@ class NearFieldNodelet : public nodelet::Nodelet
 {
   using Image = sensor_msgs::Image;
   using Info = sensor_msgs::CameraInfo;
-  using Policy = message_filters::sync_policies::ApproximateTime<Image, Info, Image, Info>;
   static constexpr double kWarnPeriodS = 5.0;
 
   void onInit() override
@@ -71,14 +68,11 @@ class NearFieldNodelet : public nodelet::Nodelet
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(10.0));
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     range_pub_ = nh.advertise<sensor_msgs::Range>("near_field/range", 5);
-    left_image_.subscribe(nh, "stereo/left/image_raw", 2);
-    left_info_.subscribe(nh, "stereo/left/camera_info", 2);
-    right_image_.subscribe(nh, "stereo/right/image_raw", 2);
-    right_info_.subscribe(nh, "stereo/right/camera_info", 2);
-    sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(
-        Policy(static_cast<std::uint32_t>(config_.sync_queue_size)), left_image_, left_info_,
-        right_image_, right_info_);
-    sync_->registerCallback(&NearFieldNodelet::onStereo, this);
+    stereo_ = std::make_unique<StereoSubscription>(
+        nh, static_cast<std::uint32_t>(config_.sync_queue_size),
+        [this](const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
+               const Info::ConstPtr& rc) { onStereo(li, lc, ri, rc); });
+    stereo_->setWanted(true);  // always: the navigator does not drive forwards without it
     diagnostics_.setHardwareID("stereo camera (near field)");
     diagnostics_.add("near field", this, &NearFieldNodelet::diagnose);
     timer_ = nh.createTimer(ros::Duration(1.0),
@@ -180,9 +174,7 @@ class NearFieldNodelet : public nodelet::Nodelet
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher range_pub_;
-  message_filters::Subscriber<Image> left_image_, right_image_;
-  message_filters::Subscriber<Info> left_info_, right_info_;
-  std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
+  std::unique_ptr<StereoSubscription> stereo_;
   StereoRectifier rectifier_;
   ros::Timer timer_;
   diagnostic_updater::Updater diagnostics_;

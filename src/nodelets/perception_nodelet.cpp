@@ -23,14 +23,12 @@
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 #include "rfid_stereo_nav/ros/perception_conversions.h"
 #include "rfid_stereo_nav/ros/sim_conversions.h"
+#include "rfid_stereo_nav/ros/stereo_subscription.h"
 #include "rfid_stereo_nav/ros/tf_lookups.h"
 #include "rfid_stereo_nav/ros/warning_throttle.h"
 
 #include <cv_bridge/cv_bridge.h>
 #include <diagnostic_updater/diagnostic_updater.h>
-#include <message_filters/subscriber.h>
-#include <message_filters/sync_policies/approximate_time.h>
-#include <message_filters/synchronizer.h>
 #include <nodelet/nodelet.h>
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
@@ -51,7 +49,6 @@ class PerceptionNodelet : public nodelet::Nodelet
 {
   using Image = sensor_msgs::Image;
   using Info = sensor_msgs::CameraInfo;
-  using Policy = message_filters::sync_policies::ApproximateTime<Image, Info, Image, Info>;
   // The same problem is said again at most this often [s]; different problems each once.
   static constexpr double kWarnPeriodS = 5.0;
 
@@ -77,10 +74,10 @@ class PerceptionNodelet : public nodelet::Nodelet
     debug_pub_ = nh.advertise<Image>("perception/debug_image", 2, connect, connect);
     estimates_sub_ = nh.subscribe("rfid/tag_estimates", 5, &PerceptionNodelet::onEstimates, this);
     inventory_sub_ = nh.subscribe("rfid/inventory", 50, &PerceptionNodelet::onInventory, this);
-    sync_ = std::make_unique<message_filters::Synchronizer<Policy>>(
-        Policy(static_cast<std::uint32_t>(config_.sync_queue_size)), left_image_, left_info_,
-        right_image_, right_info_);
-    sync_->registerCallback(&PerceptionNodelet::onStereo, this);
+    stereo_ = std::make_unique<StereoSubscription>(
+        nh, static_cast<std::uint32_t>(config_.sync_queue_size),
+        [this](const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
+               const Info::ConstPtr& rc) { onStereo(li, lc, ri, rc); });
     timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
       updateSubscription();
       diagnostics_.update();
@@ -137,20 +134,7 @@ class PerceptionNodelet : public nodelet::Nodelet
                               markers_pub_.getNumSubscribers() + debug_pub_.getNumSubscribers() >
                           0;
     const bool wanted = listened && !trackedTagsLocked().empty();
-    if (wanted == subscribed_) return;
-    subscribed_ = wanted;
-    if (wanted) {
-      ros::NodeHandle& nh = getNodeHandle();
-      left_image_.subscribe(nh, "stereo/left/image_raw", 2);
-      left_info_.subscribe(nh, "stereo/left/camera_info", 2);
-      right_image_.subscribe(nh, "stereo/right/image_raw", 2);
-      right_info_.subscribe(nh, "stereo/right/camera_info", 2);
-    } else {
-      left_image_.unsubscribe();
-      left_info_.unsubscribe();
-      right_image_.unsubscribe();
-      right_info_.unsubscribe();
-    }
+    if (!stereo_->setWanted(wanted)) return;
     NODELET_INFO("%s the stereo camera", wanted ? "subscribing to" : "unsubscribing from");
   }
 
@@ -244,13 +228,14 @@ class PerceptionNodelet : public nodelet::Nodelet
                       "report (bad input)",
                       static_cast<unsigned long>(skipped_frames_ - last_skipped_));
     } else {
-      status.summary(diagnostic_msgs::DiagnosticStatus::OK,
-                     subscribed_ ? "processing" : "idle (nothing tracked or nobody listening)");
+      status.summary(
+          diagnostic_msgs::DiagnosticStatus::OK,
+          stereo_->subscribed() ? "processing" : "idle (nothing tracked or nobody listening)");
     }
     status.add("rate [Hz]", static_cast<double>(processed_ - last_processed_count_));
     last_skipped_ = skipped_frames_;
     last_processed_count_ = processed_;
-    status.add("subscribed to the camera", subscribed_);
+    status.add("subscribed to the camera", stereo_->subscribed());
     status.add("frames processed", processed_);
     status.add("frames skipped (bad input)", skipped_frames_);
     for (const auto& [why, n] : skipped_) status.add("skipped: " + why, n);
@@ -264,9 +249,7 @@ class PerceptionNodelet : public nodelet::Nodelet
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   ros::Publisher obstacles_pub_, people_pub_, markers_pub_, debug_pub_;
   ros::Subscriber estimates_sub_, inventory_sub_;
-  message_filters::Subscriber<Image> left_image_, right_image_;
-  message_filters::Subscriber<Info> left_info_, right_info_;
-  std::unique_ptr<message_filters::Synchronizer<Policy>> sync_;
+  std::unique_ptr<StereoSubscription> stereo_;
   ros::Timer timer_;
   diagnostic_updater::Updater diagnostics_;
   StereoRectifier rectifier_;
@@ -277,7 +260,6 @@ class PerceptionNodelet : public nodelet::Nodelet
   std::map<std::string, std::uint64_t> skipped_, outcomes_;
   std::uint64_t processed_ = 0, skipped_frames_ = 0, people_skipped_ = 0;
   std::uint64_t last_skipped_ = 0, last_processed_count_ = 0;
-  bool subscribed_ = false;
   std::recursive_mutex mutex_;
 };
 

@@ -12,6 +12,7 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
 #include "rfid_stereo_nav/ros/conversions.h"
+#include "rfid_stereo_nav/ros/navigation_conversions.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 
 #include <geometry_msgs/Twist.h>
@@ -90,11 +91,7 @@ class WaypointFollowerNodelet : public nodelet::Nodelet
                             e.what());
       return;
     }
-    const core::BodyTwist twist = tracker_->command(toPose2D(t.transform));
-    geometry_msgs::Twist cmd;
-    cmd.linear.x = twist.linear_mps;
-    cmd.angular.z = twist.angular_radps;
-    cmd_pub_.publish(cmd);
+    cmd_pub_.publish(toTwistMsg(tracker_->command(toPose2D(t.transform))));
     if (tracker_->done()) {
       NODELET_INFO("reached the last waypoint");
       std_msgs::Bool done;

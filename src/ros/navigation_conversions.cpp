@@ -5,6 +5,7 @@
 #include <geometry_msgs/Point.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <utility>
 
@@ -105,6 +106,30 @@ core::PositionEstimate toPositionEstimate(const geometry_msgs::PoseWithCovarianc
 {
   return core::PositionEstimate{p.pose.position.x, p.pose.position.y, p.covariance[0],
                                 p.covariance[1], p.covariance[7]};
+}
+
+geometry_msgs::Twist toTwistMsg(const core::BodyTwist& twist)
+{
+  geometry_msgs::Twist cmd;
+  cmd.linear.x = twist.linear_mps;
+  cmd.angular.z = twist.angular_radps;
+  return cmd;
+}
+
+std::optional<double> nearFieldAheadM(const sensor_msgs::Range& range,
+                                      const std::string& base_frame, std::string* why)
+{
+  if (range.header.frame_id != base_frame) {
+    *why = "in frame '" + range.header.frame_id + "': give it in " + base_frame;
+    return std::nullopt;
+  }
+  if (std::isnan(range.range)) {
+    *why = "range is NaN";
+    return std::nullopt;
+  }
+  if (range.range == -std::numeric_limits<float>::infinity())
+    return static_cast<double>(range.min_range);
+  return static_cast<double>(range.range);
 }
 
 }  // namespace rfid_stereo_nav

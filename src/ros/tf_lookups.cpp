@@ -4,6 +4,7 @@
 #include "rfid_stereo_nav/ros/sim_conversions.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace rfid_stereo_nav
 {
@@ -31,6 +32,26 @@ std::string lookupPlanarPose(const tf2_ros::Buffer& tf, const std::string& paren
   } catch (const tf2::TransformException& e) {
     return "no transform " + parent + " -> " + child + " at the image's stamp: " + e.what();
   }
+  return "";
+}
+
+std::string lookupLatestPlanarPose(const tf2_ros::Buffer& tf, const std::string& parent,
+                                   const std::string& child, const ros::Time& now, double max_age_s,
+                                   mrpt::math::TPose2D& pose)
+{
+  geometry_msgs::TransformStamped t;
+  try {
+    t = tf.lookupTransform(parent, child, ros::Time(0));
+  } catch (const tf2::TransformException& e) {
+    return "no pose " + parent + " -> " + child + ": " + e.what();
+  }
+  const double age_s = (now - t.header.stamp).toSec();
+  if (age_s > max_age_s) {
+    char text[64];
+    std::snprintf(text, sizeof(text), " is %.2f s old (at most %.2f s)", age_s, max_age_s);
+    return "pose " + parent + " -> " + child + text;
+  }
+  pose = toPose2D(t.transform);
   return "";
 }
 

@@ -18,30 +18,35 @@ const BodyTwist kForward{0.4, 0.2};
 TEST(NearFieldLimit, NothingNearLeavesTheCommandAlone)
 {
   const NearFieldLimitParams p;
-  const BodyTwist t =
+  const NearFieldLimited l =
       limitForNearField(kForward, std::numeric_limits<double>::infinity(), 0.1, kRadiusM, p);
+  EXPECT_EQ(l.hold, NearFieldHold::kNone);
+  const BodyTwist t = l.twist;
   EXPECT_DOUBLE_EQ(t.linear_mps, 0.4);
   EXPECT_DOUBLE_EQ(t.angular_radps, 0.2);
   EXPECT_DOUBLE_EQ(
-      limitForNearField(kForward, kRadiusM + p.slow_gap_m, 0.1, kRadiusM, p).linear_mps, 0.4);
+      limitForNearField(kForward, kRadiusM + p.slow_gap_m, 0.1, kRadiusM, p).twist.linear_mps, 0.4);
 }
 
 TEST(NearFieldLimit, SlowsAsTheGapClosesAndStopsAtTheStopGap)
 {
   const NearFieldLimitParams p;
   const double half_way = kRadiusM + 0.5 * (p.stop_gap_m + p.slow_gap_m);
-  EXPECT_NEAR(limitForNearField(kForward, half_way, 0.1, kRadiusM, p).linear_mps, 0.2, 1e-12);
-  const BodyTwist stopped = limitForNearField(kForward, kRadiusM + p.stop_gap_m, 0.1, kRadiusM, p);
+  EXPECT_NEAR(limitForNearField(kForward, half_way, 0.1, kRadiusM, p).twist.linear_mps, 0.2, 1e-12);
+  const NearFieldLimited held =
+      limitForNearField(kForward, kRadiusM + p.stop_gap_m, 0.1, kRadiusM, p);
+  EXPECT_EQ(held.hold, NearFieldHold::kTooClose);
+  const BodyTwist stopped = held.twist;
   EXPECT_DOUBLE_EQ(stopped.linear_mps, 0.0);
   EXPECT_DOUBLE_EQ(stopped.angular_radps, 0.2) << "turning on the spot stays allowed";
-  EXPECT_DOUBLE_EQ(limitForNearField(kForward, 0.1, 0.1, kRadiusM, p).linear_mps, 0.0);
+  EXPECT_DOUBLE_EQ(limitForNearField(kForward, 0.1, 0.1, kRadiusM, p).twist.linear_mps, 0.0);
 }
 
 TEST(NearFieldLimit, BackingAndTurningAreNotLimited)
 {
   const NearFieldLimitParams p;
   const BodyTwist back{-0.1, 0.5};
-  const BodyTwist t = limitForNearField(back, 0.35, 0.1, kRadiusM, p);
+  const BodyTwist t = limitForNearField(back, 0.35, 0.1, kRadiusM, p).twist;
   EXPECT_DOUBLE_EQ(t.linear_mps, -0.1);
   EXPECT_DOUBLE_EQ(t.angular_radps, 0.5);
 }
@@ -50,14 +55,51 @@ TEST(NearFieldLimit, NoFreshReadingNoDrivingForwards)
 {
   const NearFieldLimitParams p;
   const double clear = std::numeric_limits<double>::infinity();
-  EXPECT_DOUBLE_EQ(limitForNearField(kForward, clear, p.max_age_s + 0.01, kRadiusM, p).linear_mps,
-                   0.0);
-  EXPECT_DOUBLE_EQ(limitForNearField(kForward, clear, -1.0, kRadiusM, p).linear_mps, 0.0)
+  EXPECT_DOUBLE_EQ(
+      limitForNearField(kForward, clear, p.max_age_s + 0.01, kRadiusM, p).twist.linear_mps, 0.0);
+  EXPECT_DOUBLE_EQ(limitForNearField(kForward, clear, -1.0, kRadiusM, p).twist.linear_mps, 0.0)
       << "no reading yet";
+  EXPECT_EQ(limitForNearField(kForward, clear, -1.0, kRadiusM, p).hold, NearFieldHold::kNoReading);
   EXPECT_DOUBLE_EQ(
       limitForNearField(kForward, std::numeric_limits<double>::quiet_NaN(), 0.1, kRadiusM, p)
-          .linear_mps,
+          .twist.linear_mps,
       0.0);
+}
+
+TEST(NearFieldGate, KeepsTheLastReadingAndHowLongItHasHeldTheRobot)
+{
+  const NearFieldLimitParams p;
+  NearFieldGate gate(kRadiusM, p);
+  NearFieldLimited l = gate.limit(kForward, 10.0);
+  EXPECT_EQ(l.hold, NearFieldHold::kNoReading) << "no reading yet";
+  EXPECT_NE(gate.describe(l.hold).find("no near-field reading"), std::string::npos);
+
+  gate.onReading(std::numeric_limits<double>::infinity(), 10.1);
+  l = gate.limit(kForward, 10.2);
+  EXPECT_EQ(l.hold, NearFieldHold::kNone);
+  EXPECT_DOUBLE_EQ(l.twist.linear_mps, kForward.linear_mps);
+  EXPECT_DOUBLE_EQ(gate.heldForS(), 0.0);
+  EXPECT_EQ(gate.limit(kForward, 10.1 + p.max_age_s + 0.05).hold, NearFieldHold::kNoReading)
+      << "the reading went stale";
+
+  gate.onReading(std::numeric_limits<double>::infinity(), 11.9);
+  EXPECT_EQ(gate.limit(kForward, 11.9).hold, NearFieldHold::kNone);
+  // Something 0.5 m ahead: a gap of 0.2 m, inside stop_gap_m. Held from 12.0 on.
+  for (double t = 12.0; t <= 14.01; t += 0.1) {
+    gate.onReading(0.5, t);
+    l = gate.limit(kForward, t);
+  }
+  EXPECT_EQ(l.hold, NearFieldHold::kTooClose);
+  EXPECT_NEAR(gate.heldForS(), 2.0, 1e-9);
+  EXPECT_NE(gate.describe(l.hold).find("0.50 m ahead"), std::string::npos) << gate.describe(l.hold);
+  EXPECT_EQ(gate.limit(BodyTwist{0.0, 0.5}, 14.05).hold, NearFieldHold::kNone)
+      << "turning on the spot is not held";
+  EXPECT_DOUBLE_EQ(gate.heldForS(), 0.0) << "a break in the hold starts the count again";
+
+  EXPECT_THROW(NearFieldGate(0.0, p), ConfigError);
+  NearFieldLimitParams bad;
+  bad.max_age_s = -1.0;
+  EXPECT_THROW(NearFieldGate(kRadiusM, bad), ConfigError);
 }
 
 TEST(NearFieldLimit, RejectsBadParameters)

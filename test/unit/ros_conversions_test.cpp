@@ -1,7 +1,9 @@
 // The ros tier: grid and estimate messages, names, and antenna poses from TF (incl. missing).
 #include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
+#include "rfid_stereo_nav/ros/avoidance_feeds.h"
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/inventory_conversions.h"
+#include "rfid_stereo_nav/ros/navigation_conversions.h"
 #include "rfid_stereo_nav/ros/perception_conversions.h"
 
 #include <cv_bridge/cv_bridge.h>
@@ -10,6 +12,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
 
 using namespace rfid_stereo_nav;
 using mrpt::math::TPose2D;
@@ -259,4 +264,94 @@ TEST(PerceptionConversions, AStereoMessageSetBecomesARectifiedPairOrSaysWhyNot)
   EXPECT_NE(stereoPairFromMsgs(bgrImage(640, 480), ri, bgrImage(640, 480), li, rectifier, calib,
                                left, right),
             "");
+}
+
+TEST(NavigationConversions, TheNearFieldsRangeReadsAsRep117Says)
+{
+  sensor_msgs::Range r;
+  r.header.frame_id = "base_link";
+  r.min_range = 0.38f;
+  r.max_range = 2.5f;
+  r.range = 1.25f;
+  std::string why;
+  EXPECT_NEAR(*nearFieldAheadM(r, "base_link", &why), 1.25, 1e-6);
+  r.range = -std::numeric_limits<float>::infinity();
+  EXPECT_NEAR(*nearFieldAheadM(r, "base_link", &why), 0.38, 1e-6)
+      << "-inf: nearer than min_range, so at least that near";
+  r.range = std::numeric_limits<float>::infinity();
+  EXPECT_TRUE(std::isinf(*nearFieldAheadM(r, "base_link", &why))) << "+inf: nothing in range";
+  r.range = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_FALSE(nearFieldAheadM(r, "base_link", &why));
+  EXPECT_NE(why.find("NaN"), std::string::npos);
+  r.range = 1.0f;
+  r.header.frame_id = "camera_link";
+  EXPECT_FALSE(nearFieldAheadM(r, "base_link", &why));
+  EXPECT_NE(why.find("camera_link"), std::string::npos) << why;
+}
+
+TEST(AvoidanceFeeds, ObstaclesNeedTheirMemoryForRAndPeopleGetRFromTheirWidth)
+{
+  core::NavigatorConfig config;
+  core::AvoidanceSupervisor supervisor(
+      config, {core::CorridorStrip{core::PathPoint{0.0, 0.0}, core::PathPoint{16.0, 0.0}, 1.165}});
+  AvoidanceFeeds feeds(supervisor);
+  const auto find = [&](const std::string& id) {
+    for (const core::CircularObstacle& o : supervisor.obstacles(1.0))
+      if (o.id == id) return std::optional<core::CircularObstacle>(o);
+    return std::optional<core::CircularObstacle>();
+  };
+
+  TagEstimateArray estimates;
+  estimates.header.stamp = ros::Time(1.0);
+  TagEstimate chair;
+  chair.tag_id = "20000001";
+  chair.kind = TagEstimate::KIND_OBSTACLE;
+  chair.state = TagEstimate::STATE_CONVERGED;
+  chair.area90_m2 = 0.2f;
+  chair.pose = toPoseWithCovariance(mrpt::math::TPose2D(5.0, 0.5, 0.0),
+                                    Eigen::Vector3d(0.01, 0.01, 1.0).asDiagonal());
+  TagEstimate lost = chair;
+  lost.tag_id = "20000002";
+  lost.state = TagEstimate::STATE_LOST;
+  estimates.estimates = {chair, lost};
+  feeds.onEstimates(estimates);
+  EXPECT_FALSE(find("20000001")) << "no memory read yet: no r to avoid";
+
+  core::TagDescription described;
+  described.kind = core::TagKind::kObstacle;
+  described.radius_m = 0.32;
+  const auto bytes = core::encodeTagMemory(described);
+  RfidInventory inventory;
+  for (const char* id : {"20000001", "20000002"}) {
+    RfidReading reading;
+    reading.tag_id = id;
+    reading.memory.assign(bytes.begin(), bytes.end());
+    inventory.readings.push_back(reading);
+  }
+  feeds.onInventory(inventory);
+  feeds.onEstimates(estimates);
+  const auto avoided = find("20000001");
+  ASSERT_TRUE(avoided);
+  EXPECT_NEAR(avoided->radius_m, 0.32, 0.01);
+  EXPECT_NEAR(avoided->x_m, 5.0, 1e-6);
+  EXPECT_FALSE(find("20000002")) << "a lost tag is not avoided";
+
+  DetectedObjectArray people;
+  people.header.stamp = ros::Time(1.0);
+  DetectedObject narrow, wide;
+  narrow.tag_id = "30000001";
+  narrow.width_m = 0.3f;  // seen edge-on
+  narrow.stereo_pose = toPoseWithCovariance(mrpt::math::TPose2D(8.0, 0.0, 0.0),
+                                            Eigen::Vector3d(0.0025, 0.0025, 1.0).asDiagonal());
+  wide = narrow;
+  wide.tag_id = "30000002";
+  wide.width_m = 0.8f;
+  wide.stereo_pose.pose.position.x = 11.0;
+  people.objects = {narrow, wide};
+  feeds.onPeople(people);
+  ASSERT_TRUE(find("30000001"));
+  EXPECT_NEAR(find("30000001")->radius_m, 0.25, 1e-6) << "at least 0.25 m";
+  ASSERT_TRUE(find("30000002"));
+  EXPECT_NEAR(find("30000002")->radius_m, 0.4, 1e-6) << "half the width";
+  EXPECT_NEAR(find("30000002")->x_m, 11.0, 1e-6) << "the stereo pose, not the fused one";
 }

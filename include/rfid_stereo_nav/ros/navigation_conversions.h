@@ -2,16 +2,20 @@
 // messages for rviz.
 #pragma once
 
+#include "rfid_stereo_nav/core/base/diff_drive.h"
 #include "rfid_stereo_nav/core/nav/topological_map.h"
 #include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 
 #include <geometry_msgs/PoseWithCovariance.h>
+#include <geometry_msgs/Twist.h>
 
 #include <nav_msgs/Path.h>
 #include <ros/time.h>
+#include <sensor_msgs/Range.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,5 +47,16 @@ visualization_msgs::MarkerArray toAvoidanceMarkers(
 
 /// The planar position and its 2x2 covariance [m, m^2] of @p pose.
 core::PositionEstimate toPositionEstimate(const geometry_msgs::PoseWithCovariance& pose);
+
+/// A body-frame command as cmd_vel (REP 103: x forwards [m/s], z up [rad/s]).
+geometry_msgs::Twist toTwistMsg(const core::BodyTwist& twist);
+
+/**
+ * The near field's distance ahead of base_link [m] from its @p range (REP 117: -inf, something
+ * nearer than min_range, reads as min_range; +inf, nothing within max_range, stays +inf).
+ * Nothing, with @p why saying why, for a frame other than @p base_frame or a NaN range.
+ */
+std::optional<double> nearFieldAheadM(const sensor_msgs::Range& range,
+                                      const std::string& base_frame, std::string* why);
 
 }  // namespace rfid_stereo_nav

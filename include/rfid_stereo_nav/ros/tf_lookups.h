@@ -1,5 +1,6 @@
-// The transforms a stereo nodelet needs at an image's stamp, looked up in TF; each returns the
-// reason when there is none (empty when found), for the nodelet to count and warn about.
+// The transforms the nodelets need (a stereo nodelet at an image's stamp, a controller the
+// latest), looked up in TF; each returns the reason when there is none (empty when found), for
+// the nodelet to count and warn about.
 #pragma once
 
 #include "rfid_stereo_nav/core/nav/landmark_pose.h"
@@ -23,6 +24,12 @@ std::string lookupIsometry(const tf2_ros::Buffer& tf, const std::string& parent,
 std::string lookupPlanarPose(const tf2_ros::Buffer& tf, const std::string& parent,
                              const std::string& child, const ros::Time& stamp, double timeout_s,
                              mrpt::math::TPose2D& pose);
+
+/// The latest @p child in @p parent, as a planar pose [m, rad], if it is no older than
+/// @p max_age_s [s] at @p now: for a controller that must not drive on a stale pose.
+std::string lookupLatestPlanarPose(const tf2_ros::Buffer& tf, const std::string& parent,
+                                   const std::string& child, const ros::Time& now, double max_age_s,
+                                   mrpt::math::TPose2D& pose);
 
 /// The optical centre and viewing direction of @p optical_frame in @p base_frame. The camera
 /// must be level within 3 deg: the landmarks' bearings are taken in its horizontal plane.

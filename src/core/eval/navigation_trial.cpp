@@ -133,12 +133,15 @@ class Trial
       BodyTwist target = executor_.blocked() ? executor_.standingTwist(localizer_.pose())
                                              : navigator_.step(localizer_.pose());
       if (p_.use_near_field) {
-        const BodyTwist limited =
-            limitForNearField(target, near_ahead_m_, near_stamp_s_ < 0.0 ? -1.0 : t - near_stamp_s_,
-                              nav_config_.planner.robot_radius_m, nav_config_.near_field);
-        if (limited.linear_mps < target.linear_mps && limited.linear_mps <= 0.0)
-          result_.near_field_stop_s += dt;
-        target = limited;
+        const NearFieldLimited limited = near_gate_.limit(target, t);
+        if (limited.hold != NearFieldHold::kNone) result_.near_field_stop_s += dt;
+        if (near_gate_.heldForS() > nav_config_.max_blocked_s) {
+          result_.outcome = "held by the near field for " +
+                            std::to_string(nav_config_.max_blocked_s) + " s (" +
+                            near_gate_.describe(limited.hold) + ")";
+          break;
+        }
+        target = limited.twist;
       }
       current = drive_.rampTowards(current, drive_.clampVelocity(target), dt);
       step(current, t, dt);
@@ -245,12 +248,12 @@ class Trial
     const StereoCameraModel& cam = sim_.camera.model;
     if (p_.use_near_field) {
       const auto wall = mapWalls(strips_, localizer_.pose(), near_config_.wall_margin_m);
-      near_ahead_m_ = near_field_
-                          .measure(frame.left, frame.right,
-                                   PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()},
-                                   cam.baseline_m, leftOpticalInMap(0.0, 0.0, 0.0), wall)
-                          .ahead_m;
-      near_stamp_s_ = t;
+      near_gate_.onReading(near_field_
+                               .measure(frame.left, frame.right,
+                                        PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()},
+                                        cam.baseline_m, leftOpticalInMap(0.0, 0.0, 0.0), wall)
+                               .ahead_m,
+                           t);
     }
     if (landmarks) localize(t, frame, truth);
     if (!tags.empty()) {
@@ -266,8 +269,7 @@ class Trial
       }
       // People by stereo alone: the search region's "posterior" is no information to fuse.
       for (const ObstacleDetection& d : r.people)
-        supervisor_->onPersonSeen(d.tag_id, positionOf(d.stereo), std::max(0.25, 0.5 * d.width_m),
-                                  t);
+        supervisor_->onPersonSeen(d.tag_id, positionOf(d.stereo), personRadiusM(d.width_m), t);
     }
   }
 
@@ -438,8 +440,7 @@ class Trial
   NearFieldConfig near_config_ = loadNearFieldConfig(p_.near_field_config_file);
   NearField near_field_{near_config_.near_field};
   std::vector<CorridorStrip> strips_ = stripsOf(navigator_.map());
-  double near_ahead_m_ = std::numeric_limits<double>::infinity();
-  double near_stamp_s_ = -1.0;  // of the last near-field reading; none yet
+  NearFieldGate near_gate_{nav_config_.planner.robot_radius_m, nav_config_.near_field};
   std::map<std::string, std::vector<std::uint8_t>> memories_;
   std::map<std::string, TagDescription> descriptions_;
   std::vector<TagEstimate> estimates_;

@@ -16,6 +16,11 @@ double radiusError(const PositionEstimate& e)
   return 2.0 * std::sqrt(std::max(0.0, largest));
 }
 
+double personRadiusM(double seen_width_m)
+{
+  return std::max(0.25, 0.5 * seen_width_m);
+}
+
 const char* toString(AvoidanceDecision::Action action)
 {
   switch (action) {

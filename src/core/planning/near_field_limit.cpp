@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace rfid_stereo_nav::core
 {
@@ -15,20 +16,79 @@ void NearFieldLimitParams::validate() const
   if (!(max_age_s > 0.0)) throw ConfigError("near_field.max_age_s must be > 0");
 }
 
-BodyTwist limitForNearField(const BodyTwist& command, double ahead_m, double age_s,
-                            double robot_radius_m, const NearFieldLimitParams& params)
+const char* toString(NearFieldHold hold)
 {
-  if (!(command.linear_mps > 0.0)) return command;
-  BodyTwist limited = command;
+  switch (hold) {
+    case NearFieldHold::kNone:
+      return "none";
+    case NearFieldHold::kNoReading:
+      return "no_reading";
+    case NearFieldHold::kTooClose:
+      return "too_close";
+  }
+  return "unknown";
+}
+
+NearFieldLimited limitForNearField(const BodyTwist& command, double ahead_m, double age_s,
+                                   double robot_radius_m, const NearFieldLimitParams& params)
+{
+  if (!(command.linear_mps > 0.0)) return {command, NearFieldHold::kNone};
+  NearFieldLimited limited{command, NearFieldHold::kNone};
   if (!(age_s >= 0.0 && age_s <= params.max_age_s) || std::isnan(ahead_m)) {
-    limited.linear_mps = 0.0;
+    limited.twist.linear_mps = 0.0;
+    limited.hold = NearFieldHold::kNoReading;
     return limited;
   }
   const double gap_m = ahead_m - robot_radius_m;
   const double scale =
       std::clamp((gap_m - params.stop_gap_m) / (params.slow_gap_m - params.stop_gap_m), 0.0, 1.0);
-  limited.linear_mps = command.linear_mps * scale;
+  limited.twist.linear_mps = command.linear_mps * scale;
+  if (scale <= 0.0) limited.hold = NearFieldHold::kTooClose;
   return limited;
+}
+
+NearFieldGate::NearFieldGate(double robot_radius_m, const NearFieldLimitParams& params)
+    : robot_radius_m_(robot_radius_m), params_(params)
+{
+  params_.validate();
+  if (!(robot_radius_m > 0.0)) throw ConfigError("the robot's radius must be > 0");
+}
+
+void NearFieldGate::onReading(double ahead_m, double stamp_s)
+{
+  ahead_m_ = ahead_m;
+  stamp_s_ = stamp_s;
+}
+
+NearFieldLimited NearFieldGate::limit(const BodyTwist& command, double now_s)
+{
+  const double age_s = stamp_s_ < 0.0 ? -1.0 : now_s - stamp_s_;
+  const NearFieldLimited limited =
+      limitForNearField(command, ahead_m_, age_s, robot_radius_m_, params_);
+  if (limited.hold == NearFieldHold::kNone)
+    held_since_s_ = -1.0;
+  else if (held_since_s_ < 0.0)
+    held_since_s_ = now_s;
+  last_limit_s_ = now_s;
+  return limited;
+}
+
+std::string NearFieldGate::describe(NearFieldHold hold) const
+{
+  char text[96];
+  switch (hold) {
+    case NearFieldHold::kNone:
+      return "";
+    case NearFieldHold::kNoReading:
+      std::snprintf(text, sizeof(text),
+                    "held: no near-field reading in %.1f s (is near_field running?)",
+                    params_.max_age_s);
+      return text;
+    case NearFieldHold::kTooClose:
+      std::snprintf(text, sizeof(text), "held: something %.2f m ahead", ahead_m_);
+      return text;
+  }
+  return "";
 }
 
 std::function<bool(const Eigen::Vector3d&)> mapWalls(const std::vector<CorridorStrip>& strips,
@@ -37,7 +97,7 @@ std::function<bool(const Eigen::Vector3d&)> mapWalls(const std::vector<CorridorS
 {
   if (margin_m < 0.0) return [](const Eigen::Vector3d&) { return false; };
   const double c = std::cos(base_in_map.phi), s = std::sin(base_in_map.phi);
-  return [strips, base_in_map, margin_m, c, s](const Eigen::Vector3d& p) {
+  return [&strips, base_in_map, margin_m, c, s](const Eigen::Vector3d& p) {
     return wallClearance(base_in_map.x + c * p.x() - s * p.y(),
                          base_in_map.y + s * p.x() + c * p.y(), strips) < margin_m;
   };

@@ -56,6 +56,10 @@ struct AvoidanceDecision
 /// "keep", "detour", "back to route", "stop".
 const char* toString(AvoidanceDecision::Action action);
 
+/// A person's circumscribed radius r from the width the camera saw of them [m]: half of it,
+/// but at least 0.25 m (a walker seen edge-on looks narrower than the circle they sweep).
+double personRadiusM(double seen_width_m);
+
 class AvoidanceSupervisor
 {
  public:

@@ -46,8 +46,9 @@ struct NavigatorConfig
   /// (2.33 m wide) to a robot that then stands still and learns nothing more. Driving on,
   /// the reads narrow it, and the camera measures it.
   double max_obstacle_error_m = 1.0;
-  /// Gives up on a goal (aborts) when no safe route exists for this long; it stops and
-  /// waits meanwhile (a person may step aside) [s].
+  /// Gives up on a goal (aborts) when no safe route exists for this long, or when the near
+  /// field has held it for this long; it stops and waits meanwhile (a person may step
+  /// aside) [s].
   double max_blocked_s = 30.0;
   std::string frame = "map";
   std::string base_frame = "base_link";

@@ -11,6 +11,8 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <limits>
+#include <string>
 #include <vector>
 
 namespace rfid_stereo_nav::core
@@ -32,19 +34,68 @@ struct NearFieldLimitParams
   void validate() const;
 };
 
+/// Why the near field stopped forward motion.
+enum class NearFieldHold
+{
+  kNone,       ///< not held (perhaps slowed)
+  kNoReading,  ///< no reading younger than max_age_s: no look, no drive
+  kTooClose,   ///< something within stop_gap_m of the robot's disc
+};
+const char* toString(NearFieldHold hold);
+
+struct NearFieldLimited
+{
+  BodyTwist twist;
+  NearFieldHold hold = NearFieldHold::kNone;  ///< kNone unless forward motion was cut to 0
+};
+
 /**
  * @p command limited by the near field's reading: @p ahead_m [m] ahead of base_link
  * (+infinity: nothing near), taken @p age_s [s] ago (negative or NaN: no reading), for a
  * robot disc of @p robot_radius_m [m].
  */
-BodyTwist limitForNearField(const BodyTwist& command, double ahead_m, double age_s,
-                            double robot_radius_m, const NearFieldLimitParams& params);
+NearFieldLimited limitForNearField(const BodyTwist& command, double ahead_m, double age_s,
+                                   double robot_radius_m, const NearFieldLimitParams& params);
+
+/// The near field's last reading and how long it has held the robot, for the navigator
+/// nodelet and the evaluation alike. Times [s] on any one clock.
+class NearFieldGate
+{
+ public:
+  /// Throws ConfigError for bad @p params or a non-positive @p robot_radius_m.
+  NearFieldGate(double robot_radius_m, const NearFieldLimitParams& params);
+
+  /// A reading: @p ahead_m ahead of base_link [m] (+infinity: nothing near), taken at
+  /// @p stamp_s.
+  void onReading(double ahead_m, double stamp_s);
+
+  /// @p command limited by the last reading at @p now_s (see limitForNearField).
+  NearFieldLimited limit(const BodyTwist& command, double now_s);
+
+  /// How long forward motion has been held without a break up to the last limit() [s]; 0
+  /// when the last limit() did not hold it.
+  double heldForS() const { return held_since_s_ < 0.0 ? 0.0 : last_limit_s_ - held_since_s_; }
+
+  /// In words, for the action's feedback: "held: something 0.45 m ahead".
+  std::string describe(NearFieldHold hold) const;
+
+  double aheadM() const { return ahead_m_; }
+
+ private:
+  double robot_radius_m_;
+  NearFieldLimitParams params_;
+  double ahead_m_ = std::numeric_limits<double>::infinity();
+  double stamp_s_ = -1.0;  ///< of the last reading; negative: none yet
+  double held_since_s_ = -1.0;
+  double last_limit_s_ = 0.0;
+};
 
 /**
  * Which points (in base_link, for NearField::measure) are the map's walls for a robot at
  * @p base_in_map: those less than @p margin_m inside @p strips (the free space), or outside
  * them. The planner keeps its clearance from walls already; a near field that stopped for them
  * would stop the robot short of every yield spot beside a wall. @p margin_m < 0: none.
+ * The predicate refers to @p strips (no copy per camera frame): they must outlive it.
  */
 std::function<bool(const Eigen::Vector3d&)> mapWalls(const std::vector<CorridorStrip>& strips,
                                                      const mrpt::math::TPose2D& base_in_map,

@@ -1,0 +1,47 @@
+// What the navigator knows of the obstacles and people around it, from the topics that tell
+// it: the RFID posteriors of obstacle tags (with r from their memory), and the stereo
+// detections of obstacles and people. Feeds a core::AvoidanceSupervisor; the handlers are
+// public so that a test can call them without a ROS master.
+#pragma once
+
+#include "rfid_stereo_nav/core/drivers/tag_memory.h"
+#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
+
+#include <rfid_stereo_nav/DetectedObjectArray.h>
+#include <rfid_stereo_nav/RfidInventory.h>
+#include <rfid_stereo_nav/TagEstimateArray.h>
+#include <ros/ros.h>
+
+#include <map>
+#include <string>
+
+namespace rfid_stereo_nav
+{
+
+class AvoidanceFeeds
+{
+ public:
+  /// @p supervisor must outlive this.
+  explicit AvoidanceFeeds(core::AvoidanceSupervisor& supervisor) : supervisor_(supervisor) {}
+
+  /// Subscribes rfid/tag_estimates, rfid/inventory, perception/obstacles and
+  /// perception/people in @p nh's namespace; the callbacks run on @p nh's queue.
+  void subscribe(ros::NodeHandle& nh);
+
+  /// Tag memories: an obstacle's r comes from its description.
+  void onInventory(const RfidInventory& msg);
+  /// Obstacle posteriors; those of tags not described yet (no r to avoid) and lost tags are
+  /// left out.
+  void onEstimates(const TagEstimateArray& msg);
+  /// Obstacles measured by stereo (map frame).
+  void onObstacles(const DetectedObjectArray& msg);
+  /// People seen by stereo (their stereo pose, map frame; r from their seen width).
+  void onPeople(const DetectedObjectArray& msg);
+
+ private:
+  core::AvoidanceSupervisor& supervisor_;
+  std::map<std::string, core::TagDescription> descriptions_;
+  ros::Subscriber estimates_sub_, inventory_sub_, obstacles_sub_, people_sub_;
+};
+
+}  // namespace rfid_stereo_nav

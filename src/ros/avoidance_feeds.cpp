@@ -1,0 +1,55 @@
+#include "rfid_stereo_nav/ros/avoidance_feeds.h"
+
+#include "rfid_stereo_nav/ros/inventory_conversions.h"
+#include "rfid_stereo_nav/ros/navigation_conversions.h"
+
+namespace rfid_stereo_nav
+{
+
+void AvoidanceFeeds::subscribe(ros::NodeHandle& nh)
+{
+  estimates_sub_ = nh.subscribe<TagEstimateArray>(
+      "rfid/tag_estimates", 5, [this](const TagEstimateArray::ConstPtr& m) { onEstimates(*m); });
+  inventory_sub_ = nh.subscribe<RfidInventory>(
+      "rfid/inventory", 50, [this](const RfidInventory::ConstPtr& m) { onInventory(*m); });
+  obstacles_sub_ = nh.subscribe<DetectedObjectArray>(
+      "perception/obstacles", 5,
+      [this](const DetectedObjectArray::ConstPtr& m) { onObstacles(*m); });
+  people_sub_ = nh.subscribe<DetectedObjectArray>(
+      "perception/people", 5, [this](const DetectedObjectArray::ConstPtr& m) { onPeople(*m); });
+}
+
+void AvoidanceFeeds::onInventory(const RfidInventory& msg)
+{
+  for (const auto& [id, d] : describedTags(msg)) descriptions_[id] = d;
+}
+
+void AvoidanceFeeds::onEstimates(const TagEstimateArray& msg)
+{
+  for (const TagEstimate& e : msg.estimates) {
+    const auto d = descriptions_.find(e.tag_id);
+    // Without its memory there is no r to avoid: it is only "near".
+    if (e.kind != TagEstimate::KIND_OBSTACLE || e.state == TagEstimate::STATE_LOST ||
+        d == descriptions_.end())
+      continue;
+    supervisor_.onPosterior(e.tag_id, toPositionEstimate(e.pose), e.area90_m2, d->second.radius_m,
+                            msg.header.stamp.toSec());
+  }
+}
+
+void AvoidanceFeeds::onObstacles(const DetectedObjectArray& msg)
+{
+  for (const DetectedObject& o : msg.objects)
+    supervisor_.onObstacleSeen(o.tag_id, toPositionEstimate(o.pose), o.radius_m,
+                               msg.header.stamp.toSec());
+}
+
+void AvoidanceFeeds::onPeople(const DetectedObjectArray& msg)
+{
+  for (const DetectedObject& o : msg.objects)
+    supervisor_.onPersonSeen(o.tag_id, toPositionEstimate(o.stereo_pose),
+                             core::personRadiusM(static_cast<double>(o.width_m)),
+                             msg.header.stamp.toSec());
+}
+
+}  // namespace rfid_stereo_nav
