@@ -349,3 +349,18 @@ TEST(AvoidanceSupervisor, LooksAtAnObstacleTheReadsAlonePlaceBeforeTryingOtherHe
   EXPECT_NE(f.supervisor->decide(f.navigator, facing, done + 0.8).why.find("looking"),
             std::string::npos);
 }
+
+TEST(AvoidanceSupervisor, FacingABranchsWallItTurnsOnTheSpotToLeave)
+{
+  // Where a yield spot in the branch towards E left the robot (seed 6 of the evaluation):
+  // facing its right wall (x 8) 0.4 m off, too near for any forward curve.
+  Fixture f;
+  const TPose2D in_branch{7.6, 2.09, 0.526};  // 0.4 m from the wall: just the margin
+  const AvoidanceDecision d = f.supervisor->decide(f.navigator, in_branch, 0.0);
+  ASSERT_EQ(d.action, AvoidanceDecision::kStop) << d.why;
+  ASSERT_TRUE(d.face_yaw_rad) << d.why;
+  const TPose2D turned{in_branch.x, in_branch.y, *d.face_yaw_rad};
+  const AvoidanceDecision then = f.supervisor->decide(f.navigator, turned, 0.5);
+  EXPECT_NE(then.action, AvoidanceDecision::kStop)
+      << "turned to " << *d.face_yaw_rad << " rad: " << then.why;
+}

@@ -98,6 +98,20 @@ TEST(NearField, FindsAPersonStandingAheadAtTheirDistance)
   }
 }
 
+TEST(NearField, SeesBothFrontCornersOfTheBand)
+{
+  // A person whose near edge reaches 0.1-0.15 m into the band at either side. On the left the
+  // left image's first num_disparities columns are matched too (without a full search there,
+  // the left 40 % of the shrunk pair would be blind).
+  const double robot_x = 8.0;
+  for (const double y_m : {-0.45, 0.45}) {
+    const View v = look(corridorWith(true, robot_x + 1.3, y_m), robot_x);
+    ASSERT_TRUE(std::isfinite(v.true_ahead_m)) << y_m;
+    EXPECT_NEAR(v.reading.ahead_m, v.true_ahead_m, 0.03 + 0.03 * v.true_ahead_m)
+        << "person at y " << y_m << ", " << v.reading.points << " points";
+  }
+}
+
 TEST(NearField, AnEmptyCorridorAheadIsClear)
 {
   // The side walls lie outside the band, the floor below it, the end wall beyond the range.

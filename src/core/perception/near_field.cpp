@@ -56,7 +56,14 @@ NearFieldReading NearField::measure(const cv::Mat& left, const cv::Mat& right,
   cv::Mat l, r;
   cv::resize(left, l, cv::Size(left.cols / ds, left.rows / ds), 0, 0, cv::INTER_AREA);
   cv::resize(right, r, l.size(), 0, 0, cv::INTER_AREA);
-  const cv::Mat disparity = matcher_.compute(l, r);
+  // Matching leaves the left num_disparities columns without a full search, and at 160
+  // columns that would blind the near field to the robot's left ahead. Both images get that
+  // many black columns on the left; what the right camera sees is then matched in every
+  // column, and the black is taken away again.
+  const int pad = params_.num_disparities;
+  cv::copyMakeBorder(l, l, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  cv::copyMakeBorder(r, r, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+  const cv::Mat disparity = matcher_.compute(l, r)(cv::Rect(pad, 0, l.cols - pad, l.rows));
   // The shrunk camera: pixel centres move with the scale.
   const double fx = camera.fx * s, fy = camera.fy * s;
   const double cx = (camera.cx + 0.5) * s - 0.5, cy = (camera.cy + 0.5) * s - 0.5;

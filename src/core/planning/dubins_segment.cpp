@@ -27,9 +27,6 @@ namespace
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-/// OMPL checks a motion at discrete states; demanding this much more than the requirement keeps
-/// the chords between them (and between the returned poses) clear too [m].
-constexpr double kDiscretisationPad_m = 0.01;
 /// Spacing of the validity checks along a motion [m].
 constexpr double kCheckStep_m = 0.02;
 /// Longest tree extension [m].
@@ -154,7 +151,7 @@ class ClearanceChecker : public ob::StateValidityChecker
         strips_(strips),
         obstacles_(obstacles),
         params_(params),
-        required_m_(params.robot_radius_m + params.clearance_margin_m + kDiscretisationPad_m)
+        required_m_(params.robot_radius_m + params.clearance_margin_m + kDubinsClearancePadM)
   {}
 
   bool isValid(const ob::State* state) const override

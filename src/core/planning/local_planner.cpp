@@ -177,10 +177,9 @@ PlanningBox searchBox(const Polyline& line, double rejoin_s,
                       const std::vector<CorridorStrip>& strips)
 {
   constexpr double kRoom_m = 1.5;
-  PlanningBox route{std::numeric_limits<double>::infinity(),
-                    std::numeric_limits<double>::infinity(),
-                    -std::numeric_limits<double>::infinity(),
-                    -std::numeric_limits<double>::infinity()};
+  PlanningBox route{
+      std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+      -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   const auto add = [&route](double x, double y) {
     route.min_x_m = std::min(route.min_x_m, x - kRoom_m);
     route.min_y_m = std::min(route.min_y_m, y - kRoom_m);
@@ -250,7 +249,8 @@ LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
 
   const SweepParams sweep = params.sweep();
   const double required = sweep.required();
-  if (clearance(start.x, start.y, strips, obstacles, 0.0) < required) {
+  // The search's own start check (dubins_segment.h) asks for the pad as well.
+  if (clearance(start.x, start.y, strips, obstacles, 0.0) < required + kDubinsClearancePadM) {
     return finish(result, LocalPlanResult::kStartInCollision,
                   "the start pose is closer than robot_radius_m + clearance_margin_m to a wall "
                   "or an obstacle");
@@ -275,7 +275,8 @@ LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
   double here_time_s = 0.0;
   bool planned = false;
   bool reached_end = false;
-  for (std::size_t round = 0; round <= obstacles.size() && !reached_end; ++round) {
+  // One round per obstacle, one for a wall across the way to the route, and the last check.
+  for (std::size_t round = 0; round <= obstacles.size() + 1 && !reached_end; ++round) {
     SweepParams timed = sweep;
     timed.start_time_s = here_time_s;
     const PathCheck check = checkPath(ahead, strips, obstacles, timed);
@@ -295,6 +296,12 @@ LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
           o.centreAt(here_time_s + check.first_violation_arc_m / params.nominal_speed_mps);
       past_s = std::max(past_s, line.project(c.x_m, c.y_m) + o.avoidanceRadius());
       what = "obstacle '" + o.id + "'";
+    } else if (ahead.size() > 1 &&
+               past_s < std::hypot(ahead[1].x_m - ahead[0].x_m, ahead[1].y_m - ahead[0].y_m)) {
+      // A wall across the way from the robot to the route (it stands off the route, in a side
+      // branch after making way): that straight line is no route, so rejoin on the route
+      // itself rather than on the line past the wall's corner.
+      past_s = std::hypot(ahead[1].x_m - ahead[0].x_m, ahead[1].y_m - ahead[0].y_m);
     }
     double rejoin_s = past_s + params.rejoin_distance_m;
     while (rejoin_s < line.length()) {
@@ -311,9 +318,9 @@ LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
       return finish(result, LocalPlanResult::kNoRoute,
                     "planning_time_s used up before passing " + what);
     }
-    const DubinsSegment segment = planDubinsSegment(
-        here, rejoin, here_time_s, budget_s, searchBox(line, rejoin_s, strips), strips,
-        obstacles, params);
+    const DubinsSegment segment =
+        planDubinsSegment(here, rejoin, here_time_s, budget_s, searchBox(line, rejoin_s, strips),
+                          strips, obstacles, params);
     if (!segment.found) {
       return finish(result, LocalPlanResult::kNoRoute,
                     "no route around " + what + ": " + segment.detail);
@@ -365,20 +372,23 @@ MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
     r.error_fraction = f;
   }
   const double wall = wallClearance(start.x, start.y, strips);
-  if (r.plan.status == LocalPlanResult::kStartInCollision && wall < params.sweep().required() &&
-      wall > params.robot_radius_m + 0.02) {
+  const double start_required = params.sweep().required() + kDubinsClearancePadM;
+  // What a start keeps below the clearance it has, so that the search takes it [m].
+  constexpr double kStartSlackM = 0.002;
+  if (r.plan.status == LocalPlanResult::kStartInCollision && wall < start_required &&
+      wall > params.robot_radius_m + kDubinsClearancePadM + kStartSlackM) {
     // A detour or the pose's error left the robot nearer a wall than the margin, not touching
     // it: it may leave with the margin it has (every later point keeps the full one only as
-    // far as the plan's check allows), rather than stand there for good.
+    // far as the plan's check allows), rather than stand there for good. (With 2 cm kept
+    // back, as before, a robot 1.5 cm off the wall stood there until it gave up.)
     LocalPlannerParams closer = params;
-    closer.clearance_margin_m = wall - params.robot_radius_m - 0.02;
+    closer.clearance_margin_m = wall - params.robot_radius_m - kDubinsClearancePadM - kStartSlackM;
     MarginPlanResult out =
         planWithLargestMargin(start, route, strips, obstacles, closer, fractions);
     out.reduced_wall_margin = true;
     return out;
   }
-  if (r.plan.status == LocalPlanResult::kStartInCollision &&
-      wall >= params.sweep().required()) {
+  if (r.plan.status == LocalPlanResult::kStartInCollision && wall >= start_required) {
     // The robot stands where it is, so no obstacle can be there: an estimate that says so is
     // off. Each circle around the start shrinks until the start just has its clearance.
     std::vector<CircularObstacle> shrunk = obstacles;
@@ -387,7 +397,7 @@ MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
       if (o.moving()) continue;
       o.position_error_m = 0.0;
       const double d = std::hypot(start.x - o.x_m, start.y - o.y_m);
-      const double room = d - params.sweep().required() - 0.02;
+      const double room = d - start_required - 0.02;
       if (room < o.radius_m) {
         o.radius_m = std::max(0.0, room);
         r.shrunk_at_start.push_back(o.id);

@@ -13,6 +13,11 @@
 namespace rfid_stereo_nav::core
 {
 
+/// OMPL checks a motion at discrete states; a state must keep this much more than
+/// robot_radius_m + clearance_margin_m, so that the chords between them (and between the
+/// returned poses) stay clear too. A start with less is no start for the search [m].
+constexpr double kDubinsClearancePadM = 0.01;
+
 /// The rectangle the search samples in (map frame) [m].
 struct PlanningBox
 {
