@@ -74,6 +74,12 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     }
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(10.0));
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    // Before anything whose callback may call updateSubscription(): they run on the
+    // manager's threads while onInit() still runs.
+    stereo_ = std::make_unique<StereoSubscription>(
+        nh, static_cast<std::uint32_t>(config_.sync_queue_size),
+        [this](const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
+               const Info::ConstPtr& rc) { onStereo(li, lc, ri, rc); });
     pose_pub_ = nh.advertise<PoseCov>("localization/pose", 10);
     fix_pub_ = nh.advertise<PoseCov>("localization/landmark_pose", 10);
     closed_form_pub_ =
@@ -82,10 +88,6 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
         nh.subscribe("rfid/inventory", 50, &LandmarkLocalizerNodelet::onInventory, this);
     odom_sub_ = nh.subscribe("odom", 50, &LandmarkLocalizerNodelet::onOdometry, this);
     initial_sub_ = nh.subscribe("initialpose", 2, &LandmarkLocalizerNodelet::onInitialPose, this);
-    stereo_ = std::make_unique<StereoSubscription>(
-        nh, static_cast<std::uint32_t>(config_.sync_queue_size),
-        [this](const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
-               const Info::ConstPtr& rc) { onStereo(li, lc, ri, rc); });
     tf_timer_ = nh.createTimer(ros::Duration(1.0 / config_.publish_rate_hz),
                                [this](const ros::TimerEvent&) { broadcastMapToOdom(); });
     timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {

@@ -66,6 +66,12 @@ class PerceptionNodelet : public nodelet::Nodelet
     }
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(10.0));
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
+    // Before anything whose callback may call updateSubscription(): they run on the
+    // manager's threads while onInit() still runs.
+    stereo_ = std::make_unique<StereoSubscription>(
+        nh, static_cast<std::uint32_t>(config_.sync_queue_size),
+        [this](const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
+               const Info::ConstPtr& rc) { onStereo(li, lc, ri, rc); });
     const auto connect = [this](const ros::SingleSubscriberPublisher&) { updateSubscription(); };
     obstacles_pub_ = nh.advertise<DetectedObjectArray>("perception/obstacles", 5, connect, connect);
     people_pub_ = nh.advertise<DetectedObjectArray>("perception/people", 5, connect, connect);
@@ -74,10 +80,6 @@ class PerceptionNodelet : public nodelet::Nodelet
     debug_pub_ = nh.advertise<Image>("perception/debug_image", 2, connect, connect);
     estimates_sub_ = nh.subscribe("rfid/tag_estimates", 5, &PerceptionNodelet::onEstimates, this);
     inventory_sub_ = nh.subscribe("rfid/inventory", 50, &PerceptionNodelet::onInventory, this);
-    stereo_ = std::make_unique<StereoSubscription>(
-        nh, static_cast<std::uint32_t>(config_.sync_queue_size),
-        [this](const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
-               const Info::ConstPtr& rc) { onStereo(li, lc, ri, rc); });
     timer_ = nh.createTimer(ros::Duration(1.0), [this](const ros::TimerEvent&) {
       updateSubscription();
       diagnostics_.update();
