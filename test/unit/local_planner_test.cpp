@@ -197,6 +197,30 @@ TEST(LocalPlanner, AWorkBudgetBoundsTheSearchWhateverTheClockAllows)
   }
 }
 
+TEST(LocalPlanner, ASeedsPlanRepeatsWhateverPlansRanBefore)
+{
+  // Under a work budget a plan is a function of its input and seed alone: the evaluation's
+  // trials must not depend on which trials ran before them in the process.
+  LocalPlannerParams params = testParams();
+  params.planning_time_s = 10.0;
+  params.planning_iterations = kEvaluationPlanningIterations;
+  params.seed = 7;
+  const std::vector<CircularObstacle> obstacles{chair(5.0, 0.0, 0.08)};
+  const LocalPlanResult first = planAroundObstacles(kStart, kRoute, kCorridor, obstacles, params);
+  ASSERT_EQ(first.status, LocalPlanResult::kPlanned) << first.detail;
+  for (unsigned other = 1; other <= 3; ++other) {
+    LocalPlannerParams p = params;
+    p.seed = other;
+    planAroundObstacles(kStart, kRoute, kCorridor, {chair(4.0, 0.3, 0.05)}, p);
+  }
+  const LocalPlanResult again = planAroundObstacles(kStart, kRoute, kCorridor, obstacles, params);
+  ASSERT_EQ(again.path.size(), first.path.size());
+  for (std::size_t i = 0; i < first.path.size(); ++i) {
+    EXPECT_EQ(again.path[i].x, first.path[i].x) << i;
+    EXPECT_EQ(again.path[i].y, first.path[i].y) << i;
+  }
+}
+
 TEST(LocalPlanner, TwoChairsOnTheRoute)
 {
   LocalPlannerParams params = testParams();

@@ -6,6 +6,7 @@
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/util/Console.h>
@@ -99,6 +100,30 @@ class ForwardDubinsSpace : public ob::SE2StateSpace
 
  private:
   double turning_radius_m_;
+};
+
+/// RRT whose goal-bias draws come from a generator seeded per plan. og::RRT's own generator
+/// takes its seed from OMPL's process-wide sequence, so without this a trial's plans depended
+/// on how many plans the process had made before (seed 4 alone and seed 4 after seeds 1-3
+/// drove different runs).
+class SeededRrt : public og::RRT
+{
+ public:
+  SeededRrt(const ob::SpaceInformationPtr& si, unsigned seed) : og::RRT(si)
+  {
+    rng_.setLocalSeed(seed);
+  }
+};
+
+/// The shortcutting's random picks from a generator seeded per plan, for the same reason.
+class SeededSimplifier : public og::PathSimplifier
+{
+ public:
+  SeededSimplifier(const ob::SpaceInformationPtr& si, const ob::GoalPtr& goal, unsigned seed)
+      : og::PathSimplifier(si, goal)
+  {
+    rng_.setLocalSeed(seed);
+  }
 };
 
 /// Uniform SE(2) samples from a generator seeded per plan, so that the search does not depend
@@ -219,7 +244,7 @@ DubinsSegment planDubinsSegment(const mrpt::math::TPose2D& from, const mrpt::mat
   setup.setStateValidityChecker(
       std::make_shared<ClearanceChecker>(si, from, start_time_s, strips, obstacles, params));
   si->setStateValidityCheckingResolution(kCheckStep_m / space->getMaximumExtent());
-  auto planner = std::make_shared<og::RRT>(si);
+  auto planner = std::make_shared<SeededRrt>(si, seed);
   planner->setGoalBias(kGoalBias);
   // Long extensions rarely fit a corridor a few robot widths wide: keep them short.
   planner->setRange(kRange_m);
@@ -246,9 +271,11 @@ DubinsSegment planDubinsSegment(const mrpt::math::TPose2D& from, const mrpt::mat
   }
   const double left_s = time_budget_s - seconds(std::chrono::steady_clock::now() - t0);
   ob::IterationTerminationCondition shortening_work(params.planning_iterations);
-  if (left_s > 0.0) setup.simplifySolution(until(left_s, shortening_work));
-
   og::PathGeometric path = setup.getSolutionPath();
+  if (left_s > 0.0) {
+    SeededSimplifier simplifier(si, setup.getProblemDefinition()->getGoal(), seed);
+    simplifier.simplify(path, until(left_s, shortening_work));
+  }
   const unsigned count = static_cast<unsigned>(
       std::max(2.0, std::ceil(path.length() / params.interpolation_step_m) + 1.0));
   path.interpolate(count);
