@@ -128,8 +128,7 @@ class NavigatorNodelet : public nodelet::Nodelet
                    100.0 * d.error_fraction);
     if (s.block_began) NODELET_WARN("stopped: %s", d.why.c_str());
     if (s.blocked) publishTwist(executor_->standingTwist(*now));
-    if (s.gave_up)
-      abandon("no safe route for " + std::to_string(config_.max_blocked_s) + " s: " + d.why);
+    if (s.gave_up) abandon(executor_->abortReason());
   }
 
   /// Aborts the goal: the robot stops where it is.
@@ -214,8 +213,7 @@ class NavigatorNodelet : public nodelet::Nodelet
       state = near_field_->describe(limited.hold);
       NODELET_WARN_THROTTLE(5.0, "%s", state.c_str());
       if (near_field_->heldForS() > config_.max_blocked_s) {
-        abandon("held by the near field for " + std::to_string(config_.max_blocked_s) +
-                " s: " + state);
+        abandon(near_field_->abortReason(limited.hold, config_.max_blocked_s));
         return;
       }
     }

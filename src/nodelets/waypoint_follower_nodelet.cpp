@@ -7,13 +7,15 @@
 // Parameters: ~waypoints (list of numbers x0 y0 x1 y1 ... in ~frame [m], required),
 //             ~speed_mps (0.4), ~lookahead_m (0.6), ~goal_tolerance_m (0.15),
 //             ~max_angular_radps (1.0), ~rate_hz (20), ~start_delay_s (simulated seconds
-//             before moving, 0), ~frame (map), ~base_frame (base_link)
+//             before moving, 0), ~pose_timeout_s (1.0: no command from a pose older than
+//             this [s]), ~frame (map), ~base_frame (base_link)
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/navigation_conversions.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
+#include "rfid_stereo_nav/ros/tf_lookups.h"
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Path.h>
@@ -50,10 +52,12 @@ class WaypointFollowerNodelet : public nodelet::Nodelet
     double rate_hz = 20.0;
     pnh.param("rate_hz", rate_hz, rate_hz);
     pnh.param("start_delay_s", start_delay_s_, 0.0);
+    pnh.param("pose_timeout_s", pose_timeout_s_, 1.0);
     pnh.param<std::string>("frame", frame_, "map");
     pnh.param<std::string>("base_frame", base_frame_, "base_link");
     try {
       if (!(rate_hz > 0.0)) throw core::ConfigError("~rate_hz must be > 0");
+      if (!(pose_timeout_s_ > 0.0)) throw core::ConfigError("~pose_timeout_s must be > 0");
       tracker_ = std::make_unique<core::WaypointTracker>(p, path);
     } catch (const core::ConfigError& e) {
       failStartup(getName(), e.what());
@@ -82,16 +86,15 @@ class WaypointFollowerNodelet : public nodelet::Nodelet
     if (tracker_->done()) return;
     if (start_.isZero()) start_ = ros::Time::now();
     if ((ros::Time::now() - start_).toSec() < start_delay_s_) return;
-    geometry_msgs::TransformStamped t;
-    try {
-      t = buffer_.lookupTransform(frame_, base_frame_, ros::Time(0));
-    } catch (const tf2::TransformException& e) {
+    mrpt::math::TPose2D pose;
+    const std::string why = lookupLatestPlanarPose(buffer_, frame_, base_frame_, ros::Time::now(),
+                                                   pose_timeout_s_, pose);
+    if (!why.empty()) {
       // No pose, no motion: the base's watchdog stops it.
-      NODELET_WARN_THROTTLE(5.0, "no pose %s -> %s: %s", frame_.c_str(), base_frame_.c_str(),
-                            e.what());
+      NODELET_WARN_THROTTLE(5.0, "%s", why.c_str());
       return;
     }
-    cmd_pub_.publish(toTwistMsg(tracker_->command(toPose2D(t.transform))));
+    cmd_pub_.publish(toTwistMsg(tracker_->command(pose)));
     if (tracker_->done()) {
       NODELET_INFO("reached the last waypoint");
       std_msgs::Bool done;
@@ -103,6 +106,7 @@ class WaypointFollowerNodelet : public nodelet::Nodelet
   std::unique_ptr<core::WaypointTracker> tracker_;
   std::string frame_, base_frame_;
   double start_delay_s_ = 0.0;
+  double pose_timeout_s_ = 1.0;
   ros::Time start_;
   ros::Publisher cmd_pub_, done_pub_, path_pub_;
   tf2_ros::Buffer buffer_;

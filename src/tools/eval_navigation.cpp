@@ -11,7 +11,8 @@
 // says how it was chosen). --out-dir
 // writes per seed track_<seed>.csv (time, truth, estimate, odometry), fixes_<seed>.csv and
 // plans_<seed>.csv (every local route planned) for scripts/plot_navigation.py, and
-// contacts_<seed>.csv (each collision or strike as it began, with what the robot believed).
+// contacts_<seed>.csv (each collision or strike as it began, with what the robot believed) and
+// decisions_<seed>.csv (every planning tick: the truth, the decision, the circles avoided).
 
 #include "rfid_stereo_nav/core/common/json.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
@@ -104,6 +105,23 @@ void writeCsv(const std::string& dir, std::uint64_t seed, const NavigationTrialR
              << c.thing_y_m << ',' << c.known << ',' << c.known_x_m << ',' << c.known_y_m << ','
              << c.known_radius_m << ',' << c.known_vx_mps << ',' << c.known_vy_mps << ",\""
              << c.decision << "\"\n";
+  }
+  // One row per planning tick; people are "x y" and avoided circles "id x y vx vy R",
+  // separated by ';'.
+  std::ofstream decisions(dir + "/decisions_" + s + ".csv");
+  decisions << "time_s,robot_x,robot_y,robot_yaw,robot_mps,people,decision,avoided\n";
+  for (const DecisionSample& d : r.decisions) {
+    decisions << d.time_s << ',' << d.robot.x << ',' << d.robot.y << ',' << d.robot.phi << ','
+              << d.linear_mps << ",\"";
+    for (std::size_t i = 0; i < d.people.size(); ++i)
+      decisions << (i ? ";" : "") << d.people[i].x_m << ' ' << d.people[i].y_m;
+    decisions << "\",\"" << d.decision << "\",\"";
+    for (std::size_t i = 0; i < d.avoided.size(); ++i) {
+      const CircularObstacle& o = d.avoided[i];
+      decisions << (i ? ";" : "") << o.id << ' ' << o.x_m << ' ' << o.y_m << ' ' << o.vx_mps << ' '
+                << o.vy_mps << ' ' << o.avoidanceRadius();
+    }
+    decisions << "\"\n";
   }
   std::ofstream plans(dir + "/plans_" + s + ".csv");
   plans << "plan,x,y\n";

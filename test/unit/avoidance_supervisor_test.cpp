@@ -263,6 +263,7 @@ TEST(AvoidanceExecutor, StopsGivesUpAfterMaxBlockedAndFollowsDetoursAndTheRoute)
   EXPECT_TRUE(s.blocked && !s.block_began && !s.gave_up);
   s = x.apply(stop, f.navigator, f.start, 130.5);
   EXPECT_TRUE(s.gave_up);
+  EXPECT_EQ(x.abortReason(), "no safe route for 30 s: no_route: boxed in");
   // A clear path again: not blocked, and the next stop is a new one.
   s = x.apply(AvoidanceDecision{}, f.navigator, f.start, 131.0);
   EXPECT_FALSE(s.blocked || s.new_path);

@@ -3,6 +3,7 @@
 // touching it and keeps its clearance, on three seeds. The figures over 20 seeds of the whole
 // corridor are scripts/eval navigation's.
 #include "rfid_stereo_nav/core/eval/navigation_trial.h"
+#include "rfid_stereo_nav/core/planning/navigator_config.h"
 
 #include <gtest/gtest.h>
 
@@ -53,6 +54,16 @@ TEST(NavigationTrial, DrivesToBAroundTheTable)
         EXPECT_LT(error, f.markers >= 3 ? 0.05 : 0.25) << f.markers << " markers";
       }
     }
+    // The decision record: one sample per planning tick, each with both people's truth.
+    const double rate_hz =
+        loadNavigatorConfig(corridorTrial("B").navigator_config_file).planning_rate_hz;
+    EXPECT_NEAR(static_cast<double>(r.decisions.size()), r.time_s * rate_hz, 2.0) << seed;
+    int detour_ticks = 0;
+    for (const DecisionSample& d : r.decisions) {
+      EXPECT_EQ(d.people.size(), 2u);
+      detour_ticks += d.decision.rfind("detour", 0) == 0;
+    }
+    EXPECT_EQ(detour_ticks, r.detours) << seed;
     std::printf("seed %d: %s in %.1f s, %d detours, clearance %.2f m (%s), %zu fixes\n",
                 static_cast<int>(seed), r.outcome.c_str(), r.time_s, r.detours, r.min_clearance_m,
                 r.min_clearance_to.c_str(), r.fixes.size());

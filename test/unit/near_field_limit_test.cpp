@@ -92,6 +92,8 @@ TEST(NearFieldGate, KeepsTheLastReadingAndHowLongItHasHeldTheRobot)
   EXPECT_EQ(l.hold, NearFieldHold::kTooClose);
   EXPECT_NEAR(gate.heldForS(), 2.0, 1e-9);
   EXPECT_NE(gate.describe(l.hold).find("0.50 m ahead"), std::string::npos) << gate.describe(l.hold);
+  EXPECT_EQ(gate.abortReason(l.hold, 30.0),
+            "held by the near field for 30 s: held: something 0.50 m ahead");
   EXPECT_EQ(gate.limit(BodyTwist{0.0, 0.5}, 14.05).hold, NearFieldHold::kNone)
       << "turning on the spot is not held";
   EXPECT_DOUBLE_EQ(gate.heldForS(), 0.0) << "a break in the hold starts the count again";

@@ -125,8 +125,7 @@ class Trial
       if (t >= next_plan) {
         next_plan += 1.0 / nav_config_.planning_rate_hz;
         if (!plan(t)) {
-          result_.outcome = "no safe route for " + std::to_string(nav_config_.max_blocked_s) +
-                            " s (" + last_block_ + ")";
+          result_.outcome = executor_.abortReason();
           break;
         }
       }
@@ -136,9 +135,7 @@ class Trial
         const NearFieldLimited limited = near_gate_.limit(target, t);
         if (limited.hold != NearFieldHold::kNone) result_.near_field_stop_s += dt;
         if (near_gate_.heldForS() > nav_config_.max_blocked_s) {
-          result_.outcome = "held by the near field for " +
-                            std::to_string(nav_config_.max_blocked_s) + " s (" +
-                            near_gate_.describe(limited.hold) + ")";
+          result_.outcome = near_gate_.abortReason(limited.hold, nav_config_.max_blocked_s);
           break;
         }
         target = limited.twist;
@@ -305,11 +302,21 @@ class Trial
     last_action_ = d.action;
     last_yielding_ = d.yielding;
     last_why_ = d.why;
+    DecisionSample sample;
+    sample.time_s = t;
+    sample.robot = base_.state().pose;
+    sample.linear_mps = base_.state().linear_mps;
+    for (const WorldPerson& person : world_.people) {
+      const Point2 q = personPosition(person, t);
+      sample.people.push_back(PathPoint{q.x_m, q.y_m});
+    }
+    sample.decision = decisionText();
+    sample.avoided = supervisor_->obstacles(t);
+    result_.decisions.push_back(std::move(sample));
     if (d.yielding && !was_yielding_) ++result_.yields;
     was_yielding_ = d.yielding;
     const AvoidanceStep s = executor_.apply(d, navigator_, localizer_.pose(), t);
     result_.stops += s.block_began;
-    if (s.blocked) last_block_ = d.why;
     if (d.action == AvoidanceDecision::kDetour) {
       result_.replans += s.replanned;
       ++result_.detours;
@@ -378,6 +385,13 @@ class Trial
     return overlap;
   }
 
+  /// The last planning tick's decision in words: "detour (yielding): making way for ...".
+  std::string decisionText() const
+  {
+    return std::string(toString(last_action_)) + (last_yielding_ ? " (yielding)" : "") +
+           (last_why_.empty() ? "" : ": " + last_why_);
+  }
+
   /// The record of a contact with @p thing_id beginning at @p t: the truth, and what the
   /// avoidance believed of the thing then.
   ContactEvent contact(const std::string& thing_id, bool struck, double t) const
@@ -388,8 +402,7 @@ class Trial
     c.struck = struck;
     c.robot = base_.state().pose;
     c.linear_mps = base_.state().linear_mps;
-    c.decision = std::string(toString(last_action_)) + (last_yielding_ ? " (yielding)" : "") +
-                 (last_why_.empty() ? "" : ": " + last_why_);
+    c.decision = decisionText();
     std::string tag_id;
     for (const WorldObstacle& o : world_.obstacles) {
       if (o.id != thing_id) continue;
@@ -404,8 +417,15 @@ class Trial
       c.thing_x_m = q.x_m;
       c.thing_y_m = q.y_m;
     }
+    // The tag's own track, or another person's its search region held: the nearer one.
+    double nearest_m = std::numeric_limits<double>::infinity();
     for (const CircularObstacle& o : supervisor_->obstacles(t)) {
-      if (tag_id.empty() || o.id != tag_id) continue;
+      if (tag_id.empty() ||
+          (o.id != tag_id && o.id != tag_id + AvoidanceSupervisor::kOtherPersonSuffix))
+        continue;
+      const double d = std::hypot(o.x_m - c.thing_x_m, o.y_m - c.thing_y_m);
+      if (d >= nearest_m) continue;
+      nearest_m = d;
       c.known = true;
       c.known_x_m = o.x_m;
       c.known_y_m = o.y_m;
@@ -444,7 +464,6 @@ class Trial
   std::map<std::string, std::vector<std::uint8_t>> memories_;
   std::map<std::string, TagDescription> descriptions_;
   std::vector<TagEstimate> estimates_;
-  std::string last_block_;  // why the last plan failed
   // The last planning tick's decision, for the contact records.
   AvoidanceDecision::Action last_action_ = AvoidanceDecision::kKeep;
   bool last_yielding_ = false;

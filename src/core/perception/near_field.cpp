@@ -53,17 +53,20 @@ NearFieldReading NearField::measure(const cv::Mat& left, const cv::Mat& right,
     throw std::invalid_argument("near field: the focal lengths and the baseline must be > 0");
   const int ds = params_.downscale;
   const double s = 1.0 / ds;
-  cv::Mat l, r;
-  cv::resize(left, l, cv::Size(left.cols / ds, left.rows / ds), 0, 0, cv::INTER_AREA);
-  cv::resize(right, r, l.size(), 0, 0, cv::INTER_AREA);
   // Matching leaves the left num_disparities columns without a full search, and at 160
   // columns that would blind the near field to the robot's left ahead. Both images get that
-  // many black columns on the left; what the right camera sees is then matched in every
-  // column, and the black is taken away again.
+  // many black columns on the left (the shrunk images are written beside them, not copied
+  // there); what the right camera sees is then matched in every column, and the black is
+  // taken away again.
   const int pad = params_.num_disparities;
-  cv::copyMakeBorder(l, l, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
-  cv::copyMakeBorder(r, r, 0, 0, pad, 0, cv::BORDER_CONSTANT, cv::Scalar::all(0));
-  const cv::Mat disparity = matcher_.compute(l, r)(cv::Rect(pad, 0, l.cols - pad, l.rows));
+  const cv::Size shrunk(left.cols / ds, left.rows / ds);
+  cv::Mat l = cv::Mat::zeros(shrunk.height, shrunk.width + pad, left.type());
+  cv::Mat r = cv::Mat::zeros(l.size(), l.type());
+  const cv::Rect image(pad, 0, shrunk.width, shrunk.height);
+  cv::Mat l_image = l(image), r_image = r(image);
+  cv::resize(left, l_image, shrunk, 0, 0, cv::INTER_AREA);
+  cv::resize(right, r_image, shrunk, 0, 0, cv::INTER_AREA);
+  const cv::Mat disparity = matcher_.compute(l, r)(image);
   // The shrunk camera: pixel centres move with the scale.
   const double fx = camera.fx * s, fy = camera.fy * s;
   const double cx = (camera.cx + 0.5) * s - 0.5, cy = (camera.cy + 0.5) * s - 0.5;

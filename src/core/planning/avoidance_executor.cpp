@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace rfid_stereo_nav::core
 {
@@ -59,6 +60,13 @@ std::string AvoidanceExecutor::state(const RouteNavigator& navigator) const
   }
   if (yielding_) return why_;
   return navigator.onDetour() ? "avoiding" : "following route";
+}
+
+std::string AvoidanceExecutor::abortReason() const
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "no safe route for %g s: ", max_blocked_s_);
+  return text + why_;
 }
 
 }  // namespace rfid_stereo_nav::core

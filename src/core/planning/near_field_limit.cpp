@@ -91,6 +91,13 @@ std::string NearFieldGate::describe(NearFieldHold hold) const
   return "";
 }
 
+std::string NearFieldGate::abortReason(NearFieldHold hold, double max_blocked_s) const
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "held by the near field for %g s: ", max_blocked_s);
+  return text + describe(hold);
+}
+
 std::function<bool(const Eigen::Vector3d&)> mapWalls(const std::vector<CorridorStrip>& strips,
                                                      const mrpt::math::TPose2D& base_in_map,
                                                      double margin_m)

@@ -88,8 +88,7 @@ bool keepsClear(const Way& way, const std::vector<CorridorStrip>& strips,
   for (int i = 0; i <= n; ++i) {
     const double s = way.length_m * i / n;
     const mrpt::math::TPose2D p = way.at(s);
-    if (!clearAt(p.x, p.y, way.arrival_s(s, speed_mps), strips, obstacles, required))
-      return false;
+    if (!clearAt(p.x, p.y, way.arrival_s(s, speed_mps), strips, obstacles, required)) return false;
   }
   return true;
 }
@@ -112,8 +111,7 @@ YieldPlan planYield(const mrpt::math::TPose2D& start, const std::vector<PathPoin
   params.validate();
   yield.validate();
   YieldPlan best;
-  if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.phi))
-    return best;
+  if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.phi)) return best;
   std::vector<CircularObstacle> walking;
   std::vector<double> passed_s;  // per walker: when they are pass_distance_m past the start
   for (const CircularObstacle& o : obstacles) {

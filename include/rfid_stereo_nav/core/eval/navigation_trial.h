@@ -14,6 +14,7 @@
 #pragma once
 
 #include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
+#include "rfid_stereo_nav/core/planning/avoidance_geometry.h"
 
 #include <mrpt/math/TPose2D.h>
 
@@ -93,12 +94,25 @@ struct ContactEvent
   mrpt::math::TPose2D robot;                ///< true pose [m, rad, map]
   double linear_mps = 0.0;                  ///< true forward speed [m/s]
   double thing_x_m = 0.0, thing_y_m = 0.0;  ///< true centre [m, map]
-  /// What the avoidance knew of it: false when it was not among the obstacles avoided.
+  /// What the avoidance knew of it: false when it was not among the obstacles avoided. For a
+  /// person, the nearer of their tag's track and the other person's its search region held.
   bool known = false;
   double known_x_m = 0.0, known_y_m = 0.0;        ///< its predicted centre [m, map]
   double known_radius_m = 0.0;                    ///< R = r + r_err as avoided [m]
   double known_vx_mps = 0.0, known_vy_mps = 0.0;  ///< its velocity as predicted [m/s, map]
   std::string decision;                           ///< the last planning tick's action, and why
+};
+
+/// One planning tick beside the truth: what the avoidance knew and decided, to follow how a
+/// contact came about.
+struct DecisionSample
+{
+  double time_s = 0.0;
+  mrpt::math::TPose2D robot;              ///< true pose [m, rad, map]
+  double linear_mps = 0.0;                ///< true forward speed [m/s]
+  std::vector<PathPoint> people;          ///< each world person's true centre, in the world's order
+  std::string decision;                   ///< the action, and why (as ContactEvent::decision)
+  std::vector<CircularObstacle> avoided;  ///< what the avoidance kept clear of, as predicted
 };
 
 struct NavigationTrialResult
@@ -124,6 +138,7 @@ struct NavigationTrialResult
   std::vector<TrackSample> track;
   std::vector<std::vector<PathPoint>> local_plans;  ///< every detour planned
   std::vector<ContactEvent> contacts;               ///< every collision and strike, as it began
+  std::vector<DecisionSample> decisions;            ///< every planning tick
 };
 
 /// Runs one trial with every random process seeded from @p seed. Throws ConfigError for bad

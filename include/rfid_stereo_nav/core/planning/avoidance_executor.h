@@ -46,6 +46,9 @@ class AvoidanceExecutor
   /// (...)" or "stopped: no safe route (...)".
   std::string state(const RouteNavigator& navigator) const;
 
+  /// Why the goal is given up once apply() said gave_up: "no safe route for 30 s: ...".
+  std::string abortReason() const;
+
  private:
   double max_blocked_s_;
   double max_angular_radps_;

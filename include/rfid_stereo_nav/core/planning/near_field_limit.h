@@ -79,7 +79,9 @@ class NearFieldGate
   /// In words, for the action's feedback: "held: something 0.45 m ahead".
   std::string describe(NearFieldHold hold) const;
 
-  double aheadM() const { return ahead_m_; }
+  /// Why the goal is given up once heldForS() exceeds @p max_blocked_s [s]: "held by the near
+  /// field for 30 s: held: something 0.45 m ahead".
+  std::string abortReason(NearFieldHold hold, double max_blocked_s) const;
 
  private:
   double robot_radius_m_;
