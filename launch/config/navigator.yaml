@@ -42,6 +42,7 @@ avoidance:                  # paper section 5: R = r + r_err, local routes with 
   # predicted path leaves most room, rather than stand in their way.
   yield_max_horizon_s: 20.0 # the spot stays clear of their path until they passed, or this long [s]
   yield_range_m: 6.0        # walkers farther than this are not made way for (0: never) [m]
+  yield_reverse_speed_mps: 0.2 # a spot behind is backed to at this speed, facing the walker (0: turn round) [m/s]
   seed: 1                   # OMPL's random numbers
 
 near_field:                 # the last look ahead (launch/config/near_field.yaml measures it)

@@ -79,7 +79,8 @@ class NavigatorNodelet : public nodelet::Nodelet
     supervisor_ =
         std::make_unique<core::AvoidanceSupervisor>(config_, core::stripsOf(navigator_->map()));
     executor_ = std::make_unique<core::AvoidanceExecutor>(config_.max_blocked_s,
-                                                          config_.route.tracker.max_angular_radps);
+                                                          config_.route.tracker.max_angular_radps,
+                                                          config_.yield.reverse_speed_mps);
     feeds_ = std::make_unique<AvoidanceFeeds>(*supervisor_);
     feeds_->subscribe(nh);
     near_field_sub_ = nh.subscribe("near_field/range", 5, &NavigatorNodelet::onNearField, this);
@@ -127,7 +128,7 @@ class NavigatorNodelet : public nodelet::Nodelet
       NODELET_INFO("detour keeps only %.0f %% of r_err clear: the corridor leaves no more",
                    100.0 * d.error_fraction);
     if (s.block_began) NODELET_WARN("stopped: %s", d.why.c_str());
-    if (s.blocked) publishTwist(executor_->standingTwist(*now));
+    if (executor_->commandsBase()) publishTwist(executor_->baseCommand(*now));
     if (s.gave_up) abandon(executor_->abortReason());
   }
 
@@ -205,7 +206,7 @@ class NavigatorNodelet : public nodelet::Nodelet
     }
     // Without a safe route it stands, turning at most to keep a walker in view.
     const core::BodyTwist planned =
-        executor_->blocked() ? executor_->standingTwist(*now) : navigator_->step(*now);
+        executor_->commandsBase() ? executor_->baseCommand(*now) : navigator_->step(*now);
     const core::NearFieldLimited limited = near_field_->limit(planned, ros::Time::now().toSec());
     publishTwist(limited.twist);
     std::string state = executor_->state(*navigator_);

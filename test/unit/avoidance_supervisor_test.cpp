@@ -230,7 +230,9 @@ TEST(AvoidanceSupervisor, MakesWayBesideAWidePosteriorRatherThanWaitInTheWalkers
   const TPose2D here(8.0, 0.3, 0.0);
   const AvoidanceDecision d = s.decide(f.navigator, here, 0.4);
   ASSERT_TRUE(d.yielding) << d.why;
-  ASSERT_EQ(d.action, AvoidanceDecision::kDetour) << d.why;
+  // Forwards or backing (a spot behind), but on the way.
+  ASSERT_TRUE(d.action == AvoidanceDecision::kDetour || d.action == AvoidanceDecision::kReverse)
+      << toString(d.action) << ": " << d.why;
   const PathPoint spot = d.path.back();
   // Well out of the walker's line, and clear of the chair itself (r alone).
   EXPECT_GT(std::abs(spot.y_m - 0.3), 0.8) << spot.x_m << " " << spot.y_m;
@@ -251,14 +253,14 @@ TEST(AvoidanceSupervisor, StopsWithoutYieldingWhenAStandingObstacleClosesTheCorr
 TEST(AvoidanceExecutor, StopsGivesUpAfterMaxBlockedAndFollowsDetoursAndTheRoute)
 {
   Fixture f;
-  AvoidanceExecutor x(30.0, 1.0);
+  AvoidanceExecutor x(30.0, 1.0, 0.2);
   AvoidanceDecision stop;
   stop.action = AvoidanceDecision::kStop;
   stop.why = "no_route: boxed in";
   AvoidanceStep s = x.apply(stop, f.navigator, f.start, 100.0);
   EXPECT_TRUE(s.blocked && s.block_began && !s.gave_up);
   EXPECT_EQ(x.state(f.navigator), "stopped: no safe route (no_route: boxed in)");
-  EXPECT_EQ(x.standingTwist(f.start).angular_radps, 0.0);
+  EXPECT_EQ(x.baseCommand(f.start).angular_radps, 0.0);
   s = x.apply(stop, f.navigator, f.start, 129.0);
   EXPECT_TRUE(s.blocked && !s.block_began && !s.gave_up);
   s = x.apply(stop, f.navigator, f.start, 130.5);
@@ -291,20 +293,42 @@ TEST(AvoidanceExecutor, StopsGivesUpAfterMaxBlockedAndFollowsDetoursAndTheRoute)
   yield.why = "making way for a walker (no_route)";
   x.apply(yield, f.navigator, f.start, 142.0);
   EXPECT_EQ(x.state(f.navigator), "making way for a walker (no_route)");
-  EXPECT_EQ(x.standingTwist(f.start).angular_radps, 0.0) << "not blocked: the navigator drives";
+  EXPECT_EQ(x.baseCommand(f.start).angular_radps, 0.0) << "not blocked: the navigator drives";
   yield.action = AvoidanceDecision::kStop;
   // Waiting, it turns on the spot towards the walker: left, and no faster than allowed.
   yield.face_yaw_rad = 2.0;
   x.apply(yield, f.navigator, f.start, 143.0);
   EXPECT_EQ(x.state(f.navigator), "waiting: making way for a walker (no_route)");
   const TPose2D facing_away(f.start.x, f.start.y, -3.0);  // 2.0 is 1.28 rad to its right
-  EXPECT_DOUBLE_EQ(x.standingTwist(f.start).angular_radps, 1.0);
-  EXPECT_EQ(x.standingTwist(f.start).linear_mps, 0.0);
-  EXPECT_NEAR(x.standingTwist(facing_away).angular_radps, -1.0, 1e-9);
-  EXPECT_NEAR(x.standingTwist(TPose2D(0.0, 0.0, 1.9)).angular_radps, 0.15, 1e-9);
-  EXPECT_EQ(x.standingTwist(TPose2D(0.0, 0.0, 1.97)).angular_radps, 0.0) << "facing them";
-  EXPECT_THROW(AvoidanceExecutor(0.0, 1.0), ConfigError);
-  EXPECT_THROW(AvoidanceExecutor(30.0, 0.0), ConfigError);
+  EXPECT_DOUBLE_EQ(x.baseCommand(f.start).angular_radps, 1.0);
+  EXPECT_EQ(x.baseCommand(f.start).linear_mps, 0.0);
+  EXPECT_NEAR(x.baseCommand(facing_away).angular_radps, -1.0, 1e-9);
+  EXPECT_NEAR(x.baseCommand(TPose2D(0.0, 0.0, 1.9)).angular_radps, 0.15, 1e-9);
+  EXPECT_EQ(x.baseCommand(TPose2D(0.0, 0.0, 1.97)).angular_radps, 0.0) << "facing them";
+  // Backing to a spot behind: the back turned to it, then straight back at the reverse speed
+  // while the way to the spot is kept; a decision of anything else ends it.
+  AvoidanceDecision reverse = yield;
+  reverse.action = AvoidanceDecision::kReverse;
+  reverse.face_yaw_rad.reset();
+  reverse.path = {{0.0, 0.0}, {-0.6, 0.0}};
+  EXPECT_FALSE(x.apply(reverse, f.navigator, f.start, 144.0).blocked);
+  EXPECT_TRUE(x.backing() && x.commandsBase());
+  const TPose2D facing_spot(0.0, 0.0, M_PI);
+  EXPECT_DOUBLE_EQ(x.baseCommand(TPose2D(0.0, 0.0, 0.0)).linear_mps, -0.2);
+  EXPECT_EQ(x.baseCommand(facing_spot).linear_mps, 0.0) << "turns its back to it first";
+  EXPECT_NE(x.baseCommand(facing_spot).angular_radps, 0.0);
+  EXPECT_NEAR(x.baseCommand(TPose2D(-0.5, 0.0, 0.0)).linear_mps, -0.1, 1e-9) << "slowing";
+  EXPECT_EQ(x.baseCommand(TPose2D(-0.58, 0.0, 0.0)).linear_mps, 0.0) << "there";
+  AvoidanceDecision on_the_way = yield;
+  on_the_way.action = AvoidanceDecision::kKeep;
+  x.apply(on_the_way, f.navigator, f.start, 144.2);
+  EXPECT_TRUE(x.backing());
+  EXPECT_NE(x.state(f.navigator).find("backing"), std::string::npos) << x.state(f.navigator);
+  x.apply(AvoidanceDecision{}, f.navigator, f.start, 144.4);
+  EXPECT_FALSE(x.backing() || x.commandsBase()) << "a clear route: the navigator drives";
+  EXPECT_THROW(AvoidanceExecutor(0.0, 1.0, 0.2), ConfigError);
+  EXPECT_THROW(AvoidanceExecutor(30.0, 0.0, 0.2), ConfigError);
+  EXPECT_THROW(AvoidanceExecutor(30.0, 1.0, -0.1), ConfigError);
 }
 
 TEST(AvoidanceSupervisor, TurnsOnTheSpotWhenNoForwardCurvePassesFromItsHeading)

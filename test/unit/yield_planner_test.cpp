@@ -59,8 +59,8 @@ TEST(YieldPlanner, AWalkerComingHeadOnSendsTheRobotToTheOtherSide)
     const TPose2D spot = y.path.back();
     EXPECT_LT(spot.y * side, -0.5) << "the spot lies on the side the walker is not: " << spot.y;
     // Not nearer the wall than the robot's disc and margin.
-    EXPECT_LE(std::abs(spot.y), kHalfWidth_m - params.robot_radius_m -
-                                    params.clearance_margin_m + 1e-6);
+    EXPECT_LE(std::abs(spot.y),
+              kHalfWidth_m - params.robot_radius_m - params.clearance_margin_m + 1e-6);
     // The walker passes the spot with room to spare once the robot is there (they walk 2 m
     // past its start within 10 s), and that is what it reports.
     double length = 0.0;
@@ -117,8 +117,7 @@ TEST(YieldPlanner, BoxedInTheRobotComesNoNearerAndTouchingAWallItHasNoSpot)
   }
   // Without the walls' room either (the robot touches a wall), nothing at all.
   const std::vector<CorridorStrip> tight{{PathPoint{-1.0, 0.0}, PathPoint{16.0, 0.0}, 0.2}};
-  EXPECT_FALSE(planYield(TPose2D(0, 0, 0), kRoute, tight, {walker(4.0, 0.0, -0.5)}, params)
-                   .found);
+  EXPECT_FALSE(planYield(TPose2D(0, 0, 0), kRoute, tight, {walker(4.0, 0.0, -0.5)}, params).found);
 }
 
 TEST(YieldPlanner, ARobotAlreadyTooCloseLeavesWithoutComingCloser)
@@ -148,6 +147,32 @@ TEST(YieldPlanner, AWalkerAtTheRobotNeverSendsItNearerAWall)
   ASSERT_TRUE(y.found);
   for (const TPose2D& p : y.path)
     EXPECT_GE(kHalfWidth_m - std::abs(p.y), params.sweep().required() - 1e-6) << p.x << " " << p.y;
+}
+
+TEST(YieldPlanner, ASpotBehindIsBackedToFacingTheWalker)
+{
+  // Only spots behind the robot: turning round to drive there would turn the camera away from
+  // the walker for seconds; backing keeps them within 90 deg of the heading all the way.
+  const LocalPlannerParams params;
+  YieldParams yield;
+  yield.ahead_m = {-0.6};
+  const CircularObstacle w = walker(4.0, 0.35, -0.6);
+  const YieldPlan backed = planYield(TPose2D(0, 0, 0), kRoute, kCorridor, {w}, params, yield);
+  ASSERT_TRUE(backed.found);
+  EXPECT_TRUE(backed.reverse);
+  EXPECT_LT(backed.path.back().x, -0.5) << "the spot is behind";
+  for (const TPose2D& p : backed.path) EXPECT_LT(std::abs(p.phi), M_PI / 2) << p.phi;
+  yield.reverse_speed_mps = 0.0;
+  const YieldPlan turned = planYield(TPose2D(0, 0, 0), kRoute, kCorridor, {w}, params, yield);
+  ASSERT_TRUE(turned.found);
+  EXPECT_FALSE(turned.reverse);
+  EXPECT_GT(std::abs(turned.path.back().phi), M_PI / 2) << "turned round";
+  // A spot ahead is driven to forwards whatever the reverse speed.
+  yield.reverse_speed_mps = 0.2;
+  yield.ahead_m = {0.6};
+  const YieldPlan ahead = planYield(TPose2D(0, 0, 0), kRoute, kCorridor, {w}, params, yield);
+  ASSERT_TRUE(ahead.found);
+  EXPECT_FALSE(ahead.reverse);
 }
 
 TEST(YieldPlanner, BadParametersAreErrors)

@@ -129,8 +129,8 @@ class Trial
           break;
         }
       }
-      BodyTwist target = executor_.blocked() ? executor_.standingTwist(localizer_.pose())
-                                             : navigator_.step(localizer_.pose());
+      BodyTwist target = executor_.commandsBase() ? executor_.baseCommand(localizer_.pose())
+                                                  : navigator_.step(localizer_.pose());
       if (p_.use_near_field) {
         const NearFieldLimited limited = near_gate_.limit(target, t);
         if (limited.hold != NearFieldHold::kNone) result_.near_field_stop_s += dt;
@@ -317,6 +317,7 @@ class Trial
     was_yielding_ = d.yielding;
     const AvoidanceStep s = executor_.apply(d, navigator_, localizer_.pose(), t);
     result_.stops += s.block_began;
+    if (d.action == AvoidanceDecision::kReverse) result_.local_plans.push_back(d.path);
     if (d.action == AvoidanceDecision::kDetour) {
       result_.replans += s.replanned;
       ++result_.detours;
@@ -456,7 +457,8 @@ class Trial
   LandmarkLocalizer localizer_;
   std::unique_ptr<AvoidanceSupervisor> supervisor_;
   AvoidanceExecutor executor_{nav_config_.max_blocked_s,
-                              nav_config_.route.tracker.max_angular_radps};
+                              nav_config_.route.tracker.max_angular_radps,
+                              nav_config_.yield.reverse_speed_mps};
   NearFieldConfig near_config_ = loadNearFieldConfig(p_.near_field_config_file);
   NearField near_field_{near_config_.near_field};
   std::vector<CorridorStrip> strips_ = stripsOf(navigator_.map());

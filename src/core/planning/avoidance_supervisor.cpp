@@ -32,6 +32,8 @@ const char* toString(AvoidanceDecision::Action action)
       return "back to route";
     case AvoidanceDecision::kStop:
       return "stop";
+    case AvoidanceDecision::kReverse:
+      return "reverse";
   }
   return "?";
 }
@@ -340,7 +342,7 @@ AvoidanceDecision AvoidanceSupervisor::yieldOrStop(const RouteNavigator& navigat
   }
   yield_path_ = y.path;
   if (distanceTo(yield_path_.back()) <= kAtSpotM) return d;
-  d.action = AvoidanceDecision::kDetour;
+  d.action = y.reverse ? AvoidanceDecision::kReverse : AvoidanceDecision::kDetour;
   d.face_yaw_rad.reset();
   d.path = toPathPoints(y.path);
   return d;

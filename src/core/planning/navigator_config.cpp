@@ -69,6 +69,7 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
     a.get("timing_slack_s", p.timing_slack_s);
     a.get("yield_max_horizon_s", c.yield.max_horizon_s);
     a.get("yield_range_m", c.yield_range_m);
+    a.get("yield_reverse_speed_mps", c.yield.reverse_speed_mps);
     int iterations = static_cast<int>(p.planning_iterations);
     if (a.get("planning_iterations", iterations)) {
       if (iterations < 0) a.fail("planning_iterations", "must be >= 0");

@@ -18,6 +18,7 @@ void YieldParams::validate() const
   if (!(lateral_step_m > 0.0)) throw ConfigError("yield: lateral_step_m must be > 0");
   if (ahead_m.empty()) throw ConfigError("yield: ahead_m must not be empty");
   if (!(turn_rate_radps > 0.0)) throw ConfigError("yield: turn_rate_radps must be > 0");
+  if (!(reverse_speed_mps >= 0.0)) throw ConfigError("yield: reverse_speed_mps must be >= 0");
 }
 
 namespace
@@ -33,20 +34,31 @@ double routeDirection(const mrpt::math::TPose2D& start, const std::vector<PathPo
   return start.phi;
 }
 
-/// A turn on the spot towards @p to, then the straight line there: what a differential drive
-/// does to make way (no room for Dubins loops when someone is coming).
+/// A turn on the spot towards @p to (or, to back there, away from it), then the straight line
+/// there: what a differential drive does to make way (no room for Dubins loops when someone
+/// is coming).
 struct Way
 {
   mrpt::math::TPose2D from;
   Eigen::Vector2d to;
-  double heading_rad = 0.0, turn_s = 0.0, length_m = 0.0;
+  double heading_rad = 0.0, turn_s = 0.0, length_m = 0.0, speed_mps = 0.0;
+  bool reverse = false;
 
-  Way(const mrpt::math::TPose2D& start, const Eigen::Vector2d& spot, double turn_rate_radps)
-      : from(start), to(spot)
+  /// Backs (at @p reverse_speed_mps, when > 0) to a spot more than 90 deg off the heading;
+  /// drives forwards at @p speed_mps otherwise.
+  Way(const mrpt::math::TPose2D& start, const Eigen::Vector2d& spot, double turn_rate_radps,
+      double forward_speed_mps, double reverse_speed_mps)
+      : from(start), to(spot), speed_mps(forward_speed_mps)
   {
     const Eigen::Vector2d d = spot - Eigen::Vector2d(start.x, start.y);
     length_m = d.norm();
     heading_rad = length_m > 1e-9 ? std::atan2(d.y(), d.x()) : start.phi;
+    if (reverse_speed_mps > 0.0 &&
+        std::abs(std::remainder(heading_rad - start.phi, 2.0 * M_PI)) > M_PI / 2) {
+      reverse = true;
+      heading_rad = std::remainder(heading_rad + M_PI, 2.0 * M_PI);
+      speed_mps = reverse_speed_mps;
+    }
     turn_s = std::abs(std::remainder(heading_rad - start.phi, 2.0 * M_PI)) / turn_rate_radps;
   }
   mrpt::math::TPose2D at(double s_m) const
@@ -54,7 +66,7 @@ struct Way
     const double f = length_m > 0.0 ? s_m / length_m : 0.0;
     return {from.x + f * (to.x() - from.x), from.y + f * (to.y() - from.y), heading_rad};
   }
-  double arrival_s(double s_m, double speed_mps) const { return turn_s + s_m / speed_mps; }
+  double arrival_s(double s_m) const { return turn_s + s_m / speed_mps; }
 };
 
 /// The clearances a way must keep [m]: from the walls, and from each obstacle.
@@ -79,16 +91,15 @@ bool clearAt(double x, double y, double time_s, const std::vector<CorridorStrip>
 }
 
 /// Whether @p way keeps @p required (moving obstacles where they are when the robot gets
-/// there at @p speed_mps), sampled every 2 cm.
+/// there), sampled every 2 cm.
 bool keepsClear(const Way& way, const std::vector<CorridorStrip>& strips,
-                const std::vector<CircularObstacle>& obstacles, double speed_mps,
-                const Required& required)
+                const std::vector<CircularObstacle>& obstacles, const Required& required)
 {
   const int n = std::max(1, static_cast<int>(std::ceil(way.length_m / 0.02)));
   for (int i = 0; i <= n; ++i) {
     const double s = way.length_m * i / n;
     const mrpt::math::TPose2D p = way.at(s);
-    if (!clearAt(p.x, p.y, way.arrival_s(s, speed_mps), strips, obstacles, required)) return false;
+    if (!clearAt(p.x, p.y, way.arrival_s(s), strips, obstacles, required)) return false;
   }
   return true;
 }
@@ -138,8 +149,9 @@ YieldPlan planYield(const mrpt::math::TPose2D& start, const std::vector<PathPoin
     for (double l = -reach; l <= reach + 1e-9; l += yield.lateral_step_m) {
       const Eigen::Vector2d g = Eigen::Vector2d(start.x, start.y) + a * ahead + l * left;
       if (!clearAt(g.x(), g.y(), 0.0, strips, obstacles, required, true)) continue;
-      const Way way(start, g, yield.turn_rate_radps);
-      const double arrival_s = way.arrival_s(way.length_m, params.nominal_speed_mps);
+      const Way way(start, g, yield.turn_rate_radps, params.nominal_speed_mps,
+                    yield.reverse_speed_mps);
+      const double arrival_s = way.arrival_s(way.length_m);
       double room = std::numeric_limits<double>::infinity();
       for (std::size_t i = 0; i < walking.size(); ++i)
         room = std::min(room, sweptObstacleClearance(g.x(), g.y(), walking[i], arrival_s,
@@ -148,9 +160,10 @@ YieldPlan planYield(const mrpt::math::TPose2D& start, const std::vector<PathPoin
       const bool better = !best.found || room > best.clearance_m + 0.01 ||
                           (room > best.clearance_m - 0.01 && way.length_m < best_length);
       if (!better) continue;
-      if (!keepsClear(way, strips, obstacles, params.nominal_speed_mps, required)) continue;
+      if (!keepsClear(way, strips, obstacles, required)) continue;
       best.found = true;
       best.path = sampled(way, params.interpolation_step_m);
+      best.reverse = way.reverse;
       best.clearance_m = room;
       best_length = way.length_m;
     }

@@ -38,6 +38,10 @@ struct AvoidanceDecision
     kDetour,       ///< follow `path` (a local route around an obstacle, then the route)
     kBackToRoute,  ///< the route ahead is clear again: leave the detour
     kStop,         ///< no safe route now: stand still (why says why)
+    /// Making way backwards: drive `path` (a straight line to a spot behind the robot) in
+    /// reverse, so that the forward camera keeps the walker in view (turning round would lose
+    /// them, and they walk on while unseen).
+    kReverse,
   };
   Action action = kKeep;
   /// Making way for a walker: the detour leads to a spot beside the route, or the robot

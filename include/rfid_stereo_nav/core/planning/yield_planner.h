@@ -26,9 +26,12 @@ struct YieldParams
   /// The robot turns on the spot towards the spot at about this rate (the tracker's largest
   /// is 1 rad/s) before it drives there [rad/s].
   double turn_rate_radps = 0.5;
+  /// A spot behind the robot (more than 90 deg off its heading) is backed to at this speed,
+  /// the camera kept towards the walkers ahead; 0: turn round and drive there [m/s].
+  double reverse_speed_mps = 0.2;
 
-  /// Throws ConfigError for a non-positive distance, horizon, step or rate, or no ahead
-  /// distances.
+  /// Throws ConfigError for a non-positive distance, horizon, step or rate, a negative
+  /// reverse speed, or no ahead distances.
   void validate() const;
 };
 
@@ -37,9 +40,11 @@ struct YieldPlan
   /// False: no spot the robot can reach without coming too close to a wall, an obstacle or a
   /// walker on the way (stand still).
   bool found = false;
-  /// From the start to the spot (a straight line every interpolation_step_m, phi along it: a
-  /// differential drive turns on the spot first).
+  /// From the start to the spot (a straight line every interpolation_step_m, phi the robot's
+  /// heading on it: a differential drive turns on the spot first).
   std::vector<mrpt::math::TPose2D> path;
+  /// The way is driven backwards (phi points away from the spot), at reverse_speed_mps.
+  bool reverse = false;
   /// The spot's smallest distance to the walkers' avoidance circles while it waits [m]
   /// (below robot_radius_m + clearance_margin_m: the best there is, not safe).
   double clearance_m = 0.0;
