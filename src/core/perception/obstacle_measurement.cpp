@@ -88,12 +88,6 @@ PlanarGaussian fuseGaussians(const PlanarGaussian& a, const PlanarGaussian& b,
   return f;
 }
 
-double radiusError(const Eigen::Matrix2d& cov_m2, double sigmas)
-{
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov_m2);
-  return sigmas * std::sqrt(std::max(0.0, eig.eigenvalues().maxCoeff()));
-}
-
 double mahalanobisRadius2d(double mass)
 {
   if (!(mass > 0.0 && mass < 1.0)) throw std::invalid_argument("mass must be in (0, 1)");

@@ -65,7 +65,7 @@ BodyTwist AvoidanceExecutor::baseCommand(const mrpt::math::TPose2D& pose) const
   if (backing_to_) {
     const double dx = backing_to_->x_m - pose.x, dy = backing_to_->y_m - pose.y;
     const double distance_m = std::hypot(dx, dy);
-    if (distance_m <= kAtSpotM) return BodyTwist{};
+    if (distance_m <= kBackedToSpotM) return BodyTwist{};
     const double error = std::remainder(std::atan2(dy, dx) + M_PI - pose.phi, 2.0 * M_PI);
     if (std::abs(error) > kBackAlignRad) return BodyTwist{0.0, turn(error)};
     return BodyTwist{-std::min(reverse_speed_mps_, std::max(0.05, distance_m)), turn(error)};

@@ -1,6 +1,6 @@
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 
-#include <Eigen/Eigenvalues>
+#include "rfid_stereo_nav/core/common/covariance.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,8 +12,7 @@ double radiusError(const PositionEstimate& e)
 {
   Eigen::Matrix2d c;
   c << e.cov_xx_m2, e.cov_xy_m2, e.cov_xy_m2, e.cov_yy_m2;
-  const double largest = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(c).eigenvalues().maxCoeff();
-  return 2.0 * std::sqrt(std::max(0.0, largest));
+  return radiusError(c);
 }
 
 double personRadiusM(double seen_width_m)

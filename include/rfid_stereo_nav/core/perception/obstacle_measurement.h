@@ -5,6 +5,7 @@
 // r_err, the margin the planner adds to the object's radius, comes from it. ROS-free.
 #pragma once
 
+#include "rfid_stereo_nav/core/common/covariance.h"
 #include "rfid_stereo_nav/core/perception/obstacle_pose.h"
 
 #include <Eigen/Core>
@@ -68,10 +69,6 @@ PlanarGaussian stereoPositionMeasurement(const Eigen::Vector2d& position_map,
  */
 PlanarGaussian fuseGaussians(const PlanarGaussian& a, const PlanarGaussian& b,
                              double min_variance_m2 = 1e-6);
-
-/// r_err [m]: @p sigmas (2 by default) times the standard deviation along the major axis of
-/// @p cov_m2 (the square root of its largest eigenvalue).
-double radiusError(const Eigen::Matrix2d& cov_m2, double sigmas = 2.0);
 
 /// The Mahalanobis radius k of a 2-D Gaussian's @p mass credible ellipse, P(d <= k) = mass:
 /// k^2 = -2 ln(1 - mass) (90%: k = 2.146). Throws std::invalid_argument outside (0, 1).

@@ -43,15 +43,16 @@ class AvoidanceExecutor
   /// towards the decision's face_yaw_rad (zero without one, or once facing it within
   /// kFaceToleranceRad). Backing: the robot's back turned to the spot, then straight back to
   /// it at reverse_speed_mps (at most as many m/s as metres are left), zero once within
-  /// kAtSpotM.
+  /// kBackedToSpotM.
   BodyTwist baseCommand(const mrpt::math::TPose2D& pose) const;
   static constexpr double kFaceToleranceRad = 0.05;
   /// Turn rate per radian of heading error while facing a walker [1/s].
   static constexpr double kFaceGainPerS = 1.5;
   /// Backing: turned on the spot first while the back is further off the spot than this [rad].
   static constexpr double kBackAlignRad = 0.3;
-  /// Backing: done this near the spot [m].
-  static constexpr double kAtSpotM = 0.05;
+  /// Backing: done this near the spot [m]. (AvoidanceSupervisor::kAtSpotM, 0.25 m, usually
+  /// ends it first: there the supervisor says wait.)
+  static constexpr double kBackedToSpotM = 0.05;
   /// A new goal, or a cancelled one: not blocked.
   void reset()
   {

@@ -27,7 +27,7 @@ struct PositionEstimate
   double cov_xx_m2 = 0.0, cov_xy_m2 = 0.0, cov_yy_m2 = 0.0;
 };
 
-/// 2 sqrt of the largest eigenvalue of the covariance: the paper's r_err [m].
+/// The paper's r_err of @p e [m]: radiusError (core/common/covariance.h) of its covariance.
 double radiusError(const PositionEstimate& e);
 
 struct AvoidanceDecision
