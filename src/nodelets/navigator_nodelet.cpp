@@ -204,9 +204,9 @@ class NavigatorNodelet : public nodelet::Nodelet
       stop();  // without a pose the robot must not drive on an old command
       return;
     }
-    // Without a safe route it stands, turning at most to keep a walker in view.
-    const core::BodyTwist planned =
-        executor_->commandsBase() ? executor_->baseCommand(*now) : navigator_->step(*now);
+    // Without a safe route it stands, turning at most to keep a walker in view, or it backs to
+    // a yield spot: then the executor commands the base, else the route navigator.
+    const core::BodyTwist planned = executor_->command(*navigator_, *now);
     const core::NearFieldLimited limited = near_field_->limit(planned, ros::Time::now().toSec());
     publishTwist(limited.twist);
     std::string state = executor_->state(*navigator_);

@@ -129,8 +129,7 @@ class Trial
           break;
         }
       }
-      BodyTwist target = executor_.commandsBase() ? executor_.baseCommand(localizer_.pose())
-                                                  : navigator_.step(localizer_.pose());
+      BodyTwist target = executor_.command(navigator_, localizer_.pose());
       if (p_.use_near_field) {
         const NearFieldLimited limited = near_gate_.limit(target, t);
         if (limited.hold != NearFieldHold::kNone) result_.near_field_stop_s += dt;

@@ -45,6 +45,11 @@ class AvoidanceExecutor
   /// it at reverse_speed_mps (at most as many m/s as metres are left), zero once within
   /// kBackedToSpotM.
   BodyTwist baseCommand(const mrpt::math::TPose2D& pose) const;
+  /// The base's command at @p pose: baseCommand() while commandsBase(), else @p navigator's.
+  BodyTwist command(RouteNavigator& navigator, const mrpt::math::TPose2D& pose) const
+  {
+    return commandsBase() ? baseCommand(pose) : navigator.step(pose);
+  }
   static constexpr double kFaceToleranceRad = 0.05;
   /// Turn rate per radian of heading error while facing a walker [1/s].
   static constexpr double kFaceGainPerS = 1.5;
