@@ -8,7 +8,7 @@
 // --planning-iterations bounds each OMPL search by work rather than by navigator.yaml's
 // wall-clock budget, so that a run repeats exactly on a busy machine; 0: the wall clock, as on
 // the robot. The default is kEvaluationPlanningIterations (core/eval/navigation_trial.h, which
-// says how it was chosen). --out-dir
+// says how it was chosen). --out-dir (created if missing)
 // writes per seed track_<seed>.csv (time, truth, estimate, odometry), fixes_<seed>.csv and
 // plans_<seed>.csv (every local route planned) for scripts/plot_navigation.py, and
 // contacts_<seed>.csv (each collision or strike as it began, with what the robot believed) and
@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -76,17 +77,29 @@ struct Errors
   }
 };
 
+// A file of --out-dir to write; a file that cannot be written ends the run (the records are
+// what the evaluation is read from).
+std::ofstream csvFile(const std::string& path)
+{
+  std::ofstream f(path);
+  if (!f) {
+    std::cerr << "eval_navigation: cannot write " << path << "\n";
+    std::exit(1);
+  }
+  return f;
+}
+
 void writeCsv(const std::string& dir, std::uint64_t seed, const NavigationTrialResult& r)
 {
   const std::string s = std::to_string(seed);
-  std::ofstream track(dir + "/track_" + s + ".csv");
+  std::ofstream track = csvFile(dir + "/track_" + s + ".csv");
   track << "time_s,truth_x,truth_y,truth_yaw,est_x,est_y,est_yaw,odom_x,odom_y,odom_yaw\n";
   for (const TrackSample& t : r.track) {
     track << t.time_s << ',' << t.truth.x << ',' << t.truth.y << ',' << t.truth.phi << ','
           << t.estimate.x << ',' << t.estimate.y << ',' << t.estimate.phi << ',' << t.odometry.x
           << ',' << t.odometry.y << ',' << t.odometry.phi << '\n';
   }
-  std::ofstream fixes(dir + "/fixes_" + s + ".csv");
+  std::ofstream fixes = csvFile(dir + "/fixes_" + s + ".csv");
   fixes << "time_s,markers,truth_x,truth_y,truth_yaw,ls_ok,ls_x,ls_y,ls_yaw,cf_ok,cf_x,cf_y,"
            "cf_yaw,accepted\n";
   for (const LocalizationFix& f : r.fixes) {
@@ -96,7 +109,7 @@ void writeCsv(const std::string& dir, std::uint64_t seed, const NavigationTrialR
           << f.closed_form.x << ',' << f.closed_form.y << ',' << f.closed_form.phi << ','
           << f.accepted << '\n';
   }
-  std::ofstream contacts(dir + "/contacts_" + s + ".csv");
+  std::ofstream contacts = csvFile(dir + "/contacts_" + s + ".csv");
   contacts << "time_s,thing,struck,robot_x,robot_y,robot_yaw,robot_mps,thing_x,thing_y,known,"
               "known_x,known_y,known_radius,known_vx,known_vy,decision\n";
   for (const ContactEvent& c : r.contacts) {
@@ -108,7 +121,7 @@ void writeCsv(const std::string& dir, std::uint64_t seed, const NavigationTrialR
   }
   // One row per planning tick; people are "x y" and avoided circles "id x y vx vy R",
   // separated by ';'.
-  std::ofstream decisions(dir + "/decisions_" + s + ".csv");
+  std::ofstream decisions = csvFile(dir + "/decisions_" + s + ".csv");
   decisions << "time_s,robot_x,robot_y,robot_yaw,robot_mps,people,decision,avoided\n";
   for (const DecisionSample& d : r.decisions) {
     decisions << d.time_s << ',' << d.robot.x << ',' << d.robot.y << ',' << d.robot.phi << ','
@@ -123,7 +136,7 @@ void writeCsv(const std::string& dir, std::uint64_t seed, const NavigationTrialR
     }
     decisions << "\"\n";
   }
-  std::ofstream plans(dir + "/plans_" + s + ".csv");
+  std::ofstream plans = csvFile(dir + "/plans_" + s + ".csv");
   plans << "plan,x,y\n";
   for (std::size_t i = 0; i < r.local_plans.size(); ++i) {
     for (const PathPoint& p : r.local_plans[i]) plans << i << ',' << p.x_m << ',' << p.y_m << '\n';
@@ -169,6 +182,15 @@ int main(int argc, char** argv)
   }
   if (root.empty()) usage("--root is required");
   if (seeds < 1) usage("--seeds must be >= 1");
+  if (!out_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(out_dir, error);
+    if (error) {
+      std::cerr << "eval_navigation: cannot create --out-dir " << out_dir << ": " << error.message()
+                << "\n";
+      return 1;
+    }
+  }
   params.world_file = root + "/maps/corridor.world.yaml";
   params.topo_file = root + "/maps/corridor.topo.yaml";
   params.simulator_config_file = root + "/launch/config/simulator.yaml";
