@@ -24,6 +24,10 @@ route:                      # following the route through the nodes (pure pursui
   turn_in_place_rad: 1.2    # turn on the spot when the pursued point is further off [rad]
   max_start_distance_m: 3.0 # a route starts from the nearest node, at most this far [m]
   node_pass_distance_m: 1.5 # a node is passed when crossed at most this far from it [m]
+  # Off the route, rejoin it this far ahead along it (past nodes where it runs straight on):
+  # a shallow way back keeps the corridor ahead, where walkers come from, in the camera's
+  # 43 deg view; heading for the next node turns the robot up to 40 deg across [m].
+  rejoin_distance_m: 3.0
 
 avoidance:                  # paper section 5: R = r + r_err, local routes with OMPL
   robot_radius_m: 0.30      # the robot's disc (launch/config/simulator.yaml: robot_radius_m) [m]

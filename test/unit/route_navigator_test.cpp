@@ -23,7 +23,7 @@ struct RouteRun
   bool arrived = false;
   std::vector<std::string> nodes_passed;  // currentNode() each time it changed
   double max_abs_y_m = 0.0;
-  double max_distance_increase_m = 0.0;   // the remaining distance should only shrink
+  double max_distance_increase_m = 0.0;  // the remaining distance should only shrink
   mrpt::math::TPose2D final_pose;
   std::vector<mrpt::math::TPose2D> poses;
 };
@@ -39,13 +39,11 @@ RouteRun drive(RouteNavigator& nav, mrpt::math::TPose2D pose, double max_time_s 
     pose.phi += twist.angular_radps * dt;
     pose.x += twist.linear_mps * std::cos(pose.phi) * dt;
     pose.y += twist.linear_mps * std::sin(pose.phi) * dt;
-    if (nav.currentNode() != run.nodes_passed.back())
-      run.nodes_passed.push_back(nav.currentNode());
+    if (nav.currentNode() != run.nodes_passed.back()) run.nodes_passed.push_back(nav.currentNode());
     run.max_abs_y_m = std::max(run.max_abs_y_m, std::abs(pose.y));
     run.poses.push_back(pose);
     const double remaining = nav.distanceRemaining(pose);
-    run.max_distance_increase_m =
-        std::max(run.max_distance_increase_m, remaining - last_remaining);
+    run.max_distance_increase_m = std::max(run.max_distance_increase_m, remaining - last_remaining);
     last_remaining = remaining;
   }
   run.arrived = nav.arrived();
@@ -84,8 +82,7 @@ TEST(RouteNavigator, TurnsIntoTheBranchAndBack)
   EXPECT_LT(std::hypot(run.final_pose.x - 7.0, run.final_pose.y - 4.0), 0.2);
   // Inside the corridor or inside the branch (x 6-8) all the way, 0.25 m from the walls.
   for (const mrpt::math::TPose2D& p : run.poses) {
-    EXPECT_TRUE(std::abs(p.y) < 1.165 - 0.25 || (p.x > 6.25 && p.x < 7.75))
-        << p.x << ", " << p.y;
+    EXPECT_TRUE(std::abs(p.y) < 1.165 - 0.25 || (p.x > 6.25 && p.x < 7.75)) << p.x << ", " << p.y;
   }
   ASSERT_EQ(nav.start("A", run.final_pose), RouteStatus::kOk);
   EXPECT_EQ(nav.remainingNodes(), (std::vector<std::string>{"B", "A"}));
@@ -117,6 +114,49 @@ TEST(RouteNavigator, FollowsADetourAndRejoinsTheRoute)
   ASSERT_TRUE(run.arrived);
   EXPECT_GT(run.max_abs_y_m, 0.5);  // it did go round
   EXPECT_EQ(run.nodes_passed, (std::vector<std::string>{"B", "C", "D"}));
+}
+
+// Off the route, it rejoins rejoin_distance_m ahead along it, past a node where the corridor
+// runs straight on: heading for the next node (C, 1.9 m ahead) would turn the robot 24 deg
+// and more across the corridor, with the corridor ahead out of its camera's view.
+TEST(RouteNavigator, RejoinsTheRouteFurtherAheadPastStraightNodesNotPastABend)
+{
+  RouteNavigator nav(loadTopologicalMap(kMap), RouteNavigatorParams{});
+  mrpt::math::TPose2D pose(4.0, 0.0, 0.0);
+  ASSERT_EQ(nav.start("F", pose), RouteStatus::kOk);
+  pose = mrpt::math::TPose2D(5.0, 0.0, 0.0);
+  nav.followDetour({{5.0, 0.0}, {6.5, -0.84}, {7.4, -0.84}, {9.3, 0.0}});
+  ASSERT_TRUE(nav.onDetour());
+  pose = mrpt::math::TPose2D(7.4, -0.84, 0.0);
+  nav.followRoute(pose);
+  EXPECT_FALSE(nav.onDetour());
+  const double rejoin_m = RouteNavigatorParams{}.rejoin_distance_m;
+  ASSERT_EQ(nav.path().size(), 4u);  // the robot, the rejoin point, D, F: past C
+  EXPECT_NEAR(nav.path()[1].x_m, 7.4 + rejoin_m, 1e-9);
+  EXPECT_NEAR(nav.path()[1].y_m, 0.0, 1e-9);
+  EXPECT_NEAR(nav.path()[2].x_m, 12.0, 1e-9);
+  const RouteRun run = drive(nav, pose);
+  ASSERT_TRUE(run.arrived);
+  EXPECT_EQ(run.nodes_passed, (std::vector<std::string>{"B", "C", "D", "F"}));
+  double max_heading_rad = 0.0;
+  for (const mrpt::math::TPose2D& p : run.poses) {
+    if (p.x < 7.4 + rejoin_m) max_heading_rad = std::max(max_heading_rad, std::abs(p.phi));
+  }
+  // The slope to the rejoin point, and what pure pursuit overshoots it by turning onto it;
+  // heading for C would be atan2(0.84, 1.9) = 0.42 rad and more.
+  EXPECT_LT(max_heading_rad, std::atan2(0.84, rejoin_m) + 0.1);
+
+  // Towards E the route turns 90 deg at (7, 0), 2 m ahead: the rejoin point stops there.
+  ASSERT_EQ(nav.start("E", mrpt::math::TPose2D(4.0, 0.0, 0.0)), RouteStatus::kOk);
+  const std::vector<PathPoint> rest = nav.remainingRoute(mrpt::math::TPose2D(5.0, -0.5, 0.0));
+  ASSERT_EQ(rest.size(), 3u);  // the robot, the bend, E
+  EXPECT_NEAR(rest[1].x_m, 7.0, 1e-9);
+  EXPECT_NEAR(rest[1].y_m, 0.0, 1e-9);
+  EXPECT_NEAR(rest[2].y_m, 4.0, 1e-9);
+  // Nearer the goal than rejoin_distance_m: the goal itself.
+  const std::vector<PathPoint> last = nav.remainingRoute(mrpt::math::TPose2D(7.1, 3.0, 1.57));
+  ASSERT_EQ(last.size(), 2u);
+  EXPECT_NEAR(last[1].y_m, 4.0, 1e-9);
 }
 
 TEST(RouteNavigator, RefusesWhatItCannotServeAndSaysWhy)
@@ -160,6 +200,9 @@ TEST(RouteNavigator, RejectsBadParameters)
 {
   RouteNavigatorParams p;
   p.max_start_distance_m = 0.0;
+  EXPECT_THROW(RouteNavigator(loadTopologicalMap(kMap), p), ConfigError);
+  p = RouteNavigatorParams{};
+  p.rejoin_distance_m = 0.0;
   EXPECT_THROW(RouteNavigator(loadTopologicalMap(kMap), p), ConfigError);
   p = RouteNavigatorParams{};
   p.tracker.speed_mps = -1.0;

@@ -2,6 +2,7 @@
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -30,6 +31,14 @@ double projection(const PathPoint& a, const PathPoint& b, const PathPoint& p)
   return ((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / len2;
 }
 
+// How much the route turns at @p b, coming from @p a and going on to @p c [rad, 0..pi].
+double turnAt(const PathPoint& a, const PathPoint& b, const PathPoint& c)
+{
+  const double in = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
+  const double out = std::atan2(c.y_m - b.y_m, c.x_m - b.x_m);
+  return std::abs(std::remainder(out - in, 2.0 * M_PI));
+}
+
 }  // namespace
 
 void RouteNavigatorParams::validate() const
@@ -37,15 +46,20 @@ void RouteNavigatorParams::validate() const
   tracker.validate();
   if (!(max_start_distance_m > 0.0)) throw ConfigError("max_start_distance_m must be > 0");
   if (!(node_pass_distance_m > 0.0)) throw ConfigError("node_pass_distance_m must be > 0");
+  if (!(rejoin_distance_m > 0.0)) throw ConfigError("rejoin_distance_m must be > 0");
 }
 
 const char* toString(RouteStatus status)
 {
   switch (status) {
-    case RouteStatus::kOk: return "ok";
-    case RouteStatus::kUnknownGoal: return "unknown goal node";
-    case RouteStatus::kNoNearbyNode: return "no node near the robot";
-    case RouteStatus::kUnreachable: return "goal unreachable";
+    case RouteStatus::kOk:
+      return "ok";
+    case RouteStatus::kUnknownGoal:
+      return "unknown goal node";
+    case RouteStatus::kNoNearbyNode:
+      return "no node near the robot";
+    case RouteStatus::kUnreachable:
+      return "goal unreachable";
   }
   return "?";
 }
@@ -203,6 +217,30 @@ std::vector<PathPoint> RouteNavigator::remainingRoute(const mrpt::math::TPose2D&
   while (i + 1 < route_points_.size() &&
          projection(route_points_[i - 1], route_points_[i], rest[0]) >= 1.0)
     ++i;
+  if (i >= route_points_.size()) return rest;
+  // The rejoin point: from the robot's foot on segment i - 1 -> i, rejoin_distance_m along the
+  // route, on past vertices where it runs straight on.
+  const PathPoint a = route_points_[i - 1], b = route_points_[i];
+  const double t = std::clamp(projection(a, b, rest[0]), 0.0, 1.0);
+  PathPoint from{a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)};
+  double left_m = params_.rejoin_distance_m;
+  for (; i < route_points_.size(); ++i) {
+    const PathPoint to = route_points_[i];
+    const double length_m = distance(from, to);
+    if (left_m < length_m) {
+      const double f = left_m / length_m;
+      rest.push_back({from.x_m + f * (to.x_m - from.x_m), from.y_m + f * (to.y_m - from.y_m)});
+      break;
+    }
+    left_m -= length_m;
+    from = to;
+    if (i + 1 < route_points_.size() &&
+        turnAt(route_points_[i - 1], to, route_points_[i + 1]) <= kStraightOnRad)
+      continue;
+    rest.push_back(to);
+    ++i;
+    break;
+  }
   for (; i < route_points_.size(); ++i) rest.push_back(route_points_[i]);
   return rest;
 }

@@ -53,6 +53,7 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
     r.get("turn_in_place_rad", t.turn_in_place_rad);
     r.get("max_start_distance_m", c.route.max_start_distance_m);
     r.get("node_pass_distance_m", c.route.node_pass_distance_m);
+    r.get("rejoin_distance_m", c.route.rejoin_distance_m);
     r.finish();
   }
   if (y.has("avoidance")) {

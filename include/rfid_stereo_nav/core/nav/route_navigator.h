@@ -26,6 +26,14 @@ struct RouteNavigatorParams
   /// A node counts as passed once the robot has crossed the line through the node square to
   /// the route, at most this far from the node (a detour passes beside it) [m].
   double node_pass_distance_m = 1.5;
+  /**
+   * Off the route (after a detour, or on a spot beside it), the robot rejoins it this far
+   * ahead of where it stands beside it, measured along the route, past nodes where the route
+   * runs straight on (kStraightOnRad) [m]. Heading for the next node instead turns the robot
+   * across the corridor, up to 40 deg near the node, and its camera (43 deg of view) then no
+   * longer sees the corridor ahead, where walkers come from.
+   */
+  double rejoin_distance_m = 3.0;
 
   /// Throws ConfigError for non-positive distances or bad tracker parameters.
   void validate() const;
@@ -34,9 +42,9 @@ struct RouteNavigatorParams
 enum class RouteStatus
 {
   kOk,
-  kUnknownGoal,    ///< the goal id is no node of the map
-  kNoNearbyNode,   ///< no node within max_start_distance_m of the robot: it is lost
-  kUnreachable,    ///< no edges lead from the start node to the goal
+  kUnknownGoal,   ///< the goal id is no node of the map
+  kNoNearbyNode,  ///< no node within max_start_distance_m of the robot: it is lost
+  kUnreachable,   ///< no edges lead from the start node to the goal
 };
 
 const char* toString(RouteStatus status);
@@ -84,9 +92,13 @@ class RouteNavigator
   const std::vector<PathPoint>& path() const { return path_; }
   /// What is left of path() ahead of @p pose: the robot's position, then the points ahead.
   std::vector<PathPoint> remainingPath(const mrpt::math::TPose2D& pose) const;
-  /// The route ahead regardless of any detour: the robot's position, then the nodes not yet
-  /// passed (what a detour must rejoin).
+  /// The route ahead regardless of any detour (what a detour must rejoin): the robot's
+  /// position, the point rejoin_distance_m along the route ahead of its foot on the route
+  /// (at most the next node where the route bends by more than kStraightOnRad), then the
+  /// route's points after it.
   std::vector<PathPoint> remainingRoute(const mrpt::math::TPose2D& pose) const;
+  /// A node where the route turns by at most this runs straight on: rejoining may pass it.
+  static constexpr double kStraightOnRad = 0.2;
   /// Length of remainingPath(@p pose) [m].
   double distanceRemaining(const mrpt::math::TPose2D& pose) const;
 
@@ -99,9 +111,9 @@ class RouteNavigator
   TopologicalMap map_;
   RouteNavigatorParams params_;
   std::vector<int> route_;
-  std::vector<PathPoint> route_points_;   // the route's nodes with the edges' via points
+  std::vector<PathPoint> route_points_;  // the route's nodes with the edges' via points
   std::vector<std::size_t> node_point_;  // per route_ index: its index in route_points_
-  std::size_t next_node_ = 0;  // index into route_ of the next node to pass
+  std::size_t next_node_ = 0;            // index into route_ of the next node to pass
   std::vector<PathPoint> path_;
   std::unique_ptr<WaypointTracker> tracker_;
   bool arrived_ = false;
