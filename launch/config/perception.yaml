@@ -14,6 +14,7 @@ person_search:               # a walker's Bayes grid lags them: a person tag rea
   far_m: 5.5                 # ... to here [m]
   half_width_m: 1.2          # to either side of the heading [m] (the corridor)
   recent_s: 15.0             # a person tag read within this long is looked for [s]
+  sure_margin_m: 0.4         # people were surely looked for this far inside the region and the view [m]
 
 roi_margin_px: 10            # margin around each tag's projected region [px]
 height_margin_m: 0.1         # added to the height from tag memory for the region [m]

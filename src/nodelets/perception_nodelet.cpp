@@ -11,6 +11,10 @@
 //             their posteriors, with a warning)
 // Publishes   perception/obstacles      (rfid_stereo_nav/DetectedObjectArray, map frame)
 //             perception/people         (DetectedObjectArray)
+//             perception/people_searched (geometry_msgs/PolygonStamped, map frame: where a
+//             frame that searched ahead surely looked for people, core::surelySearched;
+//             published after perception/people, for the navigator to drop walkers' tracks
+//             predicted there whom the frame did not find)
 //             perception/markers        (visualization_msgs/MarkerArray)
 //             perception/debug_image    (sensor_msgs/Image bgr8; drawn only when subscribed)
 //             /diagnostics              (frames processed, skipped and why)
@@ -29,6 +33,7 @@
 
 #include <cv_bridge/cv_bridge.h>
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <geometry_msgs/PolygonStamped.h>
 #include <nodelet/nodelet.h>
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
@@ -37,6 +42,8 @@
 #include <tf2_ros/transform_listener.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -75,6 +82,8 @@ class PerceptionNodelet : public nodelet::Nodelet
     const auto connect = [this](const ros::SingleSubscriberPublisher&) { updateSubscription(); };
     obstacles_pub_ = nh.advertise<DetectedObjectArray>("perception/obstacles", 5, connect, connect);
     people_pub_ = nh.advertise<DetectedObjectArray>("perception/people", 5, connect, connect);
+    searched_pub_ = nh.advertise<geometry_msgs::PolygonStamped>("perception/people_searched", 5,
+                                                                connect, connect);
     markers_pub_ =
         nh.advertise<visualization_msgs::MarkerArray>("perception/markers", 5, connect, connect);
     debug_pub_ = nh.advertise<Image>("perception/debug_image", 2, connect, connect);
@@ -133,7 +142,8 @@ class PerceptionNodelet : public nodelet::Nodelet
   {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     const bool listened = obstacles_pub_.getNumSubscribers() + people_pub_.getNumSubscribers() +
-                              markers_pub_.getNumSubscribers() + debug_pub_.getNumSubscribers() >
+                              searched_pub_.getNumSubscribers() + markers_pub_.getNumSubscribers() +
+                              debug_pub_.getNumSubscribers() >
                           0;
     const bool wanted = listened && !trackedTagsLocked().empty();
     if (!stereo_->setWanted(wanted)) return;
@@ -168,8 +178,9 @@ class PerceptionNodelet : public nodelet::Nodelet
     in.camera = calib.camera;
     in.baseline_m = calib.baseline_m;
     core::PerceptionResult result;
+    const std::vector<core::TrackedTag> tags = trackedTagsLocked(base);
     try {
-      result = pipeline_->process(in, trackedTagsLocked(base));
+      result = pipeline_->process(in, tags);
     } catch (const std::exception& e) {
       return skip(std::string("perception failed: ") + e.what());
     }
@@ -177,6 +188,26 @@ class PerceptionNodelet : public nodelet::Nodelet
     ++processed_;
     report(result);
     publish(result, in.left_bgr, li->header);
+    const bool searched_ahead =
+        std::any_of(tags.begin(), tags.end(), [](const core::TrackedTag& t) {
+          return t.search_region && t.description.kind == core::TagKind::kPerson;
+        });
+    if (base && searched_ahead) {
+      const double half_view_rad = std::atan2(
+          std::min(calib.camera.cx, in.left_bgr.cols - calib.camera.cx), calib.camera.fx);
+      geometry_msgs::PolygonStamped searched;
+      searched.header.stamp = stamp;
+      searched.header.frame_id = config_.map_frame;
+      for (const Eigen::Vector2d& q :
+           core::surelySearched(core::BaseInMap{base->x, base->y, base->phi}, half_view_rad,
+                                config_.person_search)) {
+        geometry_msgs::Point32 p;
+        p.x = static_cast<float>(q.x());
+        p.y = static_cast<float>(q.y());
+        searched.polygon.points.push_back(p);
+      }
+      searched_pub_.publish(searched);
+    }
   }
 
   void skip(const std::string& why)
@@ -249,7 +280,7 @@ class PerceptionNodelet : public nodelet::Nodelet
   std::unique_ptr<core::PerceptionPipeline> pipeline_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
-  ros::Publisher obstacles_pub_, people_pub_, markers_pub_, debug_pub_;
+  ros::Publisher obstacles_pub_, people_pub_, searched_pub_, markers_pub_, debug_pub_;
   ros::Subscriber estimates_sub_, inventory_sub_;
   std::unique_ptr<StereoSubscription> stereo_;
   ros::Timer timer_;

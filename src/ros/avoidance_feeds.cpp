@@ -17,6 +17,9 @@ void AvoidanceFeeds::subscribe(ros::NodeHandle& nh)
       [this](const DetectedObjectArray::ConstPtr& m) { onObstacles(*m); });
   people_sub_ = nh.subscribe<DetectedObjectArray>(
       "perception/people", 5, [this](const DetectedObjectArray::ConstPtr& m) { onPeople(*m); });
+  searched_sub_ = nh.subscribe<geometry_msgs::PolygonStamped>(
+      "perception/people_searched", 5,
+      [this](const geometry_msgs::PolygonStamped::ConstPtr& m) { onPeopleSearched(*m); });
 }
 
 void AvoidanceFeeds::onInventory(const RfidInventory& msg)
@@ -50,6 +53,20 @@ void AvoidanceFeeds::onPeople(const DetectedObjectArray& msg)
     supervisor_.onPersonSeen(o.tag_id, toPositionEstimate(o.stereo_pose),
                              core::personRadiusM(static_cast<double>(o.width_m)),
                              msg.header.stamp.toSec());
+}
+
+void AvoidanceFeeds::onPeopleSearched(const geometry_msgs::PolygonStamped& msg)
+{
+  std::vector<core::PathPoint> searched;
+  for (const geometry_msgs::Point32& p : msg.polygon.points)
+    searched.push_back(core::PathPoint{p.x, p.y});
+  const int dropped = supervisor_.onPeopleSearched(searched, msg.header.stamp.toSec());
+  if (dropped > 0) {
+    ROS_INFO(
+        "dropped %d walker track(s): the camera looked where they were predicted and found "
+        "nobody",
+        dropped);
+  }
 }
 
 }  // namespace rfid_stereo_nav

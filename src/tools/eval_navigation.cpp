@@ -201,6 +201,7 @@ int main(int argc, char** argv)
   params.near_field_config_file = root + "/launch/config/near_field.yaml";
 
   int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0, yields = 0;
+  int tracks_dropped = 0;
   double min_clearance = 1e9, min_wall = 1e9, near_field_stop_s = 0.0;
   std::vector<double> times, clearances;
   Errors ls, cf, ekf;
@@ -221,6 +222,7 @@ int main(int argc, char** argv)
     replans += r.replans;
     stops += r.stops;
     yields += r.yields;
+    tracks_dropped += r.tracks_dropped_unseen;
     near_field_stop_s += r.near_field_stop_s;
     min_clearance = std::min(min_clearance, r.min_clearance_m);
     min_wall = std::min(min_wall, r.min_wall_clearance_m);
@@ -281,6 +283,7 @@ int main(int argc, char** argv)
   j.add("replans", replans);
   j.add("stops", stops);
   j.add("yields", yields);
+  j.add("tracks_dropped_unseen", tracks_dropped);
   j.add("near_field_stop_s", near_field_stop_s);
   std::cout << j.str() << std::endl;
   return 0;

@@ -121,6 +121,55 @@ TEST(AvoidanceSupervisor, AWalkerIsPredictedOnForALimitedTimeAndNeverIntoAWall)
   EXPECT_NEAR(walker("ahead", 1.2)->y_m, 0.0, 1e-9) << "the track is kept";
 }
 
+// A walker last seen walking away who turned back while unseen: the camera looks where they
+// are predicted, frame after frame, and does not find them there. The track goes after
+// kMissesToDrop such frames; one predicted outside the looked-at region, or seen in it, stays.
+TEST(AvoidanceSupervisor, DropsAWalkersTrackWhereTheCameraLookedAndFoundNobody)
+{
+  Fixture f;
+  AvoidanceSupervisor& s = *f.supervisor;
+  const auto tracked = [&](const std::string& id, double t) {
+    for (const CircularObstacle& o : s.obstacles(t))
+      if (o.id == id) return true;
+    return false;
+  };
+  // Walking away along the corridor (+x, 0.6 m/s), last seen at (8, 0) at t = 1.
+  ASSERT_TRUE(s.onPersonSeen("gone", at(7.4, 0.0, 0.05), 0.25, 0.0));
+  ASSERT_TRUE(s.onPersonSeen("gone", at(8.0, 0.0, 0.05), 0.25, 1.0));
+  // Standing in the side branch, outside the region looked at.
+  ASSERT_TRUE(s.onPersonSeen("aside", at(7.0, 3.0, 0.05), 0.25, 1.0));
+  // The region the camera surely looked at: x 7-12 across the corridor.
+  const std::vector<PathPoint> looked{{7.0, -0.8}, {12.0, -0.8}, {12.0, 0.8}, {7.0, 0.8}};
+  for (int i = 1; i < AvoidanceSupervisor::kMissesToDrop; ++i) {
+    EXPECT_EQ(s.onPeopleSearched(looked, 1.0 + 0.2 * i), 0);
+    EXPECT_TRUE(tracked("gone", 1.0 + 0.2 * i)) << "kept after " << i << " misses";
+  }
+  EXPECT_EQ(s.onPeopleSearched(looked, 1.0 + 0.2 * AvoidanceSupervisor::kMissesToDrop), 1);
+  EXPECT_FALSE(tracked("gone", 2.0));
+  EXPECT_TRUE(tracked("aside", 2.0));
+  EXPECT_EQ(s.tracksDroppedUnseen(), 1);
+
+  // Seen in the frame that looked (onPersonSeen first, at the frame's time): never a miss.
+  ASSERT_TRUE(s.onPersonSeen("here", at(9.0, 0.0, 0.05), 0.25, 3.0));
+  for (int i = 0; i < 2 * AvoidanceSupervisor::kMissesToDrop; ++i) {
+    const double t = 3.2 + 0.2 * i;
+    ASSERT_TRUE(s.onPersonSeen("here", at(9.0, 0.0, 0.05), 0.25, t));
+    EXPECT_EQ(s.onPeopleSearched(looked, t), 0);
+  }
+  // A miss, then a frame that did not look there: the count starts again.
+  EXPECT_EQ(s.onPeopleSearched(looked, 4.6), 0);
+  EXPECT_EQ(s.onPeopleSearched({{0.0, -0.8}, {2.0, -0.8}, {2.0, 0.8}, {0.0, 0.8}}, 4.8), 0);
+  EXPECT_EQ(s.onPeopleSearched(looked, 5.0), 0);
+  EXPECT_EQ(s.onPeopleSearched(looked, 5.2), 0);
+  EXPECT_TRUE(tracked("here", 5.2));
+  // Standing obstacles are not the camera's people search's to drop.
+  s.onObstacleSeen("chair", at(10.0, 0.5, 0.05), 0.4, 5.2);
+  for (int i = 1; i <= AvoidanceSupervisor::kMissesToDrop; ++i)
+    s.onPeopleSearched(looked, 5.2 + 0.2 * i);
+  EXPECT_TRUE(tracked("chair", 5.8));
+  EXPECT_FALSE(tracked("here", 5.8)) << "three misses in a row at last";
+}
+
 TEST(AvoidanceSupervisor, AWalkersVelocityComesFromTheirRecentTrackNotOneJitteryPair)
 {
   Fixture f;

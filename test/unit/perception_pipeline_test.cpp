@@ -202,6 +202,45 @@ TEST(SearchRegion, IsTheRectangleAheadAndBadParametersAreErrors)
   EXPECT_NO_THROW(SearchRegionParams{}.validate());
 }
 
+// Where a frame surely looked for people: the search rectangle within the camera's view,
+// sure_margin_m inside both; counter-clockwise, in the map frame.
+TEST(SearchRegion, SurelySearchedIsTheRectangleWithinTheViewLessTheMargin)
+{
+  const SearchRegionParams p;  // 0.9-5.5 m ahead, 1.2 m to either side, margin 0.4 m
+  const double half_view = 21.5 * M_PI / 180.0;
+  const auto inside = [](const std::vector<Eigen::Vector2d>& poly, double x, double y) {
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+      const Eigen::Vector2d a = poly[i], b = poly[(i + 1) % poly.size()];
+      if ((b.x() - a.x()) * (y - a.y()) - (b.y() - a.y()) * (x - a.x()) < 0.0) return false;
+    }
+    return true;
+  };
+  // Facing +x from the origin: the view's edge at x tan(21.5 deg), 0.43 m in at the margin.
+  const std::vector<Eigen::Vector2d> ahead = surelySearched(BaseInMap{0.0, 0.0, 0.0}, half_view, p);
+  ASSERT_GE(ahead.size(), 5u);
+  EXPECT_TRUE(inside(ahead, 2.0, 0.0));
+  EXPECT_TRUE(inside(ahead, 2.0, 0.3));
+  EXPECT_FALSE(inside(ahead, 2.0, 0.4)) << "the view is 0.79 m wide there, 0.36 m at the margin";
+  EXPECT_TRUE(inside(ahead, 4.5, -0.75));
+  EXPECT_FALSE(inside(ahead, 4.5, -0.85)) << "the rectangle's side, less the margin";
+  EXPECT_FALSE(inside(ahead, 1.2, 0.0)) << "nearer than near_m + the margin";
+  EXPECT_FALSE(inside(ahead, 5.2, 0.0)) << "farther than far_m - the margin";
+  EXPECT_FALSE(inside(ahead, -3.0, 0.0));
+  // Facing +y from (2, 1): the same region turned.
+  const std::vector<Eigen::Vector2d> up =
+      surelySearched(BaseInMap{2.0, 1.0, M_PI / 2}, half_view, p);
+  EXPECT_TRUE(inside(up, 2.0, 5.5));
+  EXPECT_TRUE(inside(up, 2.75, 5.5));  // to the right of the heading, inside
+  EXPECT_FALSE(inside(up, 2.0, 1.9));
+  // Nothing left: a margin as wide as the view.
+  SearchRegionParams wide = p;
+  wide.sure_margin_m = 2.5;
+  EXPECT_TRUE(surelySearched(BaseInMap{}, half_view, wide).empty());
+  EXPECT_TRUE(surelySearched(BaseInMap{}, 0.0, p).empty());
+  wide.sure_margin_m = -0.1;
+  EXPECT_THROW(wide.validate(), ConfigError);
+}
+
 TEST(PerceptionPipeline, WithoutAPersonModelPeopleAreCountedAndLandmarksIgnored)
 {
   const View v = viewRedChair(0.4);

@@ -354,4 +354,22 @@ TEST(AvoidanceFeeds, ObstaclesNeedTheirMemoryForRAndPeopleGetRFromTheirWidth)
   ASSERT_TRUE(find("30000002"));
   EXPECT_NEAR(find("30000002")->radius_m, 0.4, 1e-6) << "half the width";
   EXPECT_NEAR(find("30000002")->x_m, 11.0, 1e-6) << "the stereo pose, not the fused one";
+
+  // Frames that looked at x 7-9 and found nobody: the track predicted there goes, the one at
+  // x 11 stays.
+  geometry_msgs::PolygonStamped searched;
+  searched.header.frame_id = "map";
+  for (const auto& [x, y] :
+       {std::pair{7.0, -0.8}, std::pair{9.0, -0.8}, std::pair{9.0, 0.8}, std::pair{7.0, 0.8}}) {
+    geometry_msgs::Point32 q;
+    q.x = static_cast<float>(x);
+    q.y = static_cast<float>(y);
+    searched.polygon.points.push_back(q);
+  }
+  for (int i = 1; i <= core::AvoidanceSupervisor::kMissesToDrop; ++i) {
+    searched.header.stamp = ros::Time(1.0 + 0.2 * i);
+    feeds.onPeopleSearched(searched);
+  }
+  EXPECT_FALSE(find("30000001"));
+  EXPECT_TRUE(find("30000002"));
 }

@@ -7,6 +7,7 @@
 #include "rfid_stereo_nav/core/drivers/tag_memory.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 
+#include <geometry_msgs/PolygonStamped.h>
 #include <rfid_stereo_nav/DetectedObjectArray.h>
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
@@ -24,8 +25,8 @@ class AvoidanceFeeds
   /// @p supervisor must outlive this.
   explicit AvoidanceFeeds(core::AvoidanceSupervisor& supervisor) : supervisor_(supervisor) {}
 
-  /// Subscribes rfid/tag_estimates, rfid/inventory, perception/obstacles and
-  /// perception/people in @p nh's namespace; the callbacks run on @p nh's queue.
+  /// Subscribes rfid/tag_estimates, rfid/inventory, perception/obstacles, perception/people
+  /// and perception/people_searched in @p nh's namespace; the callbacks run on @p nh's queue.
   void subscribe(ros::NodeHandle& nh);
 
   /// Tag memories: an obstacle's r comes from its description.
@@ -37,11 +38,14 @@ class AvoidanceFeeds
   void onObstacles(const DetectedObjectArray& msg);
   /// People seen by stereo (their stereo pose, map frame; r from their seen width).
   void onPeople(const DetectedObjectArray& msg);
+  /// Where a frame surely looked for people (map frame): walkers' tracks predicted there that
+  /// the frame did not find count a miss (AvoidanceSupervisor::onPeopleSearched).
+  void onPeopleSearched(const geometry_msgs::PolygonStamped& msg);
 
  private:
   core::AvoidanceSupervisor& supervisor_;
   std::map<std::string, core::TagDescription> descriptions_;
-  ros::Subscriber estimates_sub_, inventory_sub_, obstacles_sub_, people_sub_;
+  ros::Subscriber estimates_sub_, inventory_sub_, obstacles_sub_, people_sub_, searched_sub_;
 };
 
 }  // namespace rfid_stereo_nav

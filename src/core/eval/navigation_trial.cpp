@@ -23,6 +23,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 #include <map>
@@ -149,6 +151,7 @@ class Trial
       }
     }
     result_.time_s = t;
+    result_.tracks_dropped_unseen = supervisor_->tracksDroppedUnseen();
     const TopoNode* goal = navigator_.map().node(p_.goal_node);
     result_.final_error_m =
         std::hypot(base_.state().pose.x - goal->x_m, base_.state().pose.y - goal->y_m);
@@ -266,6 +269,19 @@ class Trial
       // People by stereo alone: the search region's "posterior" is no information to fuse.
       for (const ObstacleDetection& d : r.people)
         supervisor_->onPersonSeen(d.tag_id, positionOf(d.stereo), personRadiusM(d.width_m), t);
+      const bool searched_ahead = std::any_of(tags.begin(), tags.end(), [](const TrackedTag& k) {
+        return k.search_region && k.description.kind == TagKind::kPerson;
+      });
+      if (searched_ahead) {
+        const double half_view_rad =
+            std::atan2(std::min(cam.cx(), frame.left.cols - cam.cx()), cam.fx());
+        std::vector<PathPoint> searched;
+        for (const Eigen::Vector2d& q :
+             surelySearched(BaseInMap{believed.x, believed.y, believed.phi}, half_view_rad,
+                            perception_.person_search))
+          searched.push_back(PathPoint{q.x(), q.y()});
+        supervisor_->onPeopleSearched(searched, t);
+      }
     }
   }
 

@@ -36,6 +36,7 @@ PerceptionConfig loadPerceptionConfig(const std::string& path)
     s.get("far_m", c.person_search.far_m);
     s.get("half_width_m", c.person_search.half_width_m);
     s.get("recent_s", c.person_search.recent_s);
+    s.get("sure_margin_m", c.person_search.sure_margin_m);
     s.finish();
   }
   PerceptionParams& q = c.pipeline;

@@ -2,6 +2,7 @@
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rfid_stereo_nav::core
@@ -13,6 +14,7 @@ void SearchRegionParams::validate() const
     throw ConfigError("search region: need 0 <= near_m < far_m");
   if (!(half_width_m > 0.0)) throw ConfigError("search region: half_width_m must be > 0");
   if (!(recent_s > 0.0)) throw ConfigError("search region: recent_s must be > 0");
+  if (!(sure_margin_m >= 0.0)) throw ConfigError("search region: sure_margin_m must be >= 0");
 }
 
 TrackedTag searchAhead(const std::string& tag_id, const TagDescription& description, double x_m,
@@ -39,6 +41,37 @@ TrackedTag searchAhead(const std::string& tag_id, const TagDescription& descript
   const Eigen::Vector2d var(length * length / 12.0, 4.0 * w * w / 12.0);
   t.posterior.cov_m2 = axes * var.asDiagonal() * axes.transpose();
   return t;
+}
+
+std::vector<Eigen::Vector2d> surelySearched(const BaseInMap& base, double half_view_rad,
+                                            const SearchRegionParams& params)
+{
+  params.validate();
+  if (!(half_view_rad > 0.0 && half_view_rad < M_PI / 2)) return {};
+  const double m = params.sure_margin_m, tan_h = std::tan(half_view_rad);
+  // The view's edge moved inwards by m: |y| <= x tan h - m / cos h (base frame).
+  const double edge_offset = m / std::cos(half_view_rad);
+  const auto half = [&](double x) {
+    return std::min(params.half_width_m - m, x * tan_h - edge_offset);
+  };
+  const double x_far = params.far_m - m;
+  double x_near = std::max(params.near_m + m, edge_offset / tan_h);  // where the view opens
+  if (!(x_near < x_far) || !(half(x_far) > 0.0)) return {};
+  std::vector<double> xs{x_near};
+  const double x_corner = (params.half_width_m - m + edge_offset) / tan_h;
+  if (x_corner > x_near && x_corner < x_far) xs.push_back(x_corner);
+  xs.push_back(x_far);
+  const Eigen::Vector2d origin(base.x_m, base.y_m);
+  const Eigen::Vector2d ahead(std::cos(base.yaw_rad), std::sin(base.yaw_rad));
+  const Eigen::Vector2d left(-ahead.y(), ahead.x());
+  // The right-hand boundary outwards, then the left-hand one back; at the view's apex the two
+  // meet in one point.
+  std::vector<Eigen::Vector2d> polygon;
+  for (const double x : xs) polygon.push_back(origin + x * ahead - std::max(0.0, half(x)) * left);
+  for (auto x = xs.rbegin(); x != xs.rend(); ++x)
+    polygon.push_back(origin + *x * ahead + std::max(0.0, half(*x)) * left);
+  if ((polygon.front() - polygon.back()).norm() < 1e-9) polygon.pop_back();
+  return polygon;
 }
 
 std::vector<TrackedTag> tagsToLookFor(const std::vector<KnownTag>& tags,

@@ -81,7 +81,8 @@ void AvoidanceSupervisor::onPosterior(const std::string& tag_id, const PositionE
                          time_s,
                          false,
                          false,
-                         {}};
+                         {},
+                         0};
 }
 
 void AvoidanceSupervisor::onObstacleSeen(const std::string& tag_id, const PositionEstimate& e,
@@ -91,7 +92,8 @@ void AvoidanceSupervisor::onObstacleSeen(const std::string& tag_id, const Positi
                          time_s,
                          true,
                          false,
-                         {}};
+                         {},
+                         0};
 }
 
 bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const PositionEstimate& e,
@@ -105,7 +107,8 @@ bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const Position
           time_s,
           true,
           true,
-          {}};
+          {},
+          0};
   const auto last = known_.find(id);
   if (last != known_.end() && last->second.person) {
     for (const Sighting& s : last->second.track) {
@@ -135,6 +138,37 @@ bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const Position
   }
   known_[id] = std::move(k);
   return true;
+}
+
+int AvoidanceSupervisor::onPeopleSearched(const std::vector<PathPoint>& searched, double time_s)
+{
+  const auto inside = [&searched](double x, double y) {
+    if (searched.size() < 3) return false;
+    for (std::size_t i = 0; i < searched.size(); ++i) {
+      const PathPoint& a = searched[i];
+      const PathPoint& b = searched[(i + 1) % searched.size()];
+      if ((b.x_m - a.x_m) * (y - a.y_m) - (b.y_m - a.y_m) * (x - a.x_m) < 0.0) return false;
+    }
+    return true;
+  };
+  int dropped = 0;
+  for (auto it = known_.begin(); it != known_.end();) {
+    Known& k = it->second;
+    if (!k.person || k.seen_s >= time_s - 1e-6) {
+      ++it;
+      continue;
+    }
+    const CircularObstacle at = predicted(k, time_s);
+    k.misses = inside(at.x_m, at.y_m) ? k.misses + 1 : 0;
+    if (k.misses >= kMissesToDrop) {
+      it = known_.erase(it);
+      ++dropped;
+    } else {
+      ++it;
+    }
+  }
+  dropped_unseen_ += dropped;
+  return dropped;
 }
 
 std::string AvoidanceSupervisor::trackFor(const std::string& tag_id, const PositionEstimate& e,

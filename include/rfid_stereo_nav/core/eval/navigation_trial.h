@@ -132,6 +132,9 @@ struct NavigationTrialResult
   double final_error_m = 0.0;         ///< truth to the goal node at the end [m]
   int detours = 0, replans = 0, stops = 0;
   int yields = 0;  ///< times it made way for a walker (moved aside or waited)
+  /// Walkers' tracks dropped because the camera looked where they were predicted and did not
+  /// find them (AvoidanceSupervisor::onPeopleSearched).
+  int tracks_dropped_unseen = 0;
   /// Time the near field held the robot back from driving forwards as commanded [s].
   double near_field_stop_s = 0.0;
   std::vector<LocalizationFix> fixes;

@@ -23,8 +23,13 @@ struct SearchRegionParams
   double half_width_m = 1.2;
   /// A person tag read within this long is searched for ahead [s].
   double recent_s = 15.0;
+  /// Where people were surely looked for (surelySearched) keeps this far inside the region
+  /// and the camera's view [m]: a body circle (0.25 m) the view's edge cuts, and what the
+  /// detector misses there.
+  double sure_margin_m = 0.4;
 
-  /// Throws ConfigError unless 0 <= near_m < far_m, half_width_m > 0 and recent_s > 0.
+  /// Throws ConfigError unless 0 <= near_m < far_m, half_width_m > 0, recent_s > 0 and
+  /// sure_margin_m >= 0.
   void validate() const;
 };
 
@@ -42,6 +47,16 @@ struct BaseInMap
 {
   double x_m = 0.0, y_m = 0.0, yaw_rad = 0.0;
 };
+
+/**
+ * Where a frame that searched ahead of @p base (searchAhead's rectangle) surely looked for
+ * people: the rectangle within the view of a level camera on base_link's axis seeing
+ * @p half_view_rad to either side, shrunk by sure_margin_m all round. A convex polygon in the
+ * map frame [m], counter-clockwise; empty when nothing is left. A walker predicted inside that
+ * the frame did not find is not there.
+ */
+std::vector<Eigen::Vector2d> surelySearched(const BaseInMap& base, double half_view_rad,
+                                            const SearchRegionParams& params);
 
 /// A tag the reader's tracker knows, with what its memory says: the input of tagsToLookFor.
 struct KnownTag

@@ -88,6 +88,22 @@ class AvoidanceSupervisor
   bool onPersonSeen(const std::string& tag_id, const PositionEstimate& e, double radius_m,
                     double time_s);
 
+  /**
+   * The camera looked for people in @p searched (map frame, convex, counter-clockwise: where
+   * a frame surely looked, surelySearched() of core/perception/search_region.h) in a frame
+   * taken at @p time_s, after everyone it found there came through onPersonSeen(). A walker's
+   * track predicted inside that this frame did not find counts a miss; after kMissesToDrop
+   * misses in a row it is dropped: they are not where predicted (a walker who turned back
+   * while unseen), and their next sighting starts their track again. Returns how many tracks
+   * were dropped.
+   */
+  int onPeopleSearched(const std::vector<PathPoint>& searched, double time_s);
+  /// Frames in a row that must miss a predicted walker before their track goes (0.6 s of the
+  /// 5 Hz camera: the detector finds 94 % of people it looks at, eval perception).
+  static constexpr int kMissesToDrop = 3;
+  /// Tracks dropped by onPeopleSearched() since construction.
+  int tracksDroppedUnseen() const { return dropped_unseen_; }
+
   /// What is avoided at @p time_s: obstacles, and people predicted to then (their circle
   /// growing with the time since they were seen, moved on for person_prediction_s at most
   /// and stopped before a wall); people unseen for person_timeout_s are not.
@@ -139,6 +155,7 @@ class AvoidanceSupervisor
     bool by_stereo = false;
     bool person = false;
     std::vector<Sighting> track;  // people: the sightings of the last kVelocityWindowS
+    int misses = 0;               // people: frames in a row that looked where predicted
   };
 
   /// Where @p k's person is predicted at @p time_s (see obstacles()).
@@ -173,6 +190,7 @@ class AvoidanceSupervisor
   std::map<std::string, double> in_view_since_;  // this stop: when each was first in view [s]
   double error_fraction_ = 1.0;                  // of r_err the current detour keeps clear of
   double yield_fraction_ = 1.0;  // of r_err the way to the yield spot keeps clear of
+  int dropped_unseen_ = 0;
 };
 
 /// @p obstacles with the standing ones' r_err scaled by @p fraction (walkers keep theirs).
