@@ -33,7 +33,6 @@
 
 #include <cv_bridge/cv_bridge.h>
 #include <diagnostic_updater/diagnostic_updater.h>
-#include <geometry_msgs/PolygonStamped.h>
 #include <nodelet/nodelet.h>
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
@@ -42,8 +41,6 @@
 #include <tf2_ros/transform_listener.h>
 #include <pluginlib/class_list_macros.hpp>
 
-#include <algorithm>
-#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -188,26 +185,11 @@ class PerceptionNodelet : public nodelet::Nodelet
     ++processed_;
     report(result);
     publish(result, in.left_bgr, li->header);
-    const bool searched_ahead =
-        std::any_of(tags.begin(), tags.end(), [](const core::TrackedTag& t) {
-          return t.search_region && t.description.kind == core::TagKind::kPerson;
-        });
-    if (base && searched_ahead) {
-      const double half_view_rad = std::atan2(
-          std::min(calib.camera.cx, in.left_bgr.cols - calib.camera.cx), calib.camera.fx);
-      geometry_msgs::PolygonStamped searched;
-      searched.header.stamp = stamp;
-      searched.header.frame_id = config_.map_frame;
-      for (const Eigen::Vector2d& q :
-           core::surelySearched(core::BaseInMap{base->x, base->y, base->phi}, half_view_rad,
-                                config_.person_search)) {
-        geometry_msgs::Point32 p;
-        p.x = static_cast<float>(q.x());
-        p.y = static_cast<float>(q.y());
-        searched.polygon.points.push_back(p);
-      }
-      searched_pub_.publish(searched);
-    }
+    if (!base) return;
+    const std::vector<Eigen::Vector2d> searched =
+        core::peopleSearched(tags, core::BaseInMap{base->x, base->y, base->phi}, calib.camera.fx,
+                             calib.camera.cx, in.left_bgr.cols, config_.person_search);
+    if (!searched.empty()) searched_pub_.publish(toPolygonMsg(searched, stamp, config_.map_frame));
   }
 
   void skip(const std::string& why)

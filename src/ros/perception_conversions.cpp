@@ -222,6 +222,21 @@ DetectedObjectArray toMsg(const std::vector<core::ObstacleDetection>& detections
   return a;
 }
 
+geometry_msgs::PolygonStamped toPolygonMsg(const std::vector<Eigen::Vector2d>& polygon,
+                                           const ros::Time& stamp, const std::string& frame_id)
+{
+  geometry_msgs::PolygonStamped m;
+  m.header.stamp = stamp;
+  m.header.frame_id = frame_id;
+  for (const Eigen::Vector2d& q : polygon) {
+    geometry_msgs::Point32 p;
+    p.x = static_cast<float>(q.x());
+    p.y = static_cast<float>(q.y());
+    m.polygon.points.push_back(p);
+  }
+  return m;
+}
+
 visualization_msgs::MarkerArray toMarkers(const DetectedObjectArray& objects)
 {
   visualization_msgs::MarkerArray out;

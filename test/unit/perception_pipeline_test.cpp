@@ -239,6 +239,26 @@ TEST(SearchRegion, SurelySearchedIsTheRectangleWithinTheViewLessTheMargin)
   EXPECT_TRUE(surelySearched(BaseInMap{}, 0.0, p).empty());
   wide.sure_margin_m = -0.1;
   EXPECT_THROW(wide.validate(), ConfigError);
+
+  // A frame's region: only when it searched ahead for a person; the half view from the
+  // intrinsics (fx 811 px, cx 319.5 of 640: 21.5 deg).
+  TagDescription person;
+  person.kind = TagKind::kPerson;
+  TagDescription chair;
+  chair.kind = TagKind::kObstacle;
+  TrackedTag at_posterior;
+  at_posterior.description = person;  // looked for at their posterior: not a search ahead
+  const std::vector<TrackedTag> no_search{at_posterior};
+  EXPECT_TRUE(peopleSearched(no_search, BaseInMap{}, 811.0, 319.5, 640, p).empty());
+  const std::vector<TrackedTag> search{searchAhead("p", person, 0.0, 0.0, 0.0, p),
+                                       searchAhead("c", chair, 0.0, 0.0, 0.0, p)};
+  const std::vector<Eigen::Vector2d> region =
+      peopleSearched(search, BaseInMap{}, 811.0, 319.5, 640, p);
+  const std::vector<Eigen::Vector2d> expected =
+      surelySearched(BaseInMap{}, std::atan2(319.5, 811.0), p);
+  ASSERT_EQ(region.size(), expected.size());
+  for (std::size_t i = 0; i < region.size(); ++i)
+    EXPECT_NEAR((region[i] - expected[i]).norm(), 0.0, 1e-12);
 }
 
 TEST(PerceptionPipeline, WithoutAPersonModelPeopleAreCountedAndLandmarksIgnored)

@@ -6,6 +6,7 @@
 #include "rfid_stereo_nav/core/perception/perception_pipeline.h"
 #include "rfid_stereo_nav/core/perception/search_region.h"
 
+#include <geometry_msgs/PolygonStamped.h>
 #include <image_geometry/stereo_camera_model.h>
 #include <rfid_stereo_nav/DetectedObjectArray.h>
 #include <rfid_stereo_nav/TagEstimate.h>
@@ -92,6 +93,10 @@ DetectedObject toMsg(const core::ObstacleDetection& detection);
 /// All of @p detections in one array stamped @p stamp in @p frame_id (the map frame).
 DetectedObjectArray toMsg(const std::vector<core::ObstacleDetection>& detections,
                           const ros::Time& stamp, const std::string& frame_id);
+
+/// @p polygon (core::peopleSearched, map frame) stamped @p stamp in @p frame_id.
+geometry_msgs::PolygonStamped toPolygonMsg(const std::vector<Eigen::Vector2d>& polygon,
+                                           const ros::Time& stamp, const std::string& frame_id);
 
 /**
  * Markers of the detections in @p frame, namespace "perception": per object a cylinder of

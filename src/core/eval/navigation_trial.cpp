@@ -269,17 +269,12 @@ class Trial
       // People by stereo alone: the search region's "posterior" is no information to fuse.
       for (const ObstacleDetection& d : r.people)
         supervisor_->onPersonSeen(d.tag_id, positionOf(d.stereo), personRadiusM(d.width_m), t);
-      const bool searched_ahead = std::any_of(tags.begin(), tags.end(), [](const TrackedTag& k) {
-        return k.search_region && k.description.kind == TagKind::kPerson;
-      });
-      if (searched_ahead) {
-        const double half_view_rad =
-            std::atan2(std::min(cam.cx(), frame.left.cols - cam.cx()), cam.fx());
+      const std::vector<Eigen::Vector2d> region =
+          peopleSearched(tags, BaseInMap{believed.x, believed.y, believed.phi}, cam.fx(), cam.cx(),
+                         frame.left.cols, perception_.person_search);
+      if (!region.empty()) {
         std::vector<PathPoint> searched;
-        for (const Eigen::Vector2d& q :
-             surelySearched(BaseInMap{believed.x, believed.y, believed.phi}, half_view_rad,
-                            perception_.person_search))
-          searched.push_back(PathPoint{q.x(), q.y()});
+        for (const Eigen::Vector2d& q : region) searched.push_back(PathPoint{q.x(), q.y()});
         supervisor_->onPeopleSearched(searched, t);
       }
     }

@@ -55,7 +55,7 @@ std::vector<Eigen::Vector2d> surelySearched(const BaseInMap& base, double half_v
     return std::min(params.half_width_m - m, x * tan_h - edge_offset);
   };
   const double x_far = params.far_m - m;
-  double x_near = std::max(params.near_m + m, edge_offset / tan_h);  // where the view opens
+  const double x_near = std::max(params.near_m + m, edge_offset / tan_h);  // the view opens
   if (!(x_near < x_far) || !(half(x_far) > 0.0)) return {};
   std::vector<double> xs{x_near};
   const double x_corner = (params.half_width_m - m + edge_offset) / tan_h;
@@ -72,6 +72,18 @@ std::vector<Eigen::Vector2d> surelySearched(const BaseInMap& base, double half_v
     polygon.push_back(origin + *x * ahead + std::max(0.0, half(*x)) * left);
   if ((polygon.front() - polygon.back()).norm() < 1e-9) polygon.pop_back();
   return polygon;
+}
+
+std::vector<Eigen::Vector2d> peopleSearched(const std::vector<TrackedTag>& tags,
+                                            const BaseInMap& base, double fx_px, double cx_px,
+                                            int width_px, const SearchRegionParams& params)
+{
+  const bool ahead = std::any_of(tags.begin(), tags.end(), [](const TrackedTag& t) {
+    return t.search_region && t.description.kind == TagKind::kPerson;
+  });
+  if (!ahead || !(fx_px > 0.0)) return {};
+  const double half_view_rad = std::atan2(std::min(cx_px, width_px - cx_px), fx_px);
+  return surelySearched(base, half_view_rad, params);
 }
 
 std::vector<TrackedTag> tagsToLookFor(const std::vector<KnownTag>& tags,

@@ -58,6 +58,17 @@ struct BaseInMap
 std::vector<Eigen::Vector2d> surelySearched(const BaseInMap& base, double half_view_rad,
                                             const SearchRegionParams& params);
 
+/**
+ * Where a frame that looked for @p tags (tagsToLookFor's) from @p base surely searched for
+ * people: surelySearched() when one of them is a person searched ahead, else empty. The
+ * camera's half view comes from its intrinsics (@p fx_px, @p cx_px, @p width_px): the
+ * narrower side of the principal point. Shared by the perception nodelet and the navigation
+ * trial.
+ */
+std::vector<Eigen::Vector2d> peopleSearched(const std::vector<TrackedTag>& tags,
+                                            const BaseInMap& base, double fx_px, double cx_px,
+                                            int width_px, const SearchRegionParams& params);
+
 /// A tag the reader's tracker knows, with what its memory says: the input of tagsToLookFor.
 struct KnownTag
 {
