@@ -102,7 +102,9 @@ target_link_libraries(rfid_stereo_nav_core_rfid PUBLIC
 rsn_strict(rfid_stereo_nav_core_rfid)
 
 add_library(rfid_stereo_nav_core_sim
+  src/core/sim/clearance.cpp
   src/core/sim/des_simulator.cpp
+  src/core/sim/giving_way_walkers.cpp
   src/core/sim/device_server.cpp
   src/core/sim/rfid_pass.cpp
   src/core/sim/rfid_reader_simulator.cpp
@@ -130,7 +132,6 @@ rsn_strict(rfid_stereo_nav_core_render)
 
 # The evaluator's metrics: ground truth against the stack's estimates (metrics.json).
 add_library(rfid_stereo_nav_core_eval
-  src/core/eval/clearance.cpp
   src/core/eval/run_metrics.cpp)
 target_link_libraries(rfid_stereo_nav_core_eval PUBLIC rfid_stereo_nav_core_sim)
 rsn_strict(rfid_stereo_nav_core_eval)
@@ -297,7 +298,7 @@ if(CATKIN_ENABLE_TESTING)
     tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
     rfid_truth_model config_files rfid_localization world run_metrics
     sim_base rfid_scene robot_simulator waypoint_tracker frame_worker topological_map
-    route_navigator landmark_pose pose_ekf)
+    route_navigator landmark_pose pose_ekf giving_way_walkers)
   foreach(t ${RSN_UNIT_TESTS})
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -14,7 +14,7 @@ odom_frame: odom
 base_frame: base_link
 publish_map_to_odom: true    # map -> odom fixed at the start pose, until a localization runs
 device_dir: /tmp/rsn_sim     # links left_amplifier, right_amplifier, rfid_reader are made here
-robot_radius_m: 0.30         # footprint drawn in ground_truth/world_markers [m]
+robot_radius_m: 0.30         # the robot's disc: walkers give way to it, world_markers draw it [m]
 
 antennas:                    # the reader's antennas and their mounts in TF (robot_frames.launch)
   - {id: 0, frame: rfid_antenna_left}
@@ -51,3 +51,16 @@ rssi:
   at_1m_dbm: -45.0
   db_per_decade: 20.0
   sigma_db: 2.0
+
+# The world's walking people (include/rfid_stereo_nav/core/sim/giving_way_walkers.h): they walk
+# the line of their path and give way to the robot, as people in a corridor do. Every key
+# optional.
+walkers:
+  give_way: true             # false: they walk their path whatever stands on it (the stress test)
+  pass_gap_m: 0.25           # gap they keep passing the robot, surface to surface [m]
+  squeeze_gap_m: 0.08        # least gap they pass with where there is no room for more [m]
+  heed_ahead_m: 3.0          # how far ahead on their way they heed the robot [m]
+  side_speed_mps: 0.3        # how fast they step sideways [m/s]
+  wait_gap_m: 0.5            # with no way past, they stop this far from the robot [m]
+  patience_s: 4.0            # waited this long, they go back to where it can pass [s]
+  wall_gap_m: 0.05           # least gap to walls and furniture when stepping aside [m]

@@ -204,12 +204,13 @@ class SimulatorNodelet : public nodelet::Nodelet
 
   void publishObjects(double t_s)
   {
+    const core::World now = robot_->world();
     const GroundTruthObjectArray a =
-        toGroundTruthObjects(world_, t_s, config_.map_frame, simRosTime(t_s));
+        toGroundTruthObjects(now, t_s, config_.map_frame, simRosTime(t_s));
     gt_objects_pub_.publish(a);
     if (gt_markers_pub_.getNumSubscribers() > 0) {
-      gt_markers_pub_.publish(toWorldMarkers(world_, t_s, robot_->baseState(),
-                                             config_.robot_radius_m, config_.map_frame,
+      gt_markers_pub_.publish(toWorldMarkers(now, t_s, robot_->baseState(),
+                                             config_.robot.robot_radius_m, config_.map_frame,
                                              simRosTime(t_s)));
     }
     tf_.sendTransform(toGroundTruthTransforms(a));
@@ -223,7 +224,8 @@ class SimulatorNodelet : public nodelet::Nodelet
       ++frames_unwanted_;
       return;
     }
-    if (frames_->submit(core::FrameJob{t_s, robot_->baseState().pose})) ++frames_waited_;
+    if (frames_->submit(core::FrameJob{t_s, robot_->baseState().pose, robot_->world()}))
+      ++frames_waited_;
   }
 
   void draw(const core::FrameJob& job)
@@ -231,7 +233,7 @@ class SimulatorNodelet : public nodelet::Nodelet
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
     base.translation() = Eigen::Vector3d(job.pose.x, job.pose.y, 0.0);
     base.linear() = Eigen::AngleAxisd(job.pose.phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    renderer_->render(core::buildScene(world_, job.time_s), base * camera_in_base_, frame_);
+    renderer_->render(core::buildScene(job.world, job.time_s), base * camera_in_base_, frame_);
     camera_pub_->publish(frame_, simRosTime(job.time_s));
   }
 

@@ -4,6 +4,10 @@
 //
 //   eval_navigation --root DIR [--seeds 20] [--first-seed 1] [--goal F] [--out-dir DIR]
 //                   [--no-landmarks] [--no-near-field] [--planning-iterations 2000]
+//                   [--blind-walkers]
+// The walkers give way to the robot as simulator.yaml's walkers say
+// (core/sim/giving_way_walkers.h); --blind-walkers makes them walk their path whatever stands
+// on it, into a robot that waits (the stress test).
 // DIR is the package's source folder (maps/ and launch/config/ are read from it).
 // --planning-iterations bounds each OMPL search by work rather than by navigator.yaml's
 // wall-clock budget, so that a run repeats exactly on a busy machine; 0: the wall clock, as on
@@ -37,7 +41,8 @@ namespace
 {
   std::cerr << "eval_navigation: " << why
             << "\nusage: eval_navigation --root DIR [--seeds N] [--first-seed S] [--goal NODE]"
-               " [--out-dir DIR] [--no-landmarks] [--no-near-field] [--planning-iterations N]\n";
+               " [--out-dir DIR] [--no-landmarks] [--no-near-field] [--planning-iterations N]"
+               " [--blind-walkers]\n";
   std::exit(2);
 }
 
@@ -172,6 +177,8 @@ int main(int argc, char** argv)
       params.use_landmarks = false;
     } else if (a == "--no-near-field") {
       params.use_near_field = false;
+    } else if (a == "--blind-walkers") {
+      params.blind_walkers = true;
     } else if (a == "--planning-iterations") {
       const long n = std::atol(value().c_str());
       if (n < 0) usage("--planning-iterations must be >= 0");
@@ -201,7 +208,8 @@ int main(int argc, char** argv)
   params.near_field_config_file = root + "/launch/config/near_field.yaml";
 
   int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0, yields = 0;
-  int tracks_dropped = 0;
+  int tracks_dropped = 0, walker_stops = 0, walker_turnbacks = 0;
+  bool walkers_gave_way = false;
   double min_clearance = 1e9, min_wall = 1e9, near_field_stop_s = 0.0;
   std::vector<double> times, clearances;
   Errors ls, cf, ekf;
@@ -223,6 +231,9 @@ int main(int argc, char** argv)
     stops += r.stops;
     yields += r.yields;
     tracks_dropped += r.tracks_dropped_unseen;
+    walkers_gave_way = r.walkers_gave_way;
+    walker_stops += r.walker_stops;
+    walker_turnbacks += r.walker_turnbacks;
     near_field_stop_s += r.near_field_stop_s;
     min_clearance = std::min(min_clearance, r.min_clearance_m);
     min_wall = std::min(min_wall, r.min_wall_clearance_m);
@@ -258,6 +269,7 @@ int main(int argc, char** argv)
   }
   JsonObject j;
   j.add("seeds", seeds);
+  j.add("walkers", std::string(walkers_gave_way ? "giving way" : "blind"));
   j.add("success_rate", static_cast<double>(successes) / seeds);
   j.add("collisions", collisions);
   j.add("struck_by_people", struck);
@@ -285,6 +297,8 @@ int main(int argc, char** argv)
   j.add("yields", yields);
   j.add("tracks_dropped_unseen", tracks_dropped);
   j.add("near_field_stop_s", near_field_stop_s);
+  j.add("walker_stops", walker_stops);
+  j.add("walker_turnbacks", walker_turnbacks);
   std::cout << j.str() << std::endl;
   return 0;
 }

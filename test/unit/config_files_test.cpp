@@ -89,7 +89,7 @@ TEST(ConfigFiles, EveryShippedConfigLoads)
       // The avoidance keeps clear of the disc the simulator and the evaluation measure.
       const SimulatorConfig sim =
           loadSimulatorConfig(std::string(RSN_SOURCE_DIR) + "/launch/config/simulator.yaml");
-      EXPECT_DOUBLE_EQ(c.planner.robot_radius_m, sim.robot_radius_m) << f;
+      EXPECT_DOUBLE_EQ(c.planner.robot_radius_m, sim.robot.robot_radius_m) << f;
     } else if (name == "landmark_localizer.yaml") {
       LandmarkLocalizerConfig c;
       ASSERT_NO_THROW(c = loadLandmarkLocalizerConfig(f)) << f;

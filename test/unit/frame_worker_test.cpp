@@ -34,12 +34,12 @@ TEST(FrameWorker, DrawsEveryJobInOrderAndMakesTheAskerWaitForALateOne)
       if (slow) std::this_thread::sleep_for(std::chrono::milliseconds(50));
       drawn.push_back(j.time_s);
     });
-    EXPECT_FALSE(worker.submit(FrameJob{0.0, {}}));
+    EXPECT_FALSE(worker.submit(FrameJob{0.0, {}, {}}));
     // The first frame takes 50 ms: the second has to wait for it.
-    EXPECT_TRUE(worker.submit(FrameJob{0.1, {}}));
+    EXPECT_TRUE(worker.submit(FrameJob{0.1, {}, {}}));
     slow = false;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    EXPECT_FALSE(worker.submit(FrameJob{0.2, {}}));
+    EXPECT_FALSE(worker.submit(FrameJob{0.2, {}, {}}));
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     EXPECT_EQ(worker.framesDrawn(), 3u);
     EXPECT_GT(worker.meanDrawMs(), 50.0 / 3.0 * 0.9);

@@ -142,3 +142,37 @@ TEST_F(RobotSimulatorTest, LinksItsDevicesAndRemovesTheLinksWhenGone)
   sim_.reset();
   EXPECT_NE(::access((dir + "/left_amplifier").c_str(), F_OK), 0);
 }
+
+TEST_F(RobotSimulatorTest, ItsWalkersGiveWayToTheRobotUnlessToldToWalkBlindly)
+{
+  // The visitor walks from 5 m ahead of the standing robot to just in front of its centre.
+  World world = world_;
+  for (WorldPerson& p : world.people) {
+    if (p.speed_mps <= 0.0) continue;
+    p.path = {Point2{world.start_x_m + 5.0, world.start_y_m},
+              Point2{world.start_x_m + 0.05, world.start_y_m}};
+  }
+  auto least_gap = [&](bool give_way) {
+    RobotSimulatorParams p;
+    p.amplifier.protocol = config_.left.amplifier.protocol;
+    p.base.nominal = config_.controller.drive;
+    p.antennas = {AntennaMount{0, mrpt::math::TPose2D(0.25, 0.10, M_PI / 4)}};
+    p.walkers_give_way = give_way;
+    RobotSimulator sim(world, p);
+    double least = 1e9;
+    for (int i = 0; i < 2000; ++i) {
+      sim.step(0.01);
+      const mrpt::math::TPose2D robot = sim.baseState().pose;
+      for (const WorldPerson& q : sim.world().people) {
+        if (q.speed_mps <= 0.0) continue;
+        EXPECT_EQ(q.placed.has_value(), give_way);
+        const Point2 at = personPosition(q, sim.timeS());
+        least = std::min(least, std::hypot(at.x_m - robot.x, at.y_m - robot.y) -
+                                    p.robot_radius_m - p.walkers.person_radius_m * q.width_scale);
+      }
+    }
+    return least;
+  };
+  EXPECT_GE(least_gap(true), GivingWayParams{}.squeeze_gap_m - 0.01);
+  EXPECT_LT(least_gap(false), 0.0) << "a blind walker walks into the robot";
+}

@@ -3,7 +3,7 @@
 // (parsed back with yaml-cpp: JSON is YAML). Expected values are worked out by hand in the
 // comments.
 #include "rfid_stereo_nav/core/eval/run_metrics.h"
-#include "rfid_stereo_nav/core/eval/clearance.h"
+#include "rfid_stereo_nav/core/sim/clearance.h"
 
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>

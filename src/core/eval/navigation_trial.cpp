@@ -3,7 +3,6 @@
 #include "rfid_stereo_nav/core/base/base_driver_config.h"
 #include "rfid_stereo_nav/core/base/odometry.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
-#include "rfid_stereo_nav/core/eval/clearance.h"
 #include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
 #include "rfid_stereo_nav/core/perception/near_field_config.h"
 #include "rfid_stereo_nav/core/perception/perception_config.h"
@@ -15,6 +14,7 @@
 #include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 #include "rfid_stereo_nav/core/sim/camera_mount.h"
+#include "rfid_stereo_nav/core/sim/clearance.h"
 #include "rfid_stereo_nav/core/sim/rfid_scene.h"
 #include "rfid_stereo_nav/core/sim/scene.h"
 #include "rfid_stereo_nav/core/sim/sim_base.h"
@@ -89,6 +89,8 @@ class Trial
     } else if (p.planning_iterations > 0) {
       nav_config_.planner.planning_time_s = kWorkBudgetClockS;
     }
+    if (sim_.robot.walkers_give_way && !p.blind_walkers)
+      walkers_.emplace(world_, sim_.robot.walkers);
     supervisor_ = std::make_unique<AvoidanceSupervisor>(nav_config_, stripsOf(navigator_.map()));
     for (const auto& [tag_id, bytes] : world_.tagMemories()) {
       TagDescription d;
@@ -143,6 +145,7 @@ class Trial
       }
       current = drive_.rampTowards(current, drive_.clampVelocity(target), dt);
       step(current, t, dt);
+      if (walkers_) walkers_->step(world_, dt, base_.state().pose, sim_.robot.robot_radius_m);
       in_collision = measure(t + dt, in_collision);
       if (t >= next_track) {
         result_.track.push_back(
@@ -152,6 +155,11 @@ class Trial
     }
     result_.time_s = t;
     result_.tracks_dropped_unseen = supervisor_->tracksDroppedUnseen();
+    result_.walkers_gave_way = walkers_.has_value();
+    if (walkers_) {
+      result_.walker_stops = walkers_->stops();
+      result_.walker_turnbacks = walkers_->turnbacks();
+    }
     const TopoNode* goal = navigator_.map().node(p_.goal_node);
     result_.final_error_m =
         std::hypot(base_.state().pose.x - goal->x_m, base_.state().pose.y - goal->y_m);
@@ -383,7 +391,7 @@ class Trial
       result_.min_clearance_m = thing;
       result_.min_clearance_to = thing_id;
     }
-    const bool overlap = std::min(wall, thing) < sim_.robot_radius_m;
+    const bool overlap = std::min(wall, thing) < sim_.robot.robot_radius_m;
     if (overlap && !was_in_collision) {
       const bool struck = struckByPerson(thing_id, wall, thing, t);
       if (struck) {
@@ -448,7 +456,8 @@ class Trial
   }
 
   NavigationTrialParams p_;
-  World world_;
+  World world_;  // its walkers placed by walkers_, when they give way
+  std::optional<GivingWayWalkers> walkers_;
   SimulatorConfig sim_;
   BaseDriverConfig driver_;
   DiffDrive drive_;

@@ -21,16 +21,20 @@ DesSimulatorConfig withSeed(DesSimulatorConfig config, std::uint64_t seed)
 
 RobotSimulator::RobotSimulator(const World& world, const RobotSimulatorParams& params)
     : world_(world),
+      robot_radius_m_(params.robot_radius_m),
       base_(params.base, mrpt::math::TPose2D(world.start_x_m, world.start_y_m, world.start_yaw_rad),
             params.seed),
       // Each random process gets its own stream, so changing one leaves the others alone.
-      scene_(world, params.rfid, params.antennas, params.seed * 4 + 1),
+      scene_(world_, params.rfid, params.antennas, params.seed * 4 + 1),
       left_(std::make_unique<DesDeviceServer>(withSeed(params.amplifier, params.seed * 4 + 2),
                                               DesPhysicsClock::kExternal)),
       right_(std::make_unique<DesDeviceServer>(withSeed(params.amplifier, params.seed * 4 + 3),
                                                DesPhysicsClock::kExternal)),
       reader_(std::make_unique<RfidReaderDeviceServer>(params.reader))
 {
+  if (!(params.robot_radius_m > 0.0))
+    throw ConfigError("robot simulator: robot_radius_m must be > 0");
+  if (params.walkers_give_way) walkers_.emplace(world_, params.walkers);
   for (const auto& [id, memory] : world_.tagMemories())
     reader_->simulator().setTagMemory(id, memory);
   reader_->simulator().setScene([this](int antenna) { return sight(antenna); });
@@ -75,6 +79,7 @@ void RobotSimulator::step(double dt_s)
   std::lock_guard<std::mutex> lock(mutex_);
   base_.step(dt_s, left_rpm, right_rpm);
   time_s_ += dt_s;
+  if (walkers_) walkers_->step(world_, dt_s, base_.state().pose, robot_radius_m_);
 }
 
 double RobotSimulator::timeS() const
@@ -87,6 +92,12 @@ SimBaseState RobotSimulator::baseState() const
 {
   std::lock_guard<std::mutex> lock(mutex_);
   return base_.state();
+}
+
+World RobotSimulator::world() const
+{
+  std::lock_guard<std::mutex> lock(mutex_);
+  return world_;
 }
 
 }  // namespace rfid_stereo_nav::core

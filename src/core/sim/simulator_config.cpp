@@ -53,6 +53,21 @@ void loadRssi(const YamlParams& y, RfidSceneParams& r)
   y.finish();
 }
 
+void loadWalkers(const YamlParams& y, RobotSimulatorParams& r)
+{
+  y.get("give_way", r.walkers_give_way);
+  GivingWayParams& w = r.walkers;
+  y.get("pass_gap_m", w.pass_gap_m);
+  y.get("squeeze_gap_m", w.squeeze_gap_m);
+  y.get("heed_ahead_m", w.heed_ahead_m);
+  y.get("side_speed_mps", w.side_speed_mps);
+  y.get("wait_gap_m", w.wait_gap_m);
+  y.get("patience_s", w.patience_s);
+  y.get("wall_gap_m", w.wall_gap_m);
+  y.finish();
+  validateIn(w, y.file());
+}
+
 void requirePositive(const YamlParams& y, const std::string& key, double& value)
 {
   y.get(key, value);
@@ -81,7 +96,7 @@ SimulatorConfig loadSimulatorConfig(const std::string& path)
   y.get("base_frame", c.base_frame);
   y.get("publish_map_to_odom", c.publish_map_to_odom);
   y.get("device_dir", c.device_dir);
-  requirePositive(y, "robot_radius_m", c.robot_radius_m);
+  requirePositive(y, "robot_radius_m", c.robot.robot_radius_m);
   std::set<int> ids;
   for (const YamlParams& a : y.childList("antennas")) {
     SimAntennaFrame f;
@@ -98,6 +113,7 @@ SimulatorConfig loadSimulatorConfig(const std::string& path)
   y.get("encoder_noise_counts", c.robot.amplifier.encoder_noise_counts);
   if (y.has("rfid_truth")) c.robot.rfid.truth = loadRfidTruthParams(y.child("rfid_truth"));
   if (y.has("rssi")) loadRssi(y.child("rssi"), c.robot.rfid);
+  if (y.has("walkers")) loadWalkers(y.child("walkers"), c.robot);
   y.finish();
 
   const BaseDriverConfig driver = loadBaseDriverConfig(c.base_driver_config_file);

@@ -311,6 +311,7 @@ const char* toString(DecoyKind kind)
 
 Point2 personPosition(const WorldPerson& p, double time_s)
 {
+  if (p.placed) return p.placed->at;
   if (p.path.size() < 2 || p.speed_mps <= 0.0) return p.path.front();
   std::vector<double> cumulative{0.0};
   for (std::size_t i = 1; i < p.path.size(); ++i) {
@@ -330,6 +331,7 @@ Point2 personPosition(const WorldPerson& p, double time_s)
 
 double personHeading(const WorldPerson& p, double time_s)
 {
+  if (p.placed) return p.placed->heading_rad;
   if (p.path.size() < 2 || p.speed_mps <= 0.0) return p.facing_rad;
   const Point2 a = personPosition(p, time_s), b = personPosition(p, time_s + 0.05);
   return std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);

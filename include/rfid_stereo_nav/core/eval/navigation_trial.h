@@ -60,6 +60,9 @@ struct NavigationTrialParams
   /// Limit the forward speed by the near field of every frame (core/perception/near_field.h;
   /// false: the detectors alone, for comparison).
   bool use_near_field = true;
+  /// The walkers walk their paths whatever stands on them, into a robot that waits (the stress
+  /// test), whatever simulator.yaml's walkers.give_way says.
+  bool blind_walkers = false;
 };
 
 /// One landmark pose fix, with the truth at that moment.
@@ -135,6 +138,10 @@ struct NavigationTrialResult
   /// Walkers' tracks dropped because the camera looked where they were predicted and did not
   /// find them (AvoidanceSupervisor::onPeopleSearched).
   int tracks_dropped_unseen = 0;
+  /// The walkers gave way to the robot (core/sim/giving_way_walkers.h); false: blind walkers.
+  bool walkers_gave_way = false;
+  int walker_stops = 0;      ///< times a giving-way walker stopped for the robot
+  int walker_turnbacks = 0;  ///< times one went back along their way to let it past
   /// Time the near field held the robot back from driving forwards as commanded [s].
   double near_field_stop_s = 0.0;
   std::vector<LocalizationFix> fixes;

@@ -6,8 +6,8 @@
 #pragma once
 
 #include "rfid_stereo_nav/core/drivers/tag_memory.h"
-#include "rfid_stereo_nav/core/eval/clearance.h"
 #include "rfid_stereo_nav/core/rfid/tag_tracker.h"
+#include "rfid_stereo_nav/core/sim/clearance.h"
 #include "rfid_stereo_nav/core/sim/world.h"
 
 #include <cstdint>

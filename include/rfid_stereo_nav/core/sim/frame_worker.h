@@ -4,6 +4,8 @@
 // suffers). Also the simulator's periodic outputs. ROS-free.
 #pragma once
 
+#include "rfid_stereo_nav/core/sim/world.h"
+
 #include <mrpt/math/TPose2D.h>
 
 #include <condition_variable>
@@ -24,11 +26,13 @@ struct PeriodicDue
   bool at(double t_s);
 };
 
-/// What a frame is drawn for: the simulated time [s] and the robot's true pose (map frame).
+/// What a frame is drawn for: the simulated time [s], the robot's true pose (map frame), and
+/// the world as it was then, its walkers where they had gone (RobotSimulator::world).
 struct FrameJob
 {
   double time_s = 0.0;
   mrpt::math::TPose2D pose;
+  World world;
 };
 
 class FrameWorker

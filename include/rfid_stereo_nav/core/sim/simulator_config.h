@@ -52,11 +52,10 @@ struct SimulatorConfig
   bool publish_map_to_odom = true;
   /// Where the device links are made: left_amplifier, right_amplifier, rfid_reader.
   std::string device_dir = "/tmp/rsn_sim";
-  /// Radius of the robot's footprint, for the pictures [m].
-  double robot_radius_m = 0.30;
   std::vector<SimAntennaFrame> antennas;
   SimCameraConfig camera;
-  /// Everything but the antenna mounts, which come from TF.
+  /// Everything but the antenna mounts, which come from TF (with the robot's radius and the
+  /// walkers).
   RobotSimulatorParams robot;
 };
 

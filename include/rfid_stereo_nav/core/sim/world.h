@@ -5,6 +5,7 @@
 #include "rfid_stereo_nav/core/drivers/tag_memory.h"
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,6 +75,15 @@ struct WorldPerson
   /// Build: the widths of shoulders, arms and legs scaled by this (0.7-1.3).
   double width_scale = 1.0;
   TagDescription description;  ///< kind person, class person
+  /// Where the person is now when the simulation moves them itself (walkers who give way to
+  /// the robot, core/sim/giving_way_walkers.h), overriding the path: personPosition and
+  /// personHeading return it. Unset, the person walks their path whatever stands on it.
+  struct Placement
+  {
+    Point2 at;                 ///< [m, map]
+    double heading_rad = 0.0;  ///< the way they face [rad, map]
+  };
+  std::optional<Placement> placed;
 };
 
 /// Things without a tag that a people detector may mistake for a person (they are rendered
@@ -117,16 +127,19 @@ struct World
       const;
 };
 
-/// Where @p person stands at @p time_s [s]: along its path and back, at its speed.
+/// Where @p person stands at @p time_s [s]: along its path and back, at its speed (or where
+/// the simulation placed them, WorldPerson::placed).
 Point2 personPosition(const WorldPerson& person, double time_s);
-/// Heading of @p person at @p time_s (along its motion; standing: facing +x) [rad].
+/// Heading of @p person at @p time_s (along its motion; standing: facing_rad; placed: theirs)
+/// [rad].
 double personHeading(const WorldPerson& person, double time_s);
 
 /**
  * Loads and validates @p path. Errors (ConfigError) name the file and the entry, e.g.
  * "corridor.world.yaml: key 'landmarks[3].node' 'G' is not a node". Checked: every key known,
  * ids unique (tags across landmarks, obstacles and people), each node with exactly the
- * indices 1-4, landmark tags within 5 cm of a wall, marker ids unique and in 0-586, obstacles and people not inside walls.
+ * indices 1-4, landmark tags within 5 cm of a wall, marker ids unique and in 0-586, obstacles and
+ * people not inside walls.
  */
 World loadWorld(const std::string& path);
 

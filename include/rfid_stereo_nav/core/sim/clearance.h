@@ -1,5 +1,6 @@
-// Distances between the robot's centre and what it must not touch (walls, obstacle footprints,
-// people), for the evaluator's clearance metric. All points in the map frame [m].
+// Distances between a point and what stands in a simulated world (walls, obstacle footprints,
+// people): the evaluator's clearance metric, and the room walkers have to give way. All points
+// in the map frame [m].
 #pragma once
 
 #include "rfid_stereo_nav/core/sim/world.h"

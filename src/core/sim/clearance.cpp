@@ -1,4 +1,4 @@
-#include "rfid_stereo_nav/core/eval/clearance.h"
+#include "rfid_stereo_nav/core/sim/clearance.h"
 
 #include <algorithm>
 #include <cmath>
