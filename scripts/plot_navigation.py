@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Figures of one seed of scripts/eval navigation: DIR/route.png (the corridor, its furniture,
-the true path, the estimated path and every local route planned around an obstacle or a
-person) and DIR/localization.png (position error over time of the fused estimate, of odometry
+the true path, the estimated path, every local route planned around an obstacle or a person,
+and where the walkers truly went, from decisions_SEED.csv) and DIR/localization.png (position error over time of the fused estimate, of odometry
 alone, and of each landmark fix).
 Usage: plot_navigation.py WORLD_YAML DIR SEED"""
 import csv
@@ -17,6 +17,20 @@ import yaml  # noqa: E402
 def rows(path):
     with open(path) as f:
         return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def walkers(d, seed):
+    """Each walking person's true centres at the planning ticks, or nothing without the
+    decision records: [[(x, y), ...] per person that moved]."""
+    try:
+        f = open('%s/decisions_%s.csv' % (d, seed))
+    except OSError:
+        return []
+    with f:
+        people = [[tuple(float(v) for v in q.split()) for q in r['people'].split(';')]
+                  for r in csv.DictReader(f)]
+    paths = [list(p) for p in zip(*people)] if people else []
+    return [p for p in paths if math.dist(p[0], p[-1]) > 0.0 or len(set(p)) > 1]
 
 
 def main():
@@ -43,6 +57,10 @@ def main():
         pts = [p for p in plans if int(p['plan']) == k]
         ax.plot([p['x'] for p in pts], [p['y'] for p in pts], '-', color='tab:orange', lw=0.8,
                 alpha=0.6, label='local routes planned (OMPL)' if k == 0 else None)
+    walked = walkers(d, seed)
+    for i, pts in enumerate(walked):
+        ax.plot([q[0] for q in pts], [q[1] for q in pts], '-', color='tab:purple', lw=0.8,
+                alpha=0.7, label='where the walkers went' if i == 0 else None)
     ax.plot([t['truth_x'] for t in track], [t['truth_y'] for t in track], color='tab:blue',
             lw=2, label='true path')
     ax.plot([t['est_x'] for t in track], [t['est_y'] for t in track], '--', color='tab:green',

@@ -81,7 +81,7 @@ class NavigatorNodelet : public nodelet::Nodelet
     executor_ = std::make_unique<core::AvoidanceExecutor>(config_.max_blocked_s,
                                                           config_.route.tracker.max_angular_radps,
                                                           config_.yield.reverse_speed_mps);
-    feeds_ = std::make_unique<AvoidanceFeeds>(*supervisor_);
+    feeds_ = std::make_unique<AvoidanceFeeds>(*supervisor_, config_.frame);
     feeds_->subscribe(nh);
     near_field_sub_ = nh.subscribe("near_field/range", 5, &NavigatorNodelet::onNearField, this);
     obstacle_markers_pub_ =

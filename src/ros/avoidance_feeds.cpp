@@ -22,6 +22,15 @@ void AvoidanceFeeds::subscribe(ros::NodeHandle& nh)
       [this](const geometry_msgs::PolygonStamped::ConstPtr& m) { onPeopleSearched(*m); });
 }
 
+bool AvoidanceFeeds::inMapFrame(const std_msgs::Header& header, const char* topic)
+{
+  if (header.frame_id == map_frame_) return true;
+  ++refused_;
+  ROS_WARN_THROTTLE(5.0, "%s in frame '%s', not the map's '%s': left out (%d so far)", topic,
+                    header.frame_id.c_str(), map_frame_.c_str(), refused_);
+  return false;
+}
+
 void AvoidanceFeeds::onInventory(const RfidInventory& msg)
 {
   for (const auto& [id, d] : describedTags(msg)) descriptions_[id] = d;
@@ -29,6 +38,7 @@ void AvoidanceFeeds::onInventory(const RfidInventory& msg)
 
 void AvoidanceFeeds::onEstimates(const TagEstimateArray& msg)
 {
+  if (!inMapFrame(msg.header, "rfid/tag_estimates")) return;
   for (const TagEstimate& e : msg.estimates) {
     const auto d = descriptions_.find(e.tag_id);
     // Without its memory there is no r to avoid: it is only "near".
@@ -42,6 +52,7 @@ void AvoidanceFeeds::onEstimates(const TagEstimateArray& msg)
 
 void AvoidanceFeeds::onObstacles(const DetectedObjectArray& msg)
 {
+  if (!inMapFrame(msg.header, "perception/obstacles")) return;
   for (const DetectedObject& o : msg.objects)
     supervisor_.onObstacleSeen(o.tag_id, toPositionEstimate(o.pose), o.radius_m,
                                msg.header.stamp.toSec());
@@ -49,6 +60,7 @@ void AvoidanceFeeds::onObstacles(const DetectedObjectArray& msg)
 
 void AvoidanceFeeds::onPeople(const DetectedObjectArray& msg)
 {
+  if (!inMapFrame(msg.header, "perception/people")) return;
   for (const DetectedObject& o : msg.objects)
     supervisor_.onPersonSeen(o.tag_id, toPositionEstimate(o.stereo_pose),
                              core::personRadiusM(static_cast<double>(o.width_m)),
@@ -57,6 +69,7 @@ void AvoidanceFeeds::onPeople(const DetectedObjectArray& msg)
 
 void AvoidanceFeeds::onPeopleSearched(const geometry_msgs::PolygonStamped& msg)
 {
+  if (!inMapFrame(msg.header, "perception/people_searched")) return;
   std::vector<core::PathPoint> searched;
   for (const geometry_msgs::Point32& p : msg.polygon.points)
     searched.push_back(core::PathPoint{p.x, p.y});

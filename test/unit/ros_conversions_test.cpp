@@ -294,7 +294,7 @@ TEST(AvoidanceFeeds, ObstaclesNeedTheirMemoryForRAndPeopleGetRFromTheirWidth)
   core::NavigatorConfig config;
   core::AvoidanceSupervisor supervisor(
       config, {core::CorridorStrip{core::PathPoint{0.0, 0.0}, core::PathPoint{16.0, 0.0}, 1.165}});
-  AvoidanceFeeds feeds(supervisor);
+  AvoidanceFeeds feeds(supervisor, "map");
   const auto find = [&](const std::string& id) {
     for (const core::CircularObstacle& o : supervisor.obstacles(1.0))
       if (o.id == id) return std::optional<core::CircularObstacle>(o);
@@ -303,6 +303,7 @@ TEST(AvoidanceFeeds, ObstaclesNeedTheirMemoryForRAndPeopleGetRFromTheirWidth)
 
   TagEstimateArray estimates;
   estimates.header.stamp = ros::Time(1.0);
+  estimates.header.frame_id = "map";
   TagEstimate chair;
   chair.tag_id = "20000001";
   chair.kind = TagEstimate::KIND_OBSTACLE;
@@ -338,6 +339,7 @@ TEST(AvoidanceFeeds, ObstaclesNeedTheirMemoryForRAndPeopleGetRFromTheirWidth)
 
   DetectedObjectArray people;
   people.header.stamp = ros::Time(1.0);
+  people.header.frame_id = "map";
   DetectedObject narrow, wide;
   narrow.tag_id = "30000001";
   narrow.width_m = 0.3f;  // seen edge-on
@@ -372,4 +374,37 @@ TEST(AvoidanceFeeds, ObstaclesNeedTheirMemoryForRAndPeopleGetRFromTheirWidth)
   }
   EXPECT_FALSE(find("30000001"));
   EXPECT_TRUE(find("30000002"));
+}
+
+TEST(AvoidanceFeeds, LeaveOutWhatComesInAnotherFrameThanTheMapsAndCountIt)
+{
+  ros::Time::init();  // the warning is throttled on ROS time
+  core::NavigatorConfig config;
+  core::AvoidanceSupervisor supervisor(
+      config, {core::CorridorStrip{core::PathPoint{0.0, 0.0}, core::PathPoint{16.0, 0.0}, 1.165}});
+  AvoidanceFeeds feeds(supervisor, "map");
+  DetectedObjectArray people;
+  people.header.stamp = ros::Time(1.0);
+  people.header.frame_id = "odom";  // a person 8 m ahead in odom is not 8 m ahead in the map
+  DetectedObject person;
+  person.tag_id = "30000001";
+  person.width_m = 0.5f;
+  person.stereo_pose = toPoseWithCovariance(mrpt::math::TPose2D(8.0, 0.0, 0.0),
+                                            Eigen::Vector3d(0.0025, 0.0025, 1.0).asDiagonal());
+  people.objects = {person};
+  feeds.onPeople(people);
+  feeds.onObstacles(people);
+  TagEstimateArray estimates;
+  estimates.header = people.header;
+  feeds.onEstimates(estimates);
+  geometry_msgs::PolygonStamped searched;
+  searched.header.frame_id = "";  // no frame at all
+  feeds.onPeopleSearched(searched);
+  EXPECT_EQ(feeds.refused(), 4);
+  EXPECT_TRUE(supervisor.obstacles(1.0).empty());
+
+  people.header.frame_id = "map";
+  feeds.onPeople(people);
+  EXPECT_EQ(feeds.refused(), 4);
+  EXPECT_EQ(supervisor.obstacles(1.0).size(), 1u);
 }

@@ -12,9 +12,11 @@
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
 #include <ros/ros.h>
+#include <std_msgs/Header.h>
 
 #include <map>
 #include <string>
+#include <utility>
 
 namespace rfid_stereo_nav
 {
@@ -22,8 +24,11 @@ namespace rfid_stereo_nav
 class AvoidanceFeeds
 {
  public:
-  /// @p supervisor must outlive this.
-  explicit AvoidanceFeeds(core::AvoidanceSupervisor& supervisor) : supervisor_(supervisor) {}
+  /// @p supervisor must outlive this. Estimates, obstacles, people and searched regions must
+  /// come in @p map_frame (the supervisor's); others are left out, each with a warning.
+  AvoidanceFeeds(core::AvoidanceSupervisor& supervisor, std::string map_frame)
+      : supervisor_(supervisor), map_frame_(std::move(map_frame))
+  {}
 
   /// Subscribes rfid/tag_estimates, rfid/inventory, perception/obstacles, perception/people
   /// and perception/people_searched in @p nh's namespace; the callbacks run on @p nh's queue.
@@ -42,8 +47,16 @@ class AvoidanceFeeds
   /// the frame did not find count a miss (AvoidanceSupervisor::onPeopleSearched).
   void onPeopleSearched(const geometry_msgs::PolygonStamped& msg);
 
+  /// Messages left out for coming in another frame than the map's.
+  int refused() const { return refused_; }
+
  private:
+  /// True when @p header is in map_frame_; otherwise warns (naming @p topic) and counts it.
+  bool inMapFrame(const std_msgs::Header& header, const char* topic);
+
   core::AvoidanceSupervisor& supervisor_;
+  std::string map_frame_;
+  int refused_ = 0;
   std::map<std::string, core::TagDescription> descriptions_;
   ros::Subscriber estimates_sub_, inventory_sub_, obstacles_sub_, people_sub_, searched_sub_;
 };
