@@ -49,6 +49,12 @@ World corridor(bool narrow)
   return w;
 }
 
+/// The most a walker can move in one step: along their way and sideways at once.
+double mostStepM(const GivingWayParams& p, double speed_mps)
+{
+  return std::hypot(speed_mps, p.side_speed_mps) * kDtS + 1e-9;
+}
+
 double gapToRobot(const Point2& walker, const mrpt::math::TPose2D& robot, double person_m)
 {
   return std::hypot(walker.x_m - robot.x, walker.y_m - robot.y) - kRobotRadiusM - person_m;
@@ -62,11 +68,14 @@ TEST(GivingWayWalkers, PassARobotStandingOnTheirLineWithTheGapAndComeBackToTheir
   const GivingWayParams params;
   GivingWayWalkers walkers(world, params);
   const mrpt::math::TPose2D robot(8.0, 0.05, 0.0);
-  double least_gap = 1e9, widest_m = 0.0, far_m = 0.0, y_when_far = 1e9;
+  double least_gap = 1e9, widest_m = 0.0, far_m = 0.0, y_when_far = 1e9, largest_step = 0.0;
+  Point2 last = world.people[0].path.front();
   for (double t = 0.0; t < 30.0; t += kDtS) {
     walkers.step(world, kDtS, robot, kRobotRadiusM);
     ASSERT_TRUE(world.people[0].placed.has_value());
     const Point2 at = world.people[0].placed->at;
+    largest_step = std::max(largest_step, std::hypot(at.x_m - last.x_m, at.y_m - last.y_m));
+    last = at;
     least_gap = std::min(least_gap, gapToRobot(at, robot, params.person_radius_m));
     widest_m = std::max(widest_m, std::abs(at.y_m));
     if (at.x_m > far_m) {
@@ -80,6 +89,7 @@ TEST(GivingWayWalkers, PassARobotStandingOnTheirLineWithTheGapAndComeBackToTheir
   EXPECT_GT(far_m, 17.5) << "they went on past the robot to the end of their walk";
   EXPECT_LT(std::abs(y_when_far), 0.05) << "back on their line";
   EXPECT_EQ(walkers.turnbacks(), 0);
+  EXPECT_LE(largest_step, mostStepM(params, 0.6));
 }
 
 TEST(GivingWayWalkers, StopShortOfARobotInANarrowPassageThenMakeRoomWhereItIsWide)
@@ -88,7 +98,8 @@ TEST(GivingWayWalkers, StopShortOfARobotInANarrowPassageThenMakeRoomWhereItIsWid
   const GivingWayParams params;
   GivingWayWalkers walkers(world, params);
   mrpt::math::TPose2D robot(10.0, 0.0, M_PI);
-  double least_gap = 1e9, far_m = 0.0, stood_at_x = 0.0, stood_at_y = 0.0;
+  double least_gap = 1e9, far_m = 0.0, stood_at_x = 0.0, stood_at_y = 0.0, largest_step = 0.0;
+  Point2 last = world.people[0].path.front();
   for (double t = 0.0; t < 60.0; t += kDtS) {
     // The robot stands in the passage for 20 s, then drives out of it towards x 2.
     if (t > 20.0) robot.x = std::max(2.0, robot.x - 0.4 * kDtS);
@@ -98,6 +109,8 @@ TEST(GivingWayWalkers, StopShortOfARobotInANarrowPassageThenMakeRoomWhereItIsWid
     }
     walkers.step(world, kDtS, robot, kRobotRadiusM);
     const Point2 at = world.people[0].placed->at;
+    largest_step = std::max(largest_step, std::hypot(at.x_m - last.x_m, at.y_m - last.y_m));
+    last = at;
     least_gap = std::min(least_gap, gapToRobot(at, robot, params.person_radius_m));
     far_m = std::max(far_m, at.x_m);
     for (const WorldWall& w : world.walls) {
@@ -117,6 +130,32 @@ TEST(GivingWayWalkers, StopShortOfARobotInANarrowPassageThenMakeRoomWhereItIsWid
   EXPECT_LT(stood_at_x, 8.0);
   EXPECT_GE(std::abs(stood_at_y), kRobotRadiusM + params.person_radius_m);
   EXPECT_GT(far_m, 15.0) << "once it had passed they went on through the passage";
+  EXPECT_LE(largest_step, mostStepM(params, 0.6));
+}
+
+TEST(GivingWayWalkers, TurnBackAtTheEndOfTheirWalkWithoutJumpingToTheOtherSide)
+{
+  // The robot stands just short of the walk's end: the walker reaches the end stepped aside
+  // from it, and turns back there.
+  World world = corridor(false);
+  const GivingWayParams params;
+  GivingWayWalkers walkers(world, params);
+  const mrpt::math::TPose2D robot(17.6, 0.0, 0.0);
+  Point2 last = world.people[0].path.front();
+  double largest_step = 0.0, least_gap = 1e9, widest_at_end = 0.0;
+  for (double t = 0.0; t < 45.0; t += kDtS) {
+    walkers.step(world, kDtS, robot, kRobotRadiusM);
+    const Point2 at = world.people[0].placed->at;
+    largest_step = std::max(largest_step, std::hypot(at.x_m - last.x_m, at.y_m - last.y_m));
+    least_gap = std::min(least_gap, gapToRobot(at, robot, params.person_radius_m));
+    if (at.x_m > 17.0) widest_at_end = std::max(widest_at_end, std::abs(at.y_m));
+    last = at;
+  }
+  EXPECT_GT(widest_at_end, kRobotRadiusM + params.person_radius_m)
+      << "they were aside of the robot as they turned";
+  EXPECT_LE(largest_step, mostStepM(params, 0.6)) << "they jumped";
+  EXPECT_GE(least_gap, params.squeeze_gap_m - 0.01);
+  EXPECT_LT(last.x_m, 10.0) << "they walked back";
 }
 
 TEST(GivingWayWalkers, LeaveStandingPeopleWhereTheyAreAndRefuseBadParameters)

@@ -30,6 +30,18 @@ Point2 onWay(const WorldPerson& s, double script_s, double offset_m)
   return Point2{q.x_m - std::sin(h) * offset_m, q.y_m + std::cos(h) * offset_m};
 }
 
+/// The offset at @p to_s along @p s's way of whoever stands @p offset_m to the left of it at
+/// @p from_s: the same where the way runs straight on; where it turns (at a corner, or at its
+/// end, where they turn back) their place across it is kept, so that they do not jump to the
+/// way's other side.
+double carriedOffset(const WorldPerson& s, double from_s, double offset_m, double to_s)
+{
+  const Point2 at = onWay(s, from_s, offset_m);
+  const Point2 line = personPosition(s, to_s);
+  const double h = personHeading(s, to_s);
+  return -(at.x_m - line.x_m) * std::sin(h) + (at.y_m - line.y_m) * std::cos(h);
+}
+
 double stepTowards(double from, double to, double max_step)
 {
   return from + std::clamp(to - from, -max_step, max_step);
@@ -108,8 +120,8 @@ void GivingWayWalkers::stepWalker(Walker& w, double dt_s, const mrpt::math::TPos
   };
   const double gap_now = gap(onWay(s, w.script_s, w.offset_m));
 
-  // The offset that passes the robot with @p gap_m, on the side nearer the walker's, clear of
-  // walls and furniture here and (with @p beside_robot) where the robot stands.
+  // The offset that passes the robot with @p gap_m on the side that needs the shorter step,
+  // clear of walls and furniture here and (with @p beside_robot) beside the robot.
   auto passing = [&](double gap_m, bool beside_robot) -> std::optional<double> {
     std::optional<double> best;
     for (const double c : {left + contact + gap_m, left - contact - gap_m}) {
@@ -131,14 +143,22 @@ void GivingWayWalkers::stepWalker(Walker& w, double dt_s, const mrpt::math::TPos
     return std::nullopt;
   };
   const double side_step = p_.side_speed_mps * dt_s;
-  // A move is taken when it keeps clear of walls and furniture, and keeps @p least_gap_m to
-  // the robot or goes no nearer to it.
-  // (A path that runs closer to a wall than wall_gap_m is walked, but not made closer.)
   const double room_now = room(onWay(s, w.script_s, w.offset_m), radius);
+  // A move is taken when it keeps clear of walls and furniture (a path that runs closer to
+  // them than wall_gap_m is walked, but not made closer), and keeps @p least_gap_m to the robot
+  // or goes no nearer to it.
   auto moves = [&](double script_s, double offset_m, double least_gap_m) {
     const Point2 q = onWay(s, script_s, offset_m);
     const double g = gap(q), r = room(q, radius);
     return (r >= p_.wall_gap_m || r >= room_now) && (g >= least_gap_m || g >= gap_now);
+  };
+  // Walks to @p to_s along the way if moves() allows it there; true when they did.
+  auto walkOn = [&](double to_s, double least_gap_m) {
+    const double offset = carriedOffset(s, w.script_s, w.offset_m, to_s);
+    if (!moves(to_s, offset, least_gap_m)) return false;
+    w.script_s = to_s;
+    w.offset_m = offset;
+    return true;
   };
   const double period = periodS(s);
   const double forward = std::fmod(w.script_s + dt_s, period);
@@ -152,7 +172,7 @@ void GivingWayWalkers::stepWalker(Walker& w, double dt_s, const mrpt::math::TPos
     if ((!heeds || std::abs(left - back_to_line) >= band) &&
         moves(w.script_s, back_to_line, p_.pass_gap_m))
       w.offset_m = back_to_line;
-    if (moves(forward, w.offset_m, p_.squeeze_gap_m)) w.script_s = forward;
+    walkOn(forward, p_.squeeze_gap_m);
     w.stopped = false;
     return;
   }
@@ -166,8 +186,7 @@ void GivingWayWalkers::stepWalker(Walker& w, double dt_s, const mrpt::math::TPos
       w.aside_m = *c;
       w.waited_s = 0.0;
     } else {
-      const double back = std::fmod(w.script_s - dt_s + period, period);
-      if (moves(back, w.offset_m, p_.squeeze_gap_m)) w.script_s = back;
+      walkOn(std::fmod(w.script_s - dt_s + period, period), p_.squeeze_gap_m);
       return;
     }
   }
@@ -188,9 +207,7 @@ void GivingWayWalkers::stepWalker(Walker& w, double dt_s, const mrpt::math::TPos
     const double to = stepTowards(w.offset_m, *target, side_step);
     if (moves(w.script_s, to, p_.squeeze_gap_m)) w.offset_m = to;
   }
-  const double least = target ? gap_kept : p_.wait_gap_m;
-  if (moves(forward, w.offset_m, least)) {
-    w.script_s = forward;
+  if (walkOn(forward, target ? gap_kept : p_.wait_gap_m)) {
     w.waited_s = 0.0;
     w.stopped = false;
     return;
