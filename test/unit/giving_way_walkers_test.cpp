@@ -2,6 +2,7 @@
 // there is no room, go back to where there is, and never walk into it.
 #include "rfid_stereo_nav/core/sim/giving_way_walkers.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/sim/clearance.h"
 
 #include <gtest/gtest.h>
 
@@ -114,12 +115,7 @@ TEST(GivingWayWalkers, StopShortOfARobotInANarrowPassageThenMakeRoomWhereItIsWid
     least_gap = std::min(least_gap, gapToRobot(at, robot, params.person_radius_m));
     far_m = std::max(far_m, at.x_m);
     for (const WorldWall& w : world.walls) {
-      const double dx = w.to.x_m - w.from.x_m, dy = w.to.y_m - w.from.y_m;
-      const double f = std::clamp(
-          ((at.x_m - w.from.x_m) * dx + (at.y_m - w.from.y_m) * dy) / (dx * dx + dy * dy), 0.0,
-          1.0);
-      ASSERT_GE(std::hypot(at.x_m - w.from.x_m - f * dx, at.y_m - w.from.y_m - f * dy),
-                params.person_radius_m)
+      ASSERT_GE(pointSegmentDistance(at, w.from, w.to), params.person_radius_m)
           << "the walker went into a wall at t " << t;
     }
   }
