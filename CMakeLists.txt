@@ -367,6 +367,7 @@ if(CATKIN_ENABLE_TESTING)
 
   catkin_add_gtest(ros_conversions_test test/unit/ros_conversions_test.cpp)
   target_link_libraries(ros_conversions_test rfid_stereo_nav_ros ${GTEST_MAIN_LIBRARIES})
+  target_compile_definitions(ros_conversions_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   rsn_strict(ros_conversions_test)
 
   add_rostest(test/ros/tag_localizer_bag.test)

@@ -14,6 +14,9 @@ max_obstacle_area_m2: 2.0   # obstacles with a larger 90% credible region are no
 max_obstacle_error_m: 1.0   # ... nor those with a larger r_err (a long, thin posterior) [m]
 frame: map
 base_frame: base_link
+# The RFID antennas' TF frames by their index in rfid/inventory, as tag_localizer.yaml's
+# antennas: a walker the robot lost whose tag one of them reads is looked for on its side.
+antenna_frames: [rfid_antenna_left, rfid_antenna_right]
 
 route:                      # following the route through the nodes (pure pursuit)
   speed_mps: 0.4            # cruising speed [m/s]

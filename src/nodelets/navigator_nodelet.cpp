@@ -5,7 +5,8 @@
 // exists and gives up after a while (core::AvoidanceExecutor).
 //
 // Subscribes: rfid/tag_estimates (rfid_stereo_nav/TagEstimateArray: obstacle posteriors),
-//             rfid/inventory (tag memory: r of each obstacle), perception/obstacles and
+//             rfid/inventory (tag memory: r of each obstacle; person tags' reads: a walker
+//             lost is looked for on the reading antenna's side), perception/obstacles and
 //             perception/people (rfid_stereo_nav/DetectedObjectArray, stereo),
 //             near_field/range (sensor_msgs/Range in ~base_frame: the nearest thing ahead; no
 //             forward motion within navigator.yaml's near_field.stop_gap_m of it, nor without
@@ -19,7 +20,8 @@
 //             navigation/graph (visualization_msgs/MarkerArray, latched: nodes, edges, the
 //             route's edges in green), navigation/obstacles (MarkerArray: the avoidance
 //             circles R, people where predicted)
-// Reads TF:   ~frame -> ~base_frame (default map -> base_link)
+// Reads TF:   ~frame -> ~base_frame (default map -> base_link), ~base_frame -> each of
+//             navigator.yaml's antenna_frames (the antennas' boresights)
 // Parameters: ~map_file (maps/*.topo.yaml, required), ~config_file (launch/config/
 //             navigator.yaml's format, required: rates, frames, route following)
 
@@ -48,6 +50,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -81,7 +84,8 @@ class NavigatorNodelet : public nodelet::Nodelet
     executor_ = std::make_unique<core::AvoidanceExecutor>(config_.max_blocked_s,
                                                           config_.route.tracker.max_angular_radps,
                                                           config_.yield.reverse_speed_mps);
-    feeds_ = std::make_unique<AvoidanceFeeds>(*supervisor_, config_.frame);
+    feeds_ = std::make_unique<AvoidanceFeeds>(
+        *supervisor_, config_.frame, [this](int antenna) { return antennaBearing(antenna); });
     feeds_->subscribe(nh);
     near_field_sub_ = nh.subscribe("near_field/range", 5, &NavigatorNodelet::onNearField, this);
     obstacle_markers_pub_ =
@@ -99,6 +103,26 @@ class NavigatorNodelet : public nodelet::Nodelet
     timer_ = nh.createTimer(ros::Duration(1.0 / config_.rate_hz), &NavigatorNodelet::onTimer, this);
     plan_timer_ = nh.createTimer(ros::Duration(1.0 / config_.planning_rate_hz),
                                  &NavigatorNodelet::onPlanTimer, this);
+  }
+
+  /// The boresight of antenna @p antenna from base_link's x axis [rad], from TF once (the
+  /// antennas are bolted on), if its frame is configured and its transform known.
+  std::optional<double> antennaBearing(int antenna)
+  {
+    if (antenna < 0 || static_cast<std::size_t>(antenna) >= config_.antenna_frames.size())
+      return std::nullopt;
+    const auto known = antenna_bearings_.find(antenna);
+    if (known != antenna_bearings_.end()) return known->second;
+    mrpt::math::TPose2D mount;
+    const std::string why = lookupPlanarPose(
+        buffer_, config_.base_frame, config_.antenna_frames[static_cast<std::size_t>(antenna)],
+        ros::Time(0), 0.0, mount);
+    if (!why.empty()) {
+      NODELET_WARN_THROTTLE(5.0, "antenna %d: %s", antenna, why.c_str());
+      return std::nullopt;
+    }
+    antenna_bearings_[antenna] = mount.phi;
+    return mount.phi;
   }
 
   // All callbacks run on this nodelet's single-threaded queue (getNodeHandle()): no locks.
@@ -265,6 +289,7 @@ class NavigatorNodelet : public nodelet::Nodelet
   std::unique_ptr<core::RouteNavigator> navigator_;
   std::unique_ptr<core::AvoidanceSupervisor> supervisor_;
   std::unique_ptr<AvoidanceFeeds> feeds_;
+  std::map<int, double> antenna_bearings_;  // base_link [rad], looked up once each
   ros::Subscriber near_field_sub_;
   std::unique_ptr<core::NearFieldGate> near_field_;
   ros::Publisher obstacle_markers_pub_;

@@ -34,6 +34,21 @@ bool AvoidanceFeeds::inMapFrame(const std_msgs::Header& header, const char* topi
 void AvoidanceFeeds::onInventory(const RfidInventory& msg)
 {
   for (const auto& [id, d] : describedTags(msg)) descriptions_[id] = d;
+  for (const RfidReading& r : msg.readings) {
+    const auto d = descriptions_.find(r.tag_id);
+    if (d == descriptions_.end() || d->second.kind != core::TagKind::kPerson) continue;
+    const std::optional<double> bearing =
+        antenna_bearing_ ? antenna_bearing_(r.antenna) : std::nullopt;
+    if (!bearing) {
+      ++unplaced_reads_;
+      ROS_WARN_THROTTLE(5.0,
+                        "person tag %s read by antenna %d, whose bearing is not known (navigator "
+                        "antenna_frames, TF): left out (%d so far)",
+                        r.tag_id.c_str(), static_cast<int>(r.antenna), unplaced_reads_);
+      continue;
+    }
+    supervisor_.onPersonTagRead(r.tag_id, *bearing, msg.header.stamp.toSec());
+  }
 }
 
 void AvoidanceFeeds::onEstimates(const TagEstimateArray& msg)

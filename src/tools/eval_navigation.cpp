@@ -208,7 +208,7 @@ int main(int argc, char** argv)
   params.near_field_config_file = root + "/launch/config/near_field.yaml";
 
   int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0, yields = 0;
-  int tracks_dropped = 0, walker_stops = 0, walker_turnbacks = 0;
+  int tracks_dropped = 0, person_looks = 0, walker_stops = 0, walker_turnbacks = 0;
   bool walkers_gave_way = false;
   double min_clearance = 1e9, min_wall = 1e9, near_field_stop_s = 0.0;
   std::vector<double> times, clearances;
@@ -231,6 +231,7 @@ int main(int argc, char** argv)
     stops += r.stops;
     yields += r.yields;
     tracks_dropped += r.tracks_dropped_unseen;
+    person_looks += r.person_looks;
     walkers_gave_way = r.walkers_gave_way;
     walker_stops += r.walker_stops;
     walker_turnbacks += r.walker_turnbacks;
@@ -296,6 +297,7 @@ int main(int argc, char** argv)
   j.add("stops", stops);
   j.add("yields", yields);
   j.add("tracks_dropped_unseen", tracks_dropped);
+  j.add("person_looks", person_looks);
   j.add("near_field_stop_s", near_field_stop_s);
   j.add("walker_stops", walker_stops);
   j.add("walker_turnbacks", walker_turnbacks);

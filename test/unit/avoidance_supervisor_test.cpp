@@ -438,3 +438,69 @@ TEST(AvoidanceSupervisor, FacingABranchsWallItTurnsOnTheSpotToLeave)
   EXPECT_NE(then.action, AvoidanceDecision::kStop)
       << "turned to " << *d.face_yaw_rad << " rad: " << then.why;
 }
+
+TEST(AvoidanceSupervisor, LooksToTheSideWhoseAntennaReadsAPersonItLostThenGoesOn)
+{
+  // The evaluation's seed 17: the visitor had turned back while unseen and stood for the
+  // robot 49 deg to its right, where the right antenna read their tag and the camera did not
+  // look; the robot drove on into them.
+  Fixture f;
+  AvoidanceSupervisor& s = *f.supervisor;
+  const auto lookingFor = [](const AvoidanceDecision& d, const std::string& tag) {
+    return d.why.find("looking for the person of tag '" + tag + "'") != std::string::npos;
+  };
+  EXPECT_TRUE(s.onPersonSeen("visitor", at(6.0, -0.85, 0.05), 0.25, 0.0));
+  // Someone never seen: their tag may be read through a wall; and the visitor was just seen.
+  s.onPersonTagRead("stranger", M_PI / 4, 0.5);
+  s.onPersonTagRead("visitor", -M_PI / 4, 0.5);
+  const AvoidanceDecision fresh = s.decide(f.navigator, f.start, 0.5);
+  EXPECT_FALSE(lookingFor(fresh, "stranger")) << fresh.why;
+  EXPECT_FALSE(lookingFor(fresh, "visitor")) << fresh.why;
+  // Unseen for more than kPersonSeenFreshS, read on the right: stop and look there.
+  const double lost = AvoidanceSupervisor::kPersonSeenFreshS + 0.5;
+  s.onPersonTagRead("visitor", -M_PI / 4, lost);
+  const AvoidanceDecision d = s.decide(f.navigator, f.start, lost);
+  ASSERT_EQ(d.action, AvoidanceDecision::kStop) << d.why;
+  ASSERT_TRUE(d.face_yaw_rad);
+  EXPECT_NEAR(*d.face_yaw_rad, -M_PI / 4, 1e-9) << "the right antenna's side";
+  EXPECT_TRUE(lookingFor(d, "visitor")) << d.why;
+  EXPECT_NE(d.why.find("right"), std::string::npos) << d.why;
+  EXPECT_EQ(s.personLooks(), 1);
+  // Turning does not turn the look with it: the side is the one the read came from.
+  const TPose2D turning{1.0, 0.0, -0.5};
+  s.onPersonTagRead("visitor", -M_PI / 4, lost + 0.5);
+  const AvoidanceDecision on = s.decide(f.navigator, turning, lost + 0.5);
+  EXPECT_TRUE(lookingFor(on, "visitor")) << on.why;
+  ASSERT_TRUE(on.face_yaw_rad);
+  EXPECT_NEAR(*on.face_yaw_rad, -M_PI / 4, 1e-9);
+  // Seen: the look ends.
+  EXPECT_TRUE(s.onPersonSeen("visitor", at(2.2, -0.8, 0.05), 0.25, lost + 0.7));
+  s.onPersonTagRead("visitor", -M_PI / 4, lost + 0.9);
+  EXPECT_FALSE(lookingFor(s.decide(f.navigator, turning, lost + 0.9), "visitor"));
+  // Lost again within kPersonLookS + kPersonLookCooldownS of the look's start: on.
+  const double again =
+      lost + AvoidanceSupervisor::kPersonLookS + AvoidanceSupervisor::kPersonLookCooldownS;
+  EXPECT_TRUE(s.onPersonSeen("visitor", at(2.2, -0.8, 0.05), 0.25, again - 2.0));
+  s.onPersonTagRead("visitor", -M_PI / 4, again - 0.5);
+  EXPECT_FALSE(lookingFor(s.decide(f.navigator, f.start, again - 0.5), "visitor"));
+  EXPECT_EQ(s.personLooks(), 1);
+  // After it, a read by both antennas in one cycle: looked for ahead.
+  s.onPersonTagRead("visitor", M_PI / 4, again + 0.5);
+  s.onPersonTagRead("visitor", -M_PI / 4, again + 0.5);
+  const AvoidanceDecision ahead = s.decide(f.navigator, f.start, again + 0.5);
+  EXPECT_TRUE(lookingFor(ahead, "visitor")) << ahead.why;
+  ASSERT_TRUE(ahead.face_yaw_rad);
+  EXPECT_NEAR(*ahead.face_yaw_rad, 0.0, 1e-9);
+  EXPECT_EQ(s.personLooks(), 2);
+  // A read older than kPersonReadFreshS says nothing of where they are now.
+  const double stale = again + 0.5 + AvoidanceSupervisor::kPersonReadFreshS + 0.1;
+  EXPECT_FALSE(lookingFor(s.decide(f.navigator, f.start, stale), "visitor"));
+  // Once the cooldown is over, someone last seen longer than kPersonLookMemoryS ago is not
+  // looked for either.
+  const double forgotten =
+      again + 0.5 + AvoidanceSupervisor::kPersonLookS + AvoidanceSupervisor::kPersonLookCooldownS;
+  ASSERT_GT(forgotten - (again - 2.0), AvoidanceSupervisor::kPersonLookMemoryS);
+  s.onPersonTagRead("visitor", -M_PI / 4, forgotten + 0.1);
+  EXPECT_FALSE(lookingFor(s.decide(f.navigator, f.start, forgotten + 0.1), "visitor"));
+  EXPECT_EQ(s.personLooks(), 2);
+}

@@ -90,6 +90,14 @@ TEST(ConfigFiles, EveryShippedConfigLoads)
       const SimulatorConfig sim =
           loadSimulatorConfig(std::string(RSN_SOURCE_DIR) + "/launch/config/simulator.yaml");
       EXPECT_DOUBLE_EQ(c.planner.robot_radius_m, sim.robot.robot_radius_m) << f;
+      // A person tag read is looked for on the side of the antenna the tracker knows it by.
+      const TagLocalizerConfig tags =
+          loadTagLocalizerConfig(std::string(RSN_SOURCE_DIR) + "/launch/config/tag_localizer.yaml");
+      ASSERT_EQ(c.antenna_frames.size(), tags.antennas.size()) << f;
+      for (const AntennaConfig& a : tags.antennas) {
+        ASSERT_LT(static_cast<std::size_t>(a.id), c.antenna_frames.size()) << f;
+        EXPECT_EQ(c.antenna_frames[static_cast<std::size_t>(a.id)], a.frame) << f;
+      }
     } else if (name == "landmark_localizer.yaml") {
       LandmarkLocalizerConfig c;
       ASSERT_NO_THROW(c = loadLandmarkLocalizerConfig(f)) << f;

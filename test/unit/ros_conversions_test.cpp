@@ -408,3 +408,56 @@ TEST(AvoidanceFeeds, LeaveOutWhatComesInAnotherFrameThanTheMapsAndCountIt)
   EXPECT_EQ(feeds.refused(), 4);
   EXPECT_EQ(supervisor.obstacles(1.0).size(), 1u);
 }
+
+TEST(AvoidanceFeeds, APersonTagsReadIsLookedForOnTheReadingAntennasSide)
+{
+  ros::Time::init();  // the warning is throttled on ROS time
+  core::RouteNavigator navigator(
+      core::loadTopologicalMap(std::string(RSN_SOURCE_DIR) + "/maps/corridor.topo.yaml"),
+      core::RouteNavigatorParams{});
+  const mrpt::math::TPose2D start(1.0, 0.0, 0.0);
+  std::string why;
+  ASSERT_EQ(navigator.start("F", start, &why), core::RouteStatus::kOk) << why;
+  core::NavigatorConfig config;
+  core::AvoidanceSupervisor supervisor(config, core::stripsOf(navigator.map()));
+  // Antenna 0 looks 45 deg left, 1 45 deg right; 2 has no frame.
+  AvoidanceFeeds feeds(supervisor, "map", [](int antenna) -> std::optional<double> {
+    if (antenna == 0) return M_PI / 4;
+    if (antenna == 1) return -M_PI / 4;
+    return std::nullopt;
+  });
+  DetectedObjectArray people;
+  people.header.stamp = ros::Time(1.0);
+  people.header.frame_id = "map";
+  DetectedObject visitor;
+  visitor.tag_id = "30000001";
+  visitor.width_m = 0.5f;
+  visitor.stereo_pose = toPoseWithCovariance(mrpt::math::TPose2D(6.0, -0.85, 0.0),
+                                             Eigen::Vector3d(0.0025, 0.0025, 1.0).asDiagonal());
+  people.objects = {visitor};
+  feeds.onPeople(people);
+
+  core::TagDescription described;
+  described.kind = core::TagKind::kPerson;
+  const auto bytes = core::encodeTagMemory(described);
+  RfidInventory inventory;
+  inventory.header.stamp = ros::Time(3.0);
+  RfidReading reading;
+  reading.tag_id = "30000001";
+  reading.antenna = 1;
+  reading.memory.assign(bytes.begin(), bytes.end());
+  inventory.readings = {reading};
+  feeds.onInventory(inventory);
+  const core::AvoidanceDecision d = supervisor.decide(navigator, start, 3.0);
+  ASSERT_EQ(d.action, core::AvoidanceDecision::kStop) << d.why;
+  ASSERT_TRUE(d.face_yaw_rad) << d.why;
+  EXPECT_NEAR(*d.face_yaw_rad, -M_PI / 4, 1e-9) << d.why;
+  EXPECT_EQ(feeds.unplacedReads(), 0);
+
+  // Read by an antenna without a bearing (the memory came in the cycle before): left out.
+  reading.antenna = 2;
+  reading.memory.clear();
+  inventory.readings = {reading};
+  feeds.onInventory(inventory);
+  EXPECT_EQ(feeds.unplacedReads(), 1);
+}

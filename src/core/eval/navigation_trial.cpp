@@ -155,6 +155,7 @@ class Trial
     }
     result_.time_s = t;
     result_.tracks_dropped_unseen = supervisor_->tracksDroppedUnseen();
+    result_.person_looks = supervisor_->personLooks();
     result_.walkers_gave_way = walkers_.has_value();
     if (walkers_) {
       result_.walker_stops = walkers_->stops();
@@ -214,7 +215,11 @@ class Trial
         if (m != memories_.end()) r.memory = m->second;
         cycle.reads.push_back(r);
         const auto d = descriptions_.find(s.tag_id);
-        if (d != descriptions_.end()) localizer_.onTagRead(s.tag_id, d->second, t);
+        if (d != descriptions_.end()) {
+          localizer_.onTagRead(s.tag_id, d->second, t);
+          if (d->second.kind == TagKind::kPerson)
+            supervisor_->onPersonTagRead(s.tag_id, a.pose.phi, t);
+        }
       }
     }
     tracker_.process(cycle);

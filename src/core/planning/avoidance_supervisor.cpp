@@ -103,6 +103,8 @@ bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const Position
   // there is something else.
   if (wallClearance(e.x_m, e.y_m, strips_) < kMinPersonWallClearanceM) return false;
   const std::string id = trackFor(tag_id, e, time_s);
+  double& seen_s = person_seen_s_[tag_id];
+  seen_s = std::max(seen_s, time_s);
   Known k{CircularObstacle{id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0},
           time_s,
           true,
@@ -169,6 +171,45 @@ int AvoidanceSupervisor::onPeopleSearched(const std::vector<PathPoint>& searched
   }
   dropped_unseen_ += dropped;
   return dropped;
+}
+
+void AvoidanceSupervisor::onPersonTagRead(const std::string& tag_id, double bearing_rad,
+                                          double time_s)
+{
+  PersonRead& r = person_reads_[tag_id];
+  // Both antennas in one cycle: the person is ahead, between their boresights.
+  r.bearing_rad =
+      std::abs(r.time_s - time_s) < 1e-6 ? 0.5 * (r.bearing_rad + bearing_rad) : bearing_rad;
+  r.time_s = time_s;
+}
+
+std::optional<AvoidanceDecision> AvoidanceSupervisor::lookForUnseenPerson(
+    const mrpt::math::TPose2D& pose, double time_s)
+{
+  for (const auto& [tag_id, read] : person_reads_) {
+    if (time_s - read.time_s > kPersonReadFreshS) continue;
+    const auto seen = person_seen_s_.find(tag_id);
+    // Not seen lately: nobody the robot lost, and perhaps someone beyond a wall.
+    if (seen == person_seen_s_.end() || time_s - seen->second > kPersonLookMemoryS) continue;
+    if (time_s - seen->second <= kPersonSeenFreshS) continue;
+    auto look = person_looks_by_tag_.find(tag_id);
+    if (look == person_looks_by_tag_.end() ||
+        time_s - look->second.began_s > kPersonLookS + kPersonLookCooldownS) {
+      const PersonLook began{time_s, std::remainder(pose.phi + read.bearing_rad, 2.0 * M_PI),
+                             read.bearing_rad};
+      look = person_looks_by_tag_.insert_or_assign(tag_id, began).first;
+      ++person_looks_;
+    }
+    if (time_s - look->second.began_s > kPersonLookS) continue;
+    AvoidanceDecision d;
+    d.action = AvoidanceDecision::kStop;
+    d.face_yaw_rad = look->second.yaw_rad;
+    const double b = look->second.bearing_rad;
+    const char* side = b > 0.1 ? "left" : b < -0.1 ? "right" : "ahead";
+    d.why = "looking for the person of tag '" + tag_id + "', read on the " + side + " but not seen";
+    return d;
+  }
+  return std::nullopt;
 }
 
 std::string AvoidanceSupervisor::trackFor(const std::string& tag_id, const PositionEstimate& e,
@@ -241,6 +282,11 @@ AvoidanceDecision AvoidanceSupervisor::decide(const RouteNavigator& navigator,
 {
   AvoidanceDecision d;
   const std::vector<CircularObstacle> obs = obstacles(time_s);
+  // Someone near whom the robot does not know is looked for before it drives on; the way to
+  // a yield spot is for a walker it knows, and goes on.
+  if (yield_path_.empty()) {
+    if (std::optional<AvoidanceDecision> look = lookForUnseenPerson(pose, time_s)) return *look;
+  }
   // A detour is kept while it is clear; the way to a yield spot is not a route to keep.
   if (navigator.onDetour() && yield_path_.empty()) {
     std::vector<mrpt::math::TPose2D> ahead{pose};

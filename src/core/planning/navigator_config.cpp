@@ -24,6 +24,8 @@ void NavigatorConfig::validate() const
   if (!(max_obstacle_area_m2 > 0.0)) bad("max_obstacle_area_m2 must be > 0");
   if (!(max_obstacle_error_m > 0.0)) bad("max_obstacle_error_m must be > 0");
   if (frame.empty() || base_frame.empty()) bad("frame and base_frame must not be empty");
+  for (const std::string& a : antenna_frames)
+    if (a.empty()) bad("antenna_frames must not hold an empty frame");
 }
 
 NavigatorConfig loadNavigatorConfig(const std::string& path)
@@ -42,6 +44,7 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
   y.get("max_blocked_s", c.max_blocked_s);
   y.get("frame", c.frame);
   y.get("base_frame", c.base_frame);
+  y.get("antenna_frames", c.antenna_frames);
   if (y.has("route")) {
     const YamlParams r = y.child("route");
     WaypointTrackerParams& t = c.route.tracker;

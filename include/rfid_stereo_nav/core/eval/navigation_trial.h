@@ -138,6 +138,9 @@ struct NavigationTrialResult
   /// Walkers' tracks dropped because the camera looked where they were predicted and did not
   /// find them (AvoidanceSupervisor::onPeopleSearched).
   int tracks_dropped_unseen = 0;
+  /// Times it stopped to look for a person whose tag was read but who was not seen
+  /// (AvoidanceSupervisor::onPersonTagRead).
+  int person_looks = 0;
   /// The walkers gave way to the robot (core/sim/giving_way_walkers.h); false: blind walkers.
   bool walkers_gave_way = false;
   int walker_stops = 0;      ///< times a giving-way walker stopped for the robot

@@ -98,6 +98,26 @@ class AvoidanceSupervisor
    * were dropped.
    */
   int onPeopleSearched(const std::vector<PathPoint>& searched, double time_s);
+  /**
+   * A person tag read at @p time_s by an antenna whose boresight points @p bearing_rad from
+   * the robot's heading (base_link, counter-clockwise). While the tag is read and its person,
+   * seen within kPersonLookMemoryS, was not seen for kPersonSeenFreshS, someone the robot
+   * knew is near and lost: decide() stops and turns the camera to that antenna's side for
+   * kPersonLookS (a walker who stood aside for the robot, or turned back while unseen, stands
+   * where the side antennas read and the 43 deg view does not reach), then goes on for
+   * kPersonLookCooldownS before it looks for them again. A person not seen lately is not
+   * looked for: their tag may be read through a wall, from another corridor.
+   */
+  void onPersonTagRead(const std::string& tag_id, double bearing_rad, double time_s);
+  static constexpr double kPersonReadFreshS = 1.0;    ///< a read this recent says "near" [s]
+  static constexpr double kPersonSeenFreshS = 1.0;    ///< five frames of the 5 Hz camera [s]
+  static constexpr double kPersonLookMemoryS = 10.0;  ///< a person seen this lately is known [s]
+  /// A look: the turn (up to 45 deg at 1 rad/s) and five frames [s].
+  static constexpr double kPersonLookS = 2.0;
+  static constexpr double kPersonLookCooldownS = 8.0;  ///< after a look, before the next [s]
+  /// Looks for people whose tag was read but who were not seen, since construction.
+  int personLooks() const { return person_looks_; }
+
   /// Frames in a row that must miss a predicted walker before their track goes (0.6 s of the
   /// 5 Hz camera: the detector finds 94 % of people it looks at, eval perception).
   static constexpr int kMissesToDrop = 3;
@@ -180,6 +200,10 @@ class AvoidanceSupervisor
   /// elsewhere (the probes), the camera would never see it.
   const CircularObstacle* toLookAt(const mrpt::math::TPose2D& pose,
                                    const std::vector<CircularObstacle>& obstacles, double time_s);
+  /// A person whose tag was read lately and who was not seen lately, to look for now: the
+  /// decision (a stop facing the antenna's side), if any.
+  std::optional<AvoidanceDecision> lookForUnseenPerson(const mrpt::math::TPose2D& pose,
+                                                       double time_s);
   /// Turns on the spot to try when no route passes from the robot's heading [rad].
   static constexpr double kTurnProbesRad[] = {M_PI / 4, -M_PI / 4, M_PI / 2, -M_PI / 2};
 
@@ -191,6 +215,21 @@ class AvoidanceSupervisor
   double error_fraction_ = 1.0;                  // of r_err the current detour keeps clear of
   double yield_fraction_ = 1.0;  // of r_err the way to the yield spot keeps clear of
   int dropped_unseen_ = 0;
+  struct PersonRead
+  {
+    double time_s = 0.0;
+    double bearing_rad = 0.0;  // base_link
+  };
+  std::map<std::string, PersonRead> person_reads_;
+  struct PersonLook
+  {
+    double began_s = 0.0;
+    double yaw_rad = 0.0;      // map frame
+    double bearing_rad = 0.0;  // base_link, of the read that began it
+  };
+  std::map<std::string, double> person_seen_s_;  // a person tag's last sighting [s]
+  std::map<std::string, PersonLook> person_looks_by_tag_;
+  int person_looks_ = 0;
 };
 
 /// @p obstacles with the standing ones' r_err scaled by @p fraction (walkers keep theirs).

@@ -9,6 +9,7 @@
 #include "rfid_stereo_nav/core/planning/yield_planner.h"
 
 #include <string>
+#include <vector>
 
 namespace rfid_stereo_nav::core
 {
@@ -52,6 +53,10 @@ struct NavigatorConfig
   double max_blocked_s = 30.0;
   std::string frame = "map";
   std::string base_frame = "base_link";
+  /// The TF frames of the RFID reader's antennas (x along the boresight), by their index in
+  /// RfidInventory, as tag_localizer.yaml's antennas: a person tag read by one of them while
+  /// its person is lost is looked for on that side (AvoidanceSupervisor::onPersonTagRead).
+  std::vector<std::string> antenna_frames = {"rfid_antenna_left", "rfid_antenna_right"};
 
   /// Throws ConfigError naming the bad field.
   void validate() const;
