@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <random>
 
@@ -503,4 +504,23 @@ TEST(AvoidanceSupervisor, LooksToTheSideWhoseAntennaReadsAPersonItLostThenGoesOn
   s.onPersonTagRead("visitor", -M_PI / 4, forgotten + 0.1);
   EXPECT_FALSE(lookingFor(s.decide(f.navigator, f.start, forgotten + 0.1), "visitor"));
   EXPECT_EQ(s.personLooks(), 2);
+}
+
+TEST(AvoidanceSupervisor, APosteriorsMeanBeyondAWallIsMovedOntoItItsErrorKept)
+{
+  // The evaluation's seed 29: the reads put the blue chair at y -1.82, 0.75 m beyond the
+  // corridor's wall (y -1.165) and 1.02 m from where it stood (y -0.80); the robot detoured
+  // round the circle there and into the chair.
+  Fixture f;
+  AvoidanceSupervisor& s = *f.supervisor;
+  s.onPosterior("beyond", at(5.0, -1.82, 0.2), 0.5, 0.32, 0.0);
+  s.onPosterior("inside", at(9.0, -0.5, 0.2), 0.5, 0.32, 0.0);
+  std::map<std::string, CircularObstacle> by_id;
+  for (const CircularObstacle& o : s.obstacles(0.0)) by_id[o.id] = o;
+  ASSERT_EQ(by_id.count("beyond"), 1u);
+  EXPECT_NEAR(by_id["beyond"].x_m, 5.0, 1e-9);
+  EXPECT_NEAR(by_id["beyond"].y_m, -1.165, 1e-9) << "onto the wall";
+  EXPECT_NEAR(by_id["beyond"].position_error_m, 0.4, 1e-9) << "r_err kept";
+  ASSERT_EQ(by_id.count("inside"), 1u);
+  EXPECT_NEAR(by_id["inside"].y_m, -0.5, 1e-9) << "where the reads put it";
 }
