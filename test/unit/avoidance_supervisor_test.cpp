@@ -12,8 +12,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <map>
 #include <cmath>
+#include <map>
 #include <random>
 
 using namespace rfid_stereo_nav::core;
@@ -523,4 +523,36 @@ TEST(AvoidanceSupervisor, APosteriorsMeanBeyondAWallIsMovedOntoItItsErrorKept)
   EXPECT_NEAR(by_id["beyond"].position_error_m, 0.4, 1e-9) << "r_err kept";
   ASSERT_EQ(by_id.count("inside"), 1u);
   EXPECT_NEAR(by_id["inside"].y_m, -0.5, 1e-9) << "where the reads put it";
+}
+
+TEST(AvoidanceSupervisor, AfterALookItTurnsBackToItsHeadingBeforeItDrivesOn)
+{
+  // scripts/demo, seed 1: looked to its left beside the red chair, the robot drove on from
+  // that heading, and pure pursuit's arc back to the route touched the chair.
+  Fixture f;
+  AvoidanceSupervisor& s = *f.supervisor;
+  EXPECT_TRUE(s.onPersonSeen("visitor", at(6.0, -0.85, 0.05), 0.25, 0.0));
+  const double began = AvoidanceSupervisor::kPersonSeenFreshS + 0.5;
+  s.onPersonTagRead("visitor", M_PI / 4, began);
+  const AvoidanceDecision look = s.decide(f.navigator, f.start, began);
+  ASSERT_TRUE(look.looking) << look.why;
+  AvoidanceExecutor executor(30.0, 1.0, 0.2);
+  executor.apply(look, f.navigator, f.start, began);
+  EXPECT_EQ(executor.state(f.navigator).find("no safe route"), std::string::npos)
+      << executor.state(f.navigator);
+  // The look is over; facing where it looked, it turns back before it drives on.
+  const double over = began + AvoidanceSupervisor::kPersonLookS + 0.1;
+  s.onPersonTagRead("visitor", M_PI / 4, over);
+  const TPose2D looked{1.0, 0.0, M_PI / 4};
+  const AvoidanceDecision back = s.decide(f.navigator, looked, over);
+  EXPECT_EQ(back.action, AvoidanceDecision::kStop) << back.why;
+  EXPECT_TRUE(back.looking);
+  ASSERT_TRUE(back.face_yaw_rad);
+  EXPECT_NEAR(*back.face_yaw_rad, f.start.phi, 1e-9);
+  EXPECT_NE(back.why.find("turning back"), std::string::npos) << back.why;
+  // Back within kResumeToleranceRad: on its way.
+  const TPose2D resumed{1.0, 0.0, 0.5 * AvoidanceSupervisor::kResumeToleranceRad};
+  const AvoidanceDecision on = s.decide(f.navigator, resumed, over + 0.2);
+  EXPECT_FALSE(on.looking) << on.why;
+  EXPECT_NE(on.action, AvoidanceDecision::kStop) << on.why;
 }

@@ -27,6 +27,7 @@ AvoidanceStep AvoidanceExecutor::apply(const AvoidanceDecision& decision, RouteN
 {
   AvoidanceStep step;
   yielding_ = decision.yielding;
+  looking_ = decision.looking;
   why_ = decision.why;
   face_yaw_rad_ = decision.face_yaw_rad;
   // Backing goes on only while the supervisor keeps to the way to the yield spot.
@@ -79,6 +80,7 @@ BodyTwist AvoidanceExecutor::baseCommand(const mrpt::math::TPose2D& pose) const
 std::string AvoidanceExecutor::state(const RouteNavigator& navigator) const
 {
   if (blocked()) {
+    if (looking_) return "stopped: " + why_;
     return yielding_ ? "waiting: " + why_ : "stopped: no safe route (" + why_ + ")";
   }
   if (backing()) return why_ + ", backing to the spot";

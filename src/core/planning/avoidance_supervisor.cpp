@@ -223,6 +223,22 @@ void AvoidanceSupervisor::onPersonTagRead(const std::string& tag_id, double bear
 std::optional<AvoidanceDecision> AvoidanceSupervisor::lookForUnseenPerson(
     const mrpt::math::TPose2D& pose, double time_s)
 {
+  // A look that ended turns the robot back to its heading first, whatever is read now.
+  for (auto& [tag_id, look] : person_looks_by_tag_) {
+    const double since = time_s - look.began_s;
+    if (look.resumed || since <= kPersonLookS) continue;
+    if (since > 2.0 * kPersonLookS || std::abs(std::remainder(pose.phi - look.resume_yaw_rad,
+                                                              2.0 * M_PI)) <= kResumeToleranceRad) {
+      look.resumed = true;
+      continue;
+    }
+    AvoidanceDecision d;
+    d.action = AvoidanceDecision::kStop;
+    d.looking = true;
+    d.face_yaw_rad = look.resume_yaw_rad;
+    d.why = "turning back to its way after looking for the person of tag '" + tag_id + "'";
+    return d;
+  }
   for (const auto& [tag_id, read] : person_reads_) {
     if (time_s - read.time_s > kPersonReadFreshS) continue;
     const auto seen = person_seen_s_.find(tag_id);
@@ -233,13 +249,14 @@ std::optional<AvoidanceDecision> AvoidanceSupervisor::lookForUnseenPerson(
     if (look == person_looks_by_tag_.end() ||
         time_s - look->second.began_s > kPersonLookS + kPersonLookCooldownS) {
       const PersonLook began{time_s, std::remainder(pose.phi + read.bearing_rad, 2.0 * M_PI),
-                             read.bearing_rad};
+                             read.bearing_rad, pose.phi, false};
       look = person_looks_by_tag_.insert_or_assign(tag_id, began).first;
       ++person_looks_;
     }
     if (time_s - look->second.began_s > kPersonLookS) continue;
     AvoidanceDecision d;
     d.action = AvoidanceDecision::kStop;
+    d.looking = true;
     d.face_yaw_rad = look->second.yaw_rad;
     const double b = look->second.bearing_rad;
     const char* side = b > 0.1 ? "left" : b < -0.1 ? "right" : "ahead";

@@ -79,6 +79,7 @@ class AvoidanceExecutor
   double blocked_since_s_ = -1.0;
   std::optional<double> face_yaw_rad_;
   bool yielding_ = false;
+  bool looking_ = false;
   std::string why_;
 };
 

@@ -52,6 +52,8 @@ struct AvoidanceDecision
   /// only predicted, with an error that grows); else facing an obstacle the reads alone place
   /// (the camera measures it), or a heading from which a route passes.
   std::optional<double> face_yaw_rad;
+  /// Standing (kStop) to look for a walker it lost, not for want of a route.
+  bool looking = false;
   std::vector<PathPoint> path;
   double error_fraction = 1.0;  ///< of r_err the detour keeps clear of (1: R = r + r_err)
   std::string why;
@@ -105,8 +107,11 @@ class AvoidanceSupervisor
    * knew is near and lost: decide() stops and turns the camera to that antenna's side for
    * kPersonLookS (a walker who stood aside for the robot, or turned back while unseen, stands
    * where the side antennas read and the 43 deg view does not reach), then goes on for
-   * kPersonLookCooldownS before it looks for them again. A person not seen lately is not
-   * looked for: their tag may be read through a wall, from another corridor.
+   * kPersonLookCooldownS before it looks for them again. Before it drives on it turns back to
+   * the heading it had (within kResumeToleranceRad, for kPersonLookS at most): from the side
+   * it looked to, pure pursuit would arc back to its way through what stands there. A person
+   * not seen lately is not looked for: their tag may be read through a wall, from another
+   * corridor.
    */
   void onPersonTagRead(const std::string& tag_id, double bearing_rad, double time_s);
   static constexpr double kPersonReadFreshS = 1.0;    ///< a read this recent says "near" [s]
@@ -115,6 +120,7 @@ class AvoidanceSupervisor
   /// A look: the turn (up to 45 deg at 1 rad/s) and five frames [s].
   static constexpr double kPersonLookS = 2.0;
   static constexpr double kPersonLookCooldownS = 8.0;  ///< after a look, before the next [s]
+  static constexpr double kResumeToleranceRad = 0.15;  ///< back to its heading within this [rad]
   /// Looks for people whose tag was read but who were not seen, since construction.
   int personLooks() const { return person_looks_; }
 
@@ -224,8 +230,10 @@ class AvoidanceSupervisor
   struct PersonLook
   {
     double began_s = 0.0;
-    double yaw_rad = 0.0;      // map frame
-    double bearing_rad = 0.0;  // base_link, of the read that began it
+    double yaw_rad = 0.0;         // map frame
+    double bearing_rad = 0.0;     // base_link, of the read that began it
+    double resume_yaw_rad = 0.0;  // map frame: the heading it had, turned back to after
+    bool resumed = false;
   };
   std::map<std::string, double> person_seen_s_;  // a person tag's last sighting [s]
   std::map<std::string, PersonLook> person_looks_by_tag_;
