@@ -50,7 +50,6 @@
 
 #include <cmath>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 
@@ -84,8 +83,10 @@ class NavigatorNodelet : public nodelet::Nodelet
     executor_ = std::make_unique<core::AvoidanceExecutor>(config_.max_blocked_s,
                                                           config_.route.tracker.max_angular_radps,
                                                           config_.yield.reverse_speed_mps);
+    boresights_ =
+        std::make_unique<AntennaBoresights>(buffer_, config_.base_frame, config_.antenna_frames);
     feeds_ = std::make_unique<AvoidanceFeeds>(
-        *supervisor_, config_.frame, [this](int antenna) { return antennaBearing(antenna); });
+        *supervisor_, config_.frame, [this](int antenna) { return boresights_->bearing(antenna); });
     feeds_->subscribe(nh);
     near_field_sub_ = nh.subscribe("near_field/range", 5, &NavigatorNodelet::onNearField, this);
     obstacle_markers_pub_ =
@@ -103,26 +104,6 @@ class NavigatorNodelet : public nodelet::Nodelet
     timer_ = nh.createTimer(ros::Duration(1.0 / config_.rate_hz), &NavigatorNodelet::onTimer, this);
     plan_timer_ = nh.createTimer(ros::Duration(1.0 / config_.planning_rate_hz),
                                  &NavigatorNodelet::onPlanTimer, this);
-  }
-
-  /// The boresight of antenna @p antenna from base_link's x axis [rad], from TF once (the
-  /// antennas are bolted on), if its frame is configured and its transform known.
-  std::optional<double> antennaBearing(int antenna)
-  {
-    if (antenna < 0 || static_cast<std::size_t>(antenna) >= config_.antenna_frames.size())
-      return std::nullopt;
-    const auto known = antenna_bearings_.find(antenna);
-    if (known != antenna_bearings_.end()) return known->second;
-    mrpt::math::TPose2D mount;
-    const std::string why = lookupPlanarPose(
-        buffer_, config_.base_frame, config_.antenna_frames[static_cast<std::size_t>(antenna)],
-        ros::Time(0), 0.0, mount);
-    if (!why.empty()) {
-      NODELET_WARN_THROTTLE(5.0, "antenna %d: %s", antenna, why.c_str());
-      return std::nullopt;
-    }
-    antenna_bearings_[antenna] = mount.phi;
-    return mount.phi;
   }
 
   // All callbacks run on this nodelet's single-threaded queue (getNodeHandle()): no locks.
@@ -288,8 +269,8 @@ class NavigatorNodelet : public nodelet::Nodelet
   core::NavigatorConfig config_;
   std::unique_ptr<core::RouteNavigator> navigator_;
   std::unique_ptr<core::AvoidanceSupervisor> supervisor_;
+  std::unique_ptr<AntennaBoresights> boresights_;  // before feeds_: outlives its callbacks
   std::unique_ptr<AvoidanceFeeds> feeds_;
-  std::map<int, double> antenna_bearings_;  // base_link [rad], looked up once each
   ros::Subscriber near_field_sub_;
   std::unique_ptr<core::NearFieldGate> near_field_;
   ros::Publisher obstacle_markers_pub_;

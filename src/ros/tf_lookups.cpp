@@ -3,6 +3,8 @@
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/sim_conversions.h"
 
+#include <ros/console.h>
+
 #include <cmath>
 #include <cstdio>
 
@@ -70,6 +72,22 @@ std::string lookupLevelCameraMount(const tf2_ros::Buffer& tf, const std::string&
   mount.y_m = optical.translation().y();
   mount.yaw_rad = std::atan2(axis.y(), axis.x());
   return "";
+}
+
+std::optional<double> AntennaBoresights::bearing(int antenna)
+{
+  if (antenna < 0 || static_cast<std::size_t>(antenna) >= frames_.size()) return std::nullopt;
+  const auto known = known_.find(antenna);
+  if (known != known_.end()) return known->second;
+  mrpt::math::TPose2D mount;
+  const std::string why = lookupPlanarPose(
+      tf_, base_frame_, frames_[static_cast<std::size_t>(antenna)], ros::Time(0), 0.0, mount);
+  if (!why.empty()) {
+    ROS_WARN_THROTTLE(5.0, "antenna %d: %s", antenna, why.c_str());
+    return std::nullopt;
+  }
+  known_[antenna] = mount.phi;
+  return mount.phi;
 }
 
 }  // namespace rfid_stereo_nav

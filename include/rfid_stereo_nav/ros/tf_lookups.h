@@ -10,7 +10,10 @@
 #include <tf2_ros/buffer.h>
 #include <Eigen/Geometry>
 
+#include <map>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace rfid_stereo_nav
 {
@@ -36,5 +39,26 @@ std::string lookupLatestPlanarPose(const tf2_ros::Buffer& tf, const std::string&
 std::string lookupLevelCameraMount(const tf2_ros::Buffer& tf, const std::string& base_frame,
                                    const std::string& optical_frame, const ros::Time& stamp,
                                    double timeout_s, core::CameraMount2D& mount);
+
+/// The boresights of the antennas of @p frames (by index: RfidInventory's antenna) in
+/// @p base_frame, looked up in TF once each (the antennas are bolted on).
+class AntennaBoresights
+{
+ public:
+  /// @p tf must outlive this.
+  AntennaBoresights(const tf2_ros::Buffer& tf, std::string base_frame,
+                    std::vector<std::string> frames)
+      : tf_(tf), base_frame_(std::move(base_frame)), frames_(std::move(frames))
+  {}
+  /// Antenna @p antenna's boresight from the base's x axis [rad, counter-clockwise], if its
+  /// frame is configured and its transform known (else a throttled warning says why).
+  std::optional<double> bearing(int antenna);
+
+ private:
+  const tf2_ros::Buffer& tf_;
+  std::string base_frame_;
+  std::vector<std::string> frames_;
+  std::map<int, double> known_;
+};
 
 }  // namespace rfid_stereo_nav

@@ -65,6 +65,27 @@ double wallClearance(double x_m, double y_m, const std::vector<CorridorStrip>& s
   return best;
 }
 
+PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStrip>& strips)
+{
+  PathPoint best{x_m, y_m};
+  double best_m = std::numeric_limits<double>::infinity();
+  for (const CorridorStrip& s : strips) {
+    const double dx = s.to.x_m - s.from.x_m, dy = s.to.y_m - s.from.y_m;
+    const double len = std::hypot(dx, dy);
+    const double ux = dx / len, uy = dy / len;
+    const double rx = x_m - s.from.x_m, ry = y_m - s.from.y_m;
+    const double along = std::clamp(rx * ux + ry * uy, 0.0, len);
+    const double across = std::clamp(-rx * uy + ry * ux, -s.half_width_m, s.half_width_m);
+    const PathPoint q{s.from.x_m + along * ux - across * uy, s.from.y_m + along * uy + across * ux};
+    const double d = std::hypot(q.x_m - x_m, q.y_m - y_m);
+    if (d < best_m) {
+      best_m = d;
+      best = q;
+    }
+  }
+  return best;
+}
+
 double obstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s)
 {
   const PathPoint c = obstacle.centreAt(time_s);

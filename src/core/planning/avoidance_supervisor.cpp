@@ -4,40 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace rfid_stereo_nav::core
 {
-
-namespace
-{
-
-/// The point nearest (@p x_m, @p y_m) at least @p inset_m inside one of @p strips [m].
-PathPoint nearestInside(double x_m, double y_m, const std::vector<CorridorStrip>& strips,
-                        double inset_m)
-{
-  PathPoint best{x_m, y_m};
-  double best_m = std::numeric_limits<double>::infinity();
-  for (const CorridorStrip& s : strips) {
-    const double dx = s.to.x_m - s.from.x_m, dy = s.to.y_m - s.from.y_m;
-    const double len = std::hypot(dx, dy);
-    const double ux = dx / len, uy = dy / len;
-    const double rx = x_m - s.from.x_m, ry = y_m - s.from.y_m;
-    const double in = std::min(inset_m, 0.5 * std::min(len, 2.0 * s.half_width_m));
-    const double along = std::clamp(rx * ux + ry * uy, in, len - in);
-    const double across =
-        std::clamp(-rx * uy + ry * ux, -(s.half_width_m - in), s.half_width_m - in);
-    const PathPoint q{s.from.x_m + along * ux - across * uy, s.from.y_m + along * uy + across * ux};
-    const double d = std::hypot(q.x_m - x_m, q.y_m - y_m);
-    if (d < best_m) {
-      best_m = d;
-      best = q;
-    }
-  }
-  return best;
-}
-
-}  // namespace
 
 double radiusError(const PositionEstimate& e)
 {
@@ -113,7 +82,7 @@ void AvoidanceSupervisor::onPosterior(const std::string& tag_id, const PositionE
   // wide circle closed the corridor.)
   PathPoint at{e.x_m, e.y_m};
   if (!strips_.empty() && wallClearance(e.x_m, e.y_m, strips_) < 0.0)
-    at = nearestInside(e.x_m, e.y_m, strips_, 0.0);
+    at = nearestFreePoint(e.x_m, e.y_m, strips_);
   known_[tag_id] = Known{CircularObstacle{tag_id, at.x_m, at.y_m, radius_m, radiusError(e), 0, 0},
                          time_s,
                          false,

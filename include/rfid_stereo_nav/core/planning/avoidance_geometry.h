@@ -55,6 +55,9 @@ std::string checkFreeSpace(const std::vector<CorridorStrip>& strips,
  */
 double wallClearance(double x_m, double y_m, const std::vector<CorridorStrip>& strips);
 
+/// The point of the strips' union nearest (@p x_m, @p y_m): itself when inside [m].
+PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStrip>& strips);
+
 /// Signed distance from (x, y) to @p obstacle's avoidance circle at @p time_s [m].
 double obstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s);
 
