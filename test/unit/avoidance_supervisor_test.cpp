@@ -556,3 +556,36 @@ TEST(AvoidanceSupervisor, AfterALookItTurnsBackToItsHeadingBeforeItDrivesOn)
   EXPECT_FALSE(on.looking) << on.why;
   EXPECT_NE(on.action, AvoidanceDecision::kStop) << on.why;
 }
+
+TEST(AvoidanceSupervisor, ALookASightingEndedIsNotTurnedBackFromOneThatWentOnIs)
+{
+  // Seed 21 at 43 s: the visitor was seen during a look, the robot drove on, and 2 s after
+  // the look began it stopped to turn to the heading it had had where it looked.
+  const double began = AvoidanceSupervisor::kPersonSeenFreshS + 0.5;
+  const double over = began + AvoidanceSupervisor::kPersonLookS + 0.1;
+  const TPose2D elsewhere{1.0, 0.0, M_PI / 4};
+  for (const bool lost_again : {false, true}) {
+    Fixture f;
+    AvoidanceSupervisor& s = *f.supervisor;
+    EXPECT_TRUE(s.onPersonSeen("visitor", at(6.0, -0.85, 0.05), 0.25, 0.0));
+    s.onPersonTagRead("visitor", M_PI / 4, began);
+    ASSERT_TRUE(s.decide(f.navigator, f.start, began).looking);
+    // Seen early in the look: it ends, and the robot drives on.
+    const double found = began + 0.2;
+    EXPECT_TRUE(s.onPersonSeen("visitor", at(6.0, -0.85, 0.05), 0.25, found));
+    s.onPersonTagRead("visitor", M_PI / 4, found);
+    EXPECT_FALSE(s.decide(f.navigator, f.start, found).looking);
+    if (lost_again) {
+      // Unseen again for kPersonSeenFreshS while read, within the look's time: it looks on,
+      // and this look ran its course.
+      const double again = found + AvoidanceSupervisor::kPersonSeenFreshS + 0.1;
+      ASSERT_LT(again, began + AvoidanceSupervisor::kPersonLookS);
+      s.onPersonTagRead("visitor", M_PI / 4, again);
+      EXPECT_TRUE(s.decide(f.navigator, f.start, again).looking);
+    }
+    s.onPersonTagRead("visitor", M_PI / 4, over);
+    const AvoidanceDecision later = s.decide(f.navigator, elsewhere, over);
+    EXPECT_EQ(later.looking, lost_again) << later.why;
+    EXPECT_EQ(later.why.find("turning back") != std::string::npos, lost_again) << later.why;
+  }
+}

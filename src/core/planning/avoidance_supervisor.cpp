@@ -192,12 +192,15 @@ void AvoidanceSupervisor::onPersonTagRead(const std::string& tag_id, double bear
 std::optional<AvoidanceDecision> AvoidanceSupervisor::lookForUnseenPerson(
     const mrpt::math::TPose2D& pose, double time_s)
 {
-  // A look that ended turns the robot back to its heading first, whatever is read now.
+  // A look that ran its course turns the robot back to its heading first, whatever is read
+  // now. One that a sighting ended does not: the robot drove on from there, and a turn to a
+  // heading it had elsewhere would be a turn off its way.
   for (auto& [tag_id, look] : person_looks_by_tag_) {
     const double since = time_s - look.began_s;
     if (look.resumed || since <= kPersonLookS) continue;
-    if (since > 2.0 * kPersonLookS || std::abs(std::remainder(pose.phi - look.resume_yaw_rad,
-                                                              2.0 * M_PI)) <= kResumeToleranceRad) {
+    if (!look.looked_last || since > 2.0 * kPersonLookS ||
+        std::abs(std::remainder(pose.phi - look.resume_yaw_rad, 2.0 * M_PI)) <=
+            kResumeToleranceRad) {
       look.resumed = true;
       continue;
     }
@@ -207,6 +210,10 @@ std::optional<AvoidanceDecision> AvoidanceSupervisor::lookForUnseenPerson(
     d.face_yaw_rad = look.resume_yaw_rad;
     d.why = "turning back to its way after looking for the person of tag '" + tag_id + "'";
     return d;
+  }
+  // Whether each look still under way looks on this tick: set below when it does.
+  for (auto& [tag_id, look] : person_looks_by_tag_) {
+    if (time_s - look.began_s <= kPersonLookS) look.looked_last = false;
   }
   for (const auto& [tag_id, read] : person_reads_) {
     if (time_s - read.time_s > kPersonReadFreshS) continue;
@@ -218,11 +225,12 @@ std::optional<AvoidanceDecision> AvoidanceSupervisor::lookForUnseenPerson(
     if (look == person_looks_by_tag_.end() ||
         time_s - look->second.began_s > kPersonLookS + kPersonLookCooldownS) {
       const PersonLook began{time_s, std::remainder(pose.phi + read.bearing_rad, 2.0 * M_PI),
-                             read.bearing_rad, pose.phi, false};
+                             read.bearing_rad, pose.phi};
       look = person_looks_by_tag_.insert_or_assign(tag_id, began).first;
       ++person_looks_;
     }
     if (time_s - look->second.began_s > kPersonLookS) continue;
+    look->second.looked_last = true;
     AvoidanceDecision d;
     d.action = AvoidanceDecision::kStop;
     d.looking = true;

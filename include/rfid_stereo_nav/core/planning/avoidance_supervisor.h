@@ -107,9 +107,10 @@ class AvoidanceSupervisor
    * knew is near and lost: decide() stops and turns the camera to that antenna's side for
    * kPersonLookS (a walker who stood aside for the robot, or turned back while unseen, stands
    * where the side antennas read and the 43 deg view does not reach), then goes on for
-   * kPersonLookCooldownS before it looks for them again. Before it drives on it turns back to
-   * the heading it had (within kResumeToleranceRad, for kPersonLookS at most): from the side
-   * it looked to, pure pursuit would arc back to its way through what stands there. A person
+   * kPersonLookCooldownS before it looks for them again. A look that ran its course turns the
+   * robot back to the heading it had before it drives on (within kResumeToleranceRad, for
+   * kPersonLookS at most): from the side it looked to, pure pursuit would arc back to its way
+   * through what stands there. A look that a sighting ended is not turned back from. A person
    * not seen lately is not looked for: their tag may be read through a wall, from another
    * corridor.
    */
@@ -233,6 +234,7 @@ class AvoidanceSupervisor
     double yaw_rad = 0.0;         // map frame
     double bearing_rad = 0.0;     // base_link, of the read that began it
     double resume_yaw_rad = 0.0;  // map frame: the heading it had, turned back to after
+    bool looked_last = false;     // it looked on its course's last tick (not ended by a sighting)
     bool resumed = false;
   };
   std::map<std::string, double> person_seen_s_;  // a person tag's last sighting [s]
