@@ -10,6 +10,8 @@
   <arg name="publish_tf" default="true"/>
   <arg name="rviz" default="false"/>
   <arg name="manager" default="robot_manager"/>
+  <arg name="map" default=""
+       doc="the topological map maps/NAME.topo.yaml whose corridors are the tag posteriors' free space; empty: a uniform prior"/>
 
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
         required="true"/>
@@ -25,6 +27,7 @@
   <include file="$(find rfid_stereo_nav)/launch/include/robot_frames.launch"/>
   <include file="$(find rfid_stereo_nav)/launch/include/tag_localizer.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="map" value="$(arg map)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz"
         args="-d $(find rfid_stereo_nav)/rviz/tag_localization.rviz"/>

@@ -48,6 +48,7 @@
   <include file="$(find rfid_stereo_nav)/launch/include/robot_frames.launch"/>
   <include file="$(find rfid_stereo_nav)/launch/include/tag_localizer.launch">
     <arg name="manager" value="$(arg manager)"/>
+    <arg name="map" value="$(arg world)"/>
   </include>
   <include if="$(arg perception)" file="$(find rfid_stereo_nav)/launch/include/perception.launch">
     <arg name="manager" value="$(arg manager)"/>

@@ -39,4 +39,6 @@ posterior:
   likelihood_weight: 1.0        # exponent of each cycle's likelihood, (0, 1]; < 1 widens
                                 # the posterior for correlated cycles (see README)
   credible_mass: 0.9            # mass of the credible region reported as area90_m2
+  outside_free_space_prior: 1.0e-3  # prior density beyond the corridors of ~map_file, relative
+                                # to inside them, (0, 1]; 1: uniform (no map: uniform)
   max_history: 3000             # observations kept for exact regrowth [observations]

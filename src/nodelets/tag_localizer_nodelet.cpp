@@ -8,9 +8,14 @@
 //             rfid/posterior/<tag>    (nav_msgs/OccupancyGrid, latched, 100 = peak cell)
 //             rfid/markers            (visualization_msgs/MarkerArray)
 //             /diagnostics            (input counters)
-// Parameter   ~config_file            (path of launch/config/tag_localizer.yaml's format)
+// Parameters  ~config_file            (path of launch/config/tag_localizer.yaml's format)
+//             ~map_file               (maps/*.topo.yaml: its corridors are the posteriors'
+//                                      free space, posterior.outside_free_space_prior;
+//                                      empty: a uniform prior)
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/nav/topological_map.h"
+#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/inventory_conversions.h"
@@ -54,13 +59,18 @@ class TagLocalizerNodelet : public nodelet::Nodelet
     ros::NodeHandle& pnh = getPrivateNodeHandle();
     const std::string config_file =
         requireStringParam(pnh, getName(), "config_file", "give the path of a tag_localizer.yaml");
+    std::string map_file;
+    pnh.param("map_file", map_file, std::string());
     try {
       config_ = core::loadTagLocalizerConfig(config_file);
+      if (!map_file.empty()) strips_ = core::stripsOf(core::loadTopologicalMap(map_file));
     } catch (const core::ConfigError& e) {
       failStartup(getName(), e.what());
     }
-    tracker_ = std::make_unique<core::TagTracker>(config_.tracker, config_.models());
-    tracker_->setRegistry(config_.registry);
+    const std::string prior =
+        strips_.empty() ? std::string("uniform (no ~map_file)") : "the corridors of " + map_file;
+    NODELET_INFO("tag posteriors' prior: %s", prior.c_str());
+    resetTracker();
     for (const core::AntennaConfig& a : config_.antennas) {
       NODELET_INFO("antenna %d in frame '%s': %s", a.id, a.frame.c_str(),
                    a.model->describe().c_str());
@@ -138,6 +148,13 @@ class TagLocalizerNodelet : public nodelet::Nodelet
     }
   }
 
+  void resetTracker()
+  {
+    tracker_ = std::make_unique<core::TagTracker>(config_.tracker, config_.models());
+    tracker_->setRegistry(config_.registry);
+    if (!strips_.empty()) tracker_->setFreeSpace(core::insideStrips(strips_));
+  }
+
   // A bag played with --loop, or a restarted simulation, moves the clock back: the stored
   // posteriors belong to another run.
   void resetOnTimeJump()
@@ -146,8 +163,7 @@ class TagLocalizerNodelet : public nodelet::Nodelet
     if (!last_now_.isZero() && now + ros::Duration(1.0) < last_now_) {
       NODELET_WARN("time jumped back from %.3f to %.3f s: all tag posteriors cleared",
                    last_now_.toSec(), now.toSec());
-      tracker_ = std::make_unique<core::TagTracker>(config_.tracker, config_.models());
-      tracker_->setRegistry(config_.registry);
+      resetTracker();
       tf_buffer_->clear();
       pending_.clear();
       grid_pubs_.clear();
@@ -233,6 +249,7 @@ class TagLocalizerNodelet : public nodelet::Nodelet
   }
 
   core::TagLocalizerConfig config_;
+  std::vector<core::CorridorStrip> strips_;  // the map's corridors; empty: no ~map_file
   std::unique_ptr<core::TagTracker> tracker_;
   std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

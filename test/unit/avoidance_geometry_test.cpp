@@ -54,6 +54,16 @@ TEST(AvoidanceGeometry, WallClearanceInsideAndOutsideTheCorridor)
   EXPECT_NEAR(wallClearance(3.0, 1.0, with_branch), 0.165, 1e-12);
 }
 
+TEST(AvoidanceGeometry, InsideStripsIsTheFreeSpaceWallsIncluded)
+{
+  const auto inside = insideStrips(kCorridor);
+  EXPECT_TRUE(inside(3.0, 0.0));
+  EXPECT_TRUE(inside(3.0, 1.165));  // on the wall: a landmark tag's place
+  EXPECT_FALSE(inside(3.0, 1.2));
+  EXPECT_FALSE(inside(3.0, -1.8));
+  EXPECT_FALSE(inside(-1.1, 0.0));
+}
+
 TEST(AvoidanceGeometry, ClearanceIsTheNearestOfWallsAndCircles)
 {
   const std::vector<CircularObstacle> obstacles{chair(5.0, 0.0, 0.08)};

@@ -70,8 +70,9 @@ TEST(NavigationTrial, DrivesToBAroundTheTable)
   }
   // The table's circle crosses the corridor's centre line: the route bends round it once its
   // posterior is narrow (r_err at most max_obstacle_error_m). In seed 3 the reads leave it
-  // 1.4-2 m long until the robot is beside it, and the camera sees it only from the start,
-  // before the reads narrow it: the robot passes on the route, 0.42 m from the footprint.
+  // long until the robot is nearly beside it, and the camera sees it only from the start,
+  // before the reads narrow it: the robot passes 0.50 m from the footprint
+  // (0.42 m before the corridors became the posteriors' prior).
   EXPECT_GE(detours, 2);
 }
 

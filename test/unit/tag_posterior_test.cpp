@@ -216,6 +216,59 @@ TEST(TagPosterior, GridGrowsWhenTheMassReachesItsBorderAndStaysExact)
   for (std::size_t i = 0; i < p.size(); ++i) ASSERT_NEAR(p[i], ref[i], 1e-6 + 1e-4 * ref[i]);
 }
 
+TEST(TagPosterior, TheFreeSpacePriorWeighsEveryCellOutsideAlsoAfterGrowth)
+{
+  // The growth scenario of the test above, with a wall at y = 0.3: cells beyond it start at
+  // the prior, in the first grid and in the grown one.
+  PosteriorParams params;
+  params.initial_size_m = 2.0;
+  params.max_size_m = 8.0;
+  params.growth_check_interval = 5;
+  params.outside_free_space_prior = 0.01;
+  const auto free_space = [](double, double y_m) { return y_m <= 0.3; };
+  const SensorModelPtr m = model(2.0, 1.0, 0.9, 0.1);
+  const double tag_x = 2.6, tag_y = 0.0;
+  std::vector<AntennaObservation> obs;
+  for (double x = 0.013; x < 2.6; x += 0.1) {
+    const TPose2D a(x, 0.0, 0.0);
+    obs.push_back({a, m, insideOf(m, a, tag_x, tag_y) || obs.empty()});
+  }
+  for (double y = -1.487; y <= 1.5; y += 0.1) {
+    const TPose2D a(1.513, y, 0.0);
+    obs.push_back({a, m, m->detectionProbability(tag_x - a.x, tag_y - y) > 0.5});
+  }
+  TagPosterior post(params, obs.front(), free_space);
+  for (std::size_t i = 1; i < obs.size(); ++i) post.update(obs[i]);
+  ASSERT_GE(post.growths(), 1u);
+  // The product of the raw likelihoods, times the prior, normalised.
+  const LogGrid& g = post.grid();
+  std::vector<double> ref = productReference(g, obs);
+  double z = 0.0;
+  for (std::size_t cy = 0; cy < g.getSizeY(); ++cy) {
+    for (std::size_t cx = 0; cx < g.getSizeX(); ++cx) {
+      double& v = ref[cy * g.getSizeX() + cx];
+      if (!free_space(g.idx2x(cx), g.idx2y(cy))) v *= params.outside_free_space_prior;
+      z += v;
+    }
+  }
+  const std::vector<float> p = post.probabilities();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    ASSERT_NEAR(p[i], ref[i] / z, 1e-6 + 1e-4 * ref[i] / z);
+  // And it moved mass: without the prior the same reads leave more beyond the wall.
+  TagPosterior uniform(params, obs.front());
+  for (std::size_t i = 1; i < obs.size(); ++i) uniform.update(obs[i]);
+  const auto beyond = [](const TagPosterior& t) {
+    const std::vector<float> q = t.probabilities();
+    double mass = 0.0;
+    for (std::size_t cy = 0; cy < t.grid().getSizeY(); ++cy) {
+      for (std::size_t cx = 0; cx < t.grid().getSizeX(); ++cx)
+        if (t.grid().idx2y(cy) > 0.3) mass += q[cy * t.grid().getSizeX() + cx];
+    }
+    return mass;
+  };
+  EXPECT_LT(beyond(post), 0.1 * beyond(uniform));
+}
+
 TEST(TagPosterior, ObservationsFarAwayChangeNothing)
 {
   PosteriorParams params;
@@ -259,6 +312,11 @@ TEST(PosteriorParams, ValidateRefusesNonsense)
   p = PosteriorParams{};
   p.likelihood_weight = 0.0;
   EXPECT_THROW(p.validate(), ConfigError);
+  for (const double prior : {0.0, -0.1, 1.5, std::nan("")}) {
+    p = PosteriorParams{};
+    p.outside_free_space_prior = prior;
+    EXPECT_THROW(p.validate(), ConfigError) << prior;
+  }
 }
 
 TEST(TagPosterior, AStereoMeasurementConcentratesTheMass)

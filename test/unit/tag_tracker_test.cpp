@@ -91,6 +91,26 @@ TEST(TagTracker, CreatesAPosteriorOnTheFirstDetectionOnly)
   EXPECT_LT(e[0].y_m, 0.0);
 }
 
+TEST(TagTracker, TheFreeSpaceIsThePriorOfPosteriorsMadeAfterIt)
+{
+  // drive()'s tag "a" is read by the left antenna: without a prior it lies left (y > 0). A
+  // wall at y = 0.2 keeps it from straying far beyond.
+  TrackerParams params;
+  params.posterior.outside_free_space_prior = 1e-3;
+  TagTracker uniform(params, twoAntennas());
+  TagTracker walled(params, twoAntennas());
+  walled.setFreeSpace([](double, double y_m) { return y_m <= 0.2; });
+  for (const InventoryCycle& c : drive()) {
+    uniform.process(c);
+    walled.process(c);
+  }
+  const std::vector<TagEstimate> u = uniform.estimates(5.0), w = walled.estimates(5.0);
+  ASSERT_EQ(u.size(), 1u);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_GT(u[0].posterior.mean_y_m, 0.4);
+  EXPECT_LT(w[0].posterior.mean_y_m, 0.2);
+}
+
 TEST(TagTracker, MissesUpdateOnlyWithNegativeInformation)
 {
   for (const bool negative : {true, false}) {

@@ -92,6 +92,8 @@ class Trial
     if (sim_.robot.walkers_give_way && !p.blind_walkers)
       walkers_.emplace(world_, sim_.robot.walkers);
     supervisor_ = std::make_unique<AvoidanceSupervisor>(nav_config_, stripsOf(navigator_.map()));
+    // As the tag localizer with the map given (~map_file): tags stand in the corridors.
+    tracker_.setFreeSpace(insideStrips(stripsOf(navigator_.map())));
     for (const auto& [tag_id, bytes] : world_.tagMemories()) {
       TagDescription d;
       if (decodeTagMemory(std::vector<std::uint8_t>(bytes.begin(), bytes.end()), d) ==

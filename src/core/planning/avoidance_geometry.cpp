@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace rfid_stereo_nav::core
 {
@@ -63,6 +64,13 @@ double wallClearance(double x_m, double y_m, const std::vector<CorridorStrip>& s
     best = std::max(best, std::min({s.half_width_m - across, along, len - along}));
   }
   return best;
+}
+
+std::function<bool(double, double)> insideStrips(std::vector<CorridorStrip> strips)
+{
+  return [strips = std::move(strips)](double x_m, double y_m) {
+    return wallClearance(x_m, y_m, strips) >= 0.0;
+  };
 }
 
 PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStrip>& strips)

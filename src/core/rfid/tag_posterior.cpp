@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace rfid_stereo_nav::core
 {
@@ -43,11 +44,15 @@ void PosteriorParams::validate() const
     bad("likelihood_weight must be in (0, 1]");
   }
   if (!(credible_mass > 0.0 && credible_mass < 1.0)) bad("credible_mass must be in (0, 1)");
+  if (!(outside_free_space_prior > 0.0 && outside_free_space_prior <= 1.0)) {
+    bad("outside_free_space_prior must be in (0, 1]");
+  }
   if (max_history < 1) bad("max_history must be >= 1");
 }
 
-TagPosterior::TagPosterior(const PosteriorParams& params, const AntennaObservation& first)
-    : params_(params)
+TagPosterior::TagPosterior(const PosteriorParams& params, const AntennaObservation& first,
+                           FreeSpace free_space)
+    : params_(params), free_space_(std::move(free_space))
 {
   params_.validate();
   const Bounds area = boxBounds(first.model->majorArea(), first.antenna_in_map);
@@ -66,6 +71,7 @@ TagPosterior::TagPosterior(const PosteriorParams& params, const AntennaObservati
                 hi(cy + 0.5 * side_y), res, &zero);
   const double half_max = 0.5 * params_.max_size_m;
   max_bounds_ = Bounds{lo(cx - half_max), hi(cx + half_max), lo(cy - half_max), hi(cy + half_max)};
+  applyPrior();
   update(first);
 }
 
@@ -167,6 +173,23 @@ void TagPosterior::applyPosition(const PositionMeasurement& m)
   // The likelihood's peak is 0 (unnormalised): the largest value can only fall, so the
   // bound stays; a peak far below it is renormalised at once.
   renormalise();
+}
+
+void TagPosterior::applyPrior()
+{
+  if (!free_space_ || params_.outside_free_space_prior >= 1.0) return;
+  const float outside =
+      std::max(static_cast<float>(std::log(params_.outside_free_space_prior)), kFloorBelowMax);
+  const int size_x = static_cast<int>(grid_.getSizeX());
+  const int size_y = static_cast<int>(grid_.getSizeY());
+  float* data = grid_.cellByIndex(0, 0);
+  for (int cy = 0; cy < size_y; ++cy) {
+    const double y = grid_.idx2y(cy);
+    float* row = data + static_cast<std::ptrdiff_t>(cy) * size_x;
+    for (int cx = 0; cx < size_x; ++cx) {
+      if (!free_space_(grid_.idx2x(cx), y)) row[cx] += outside;
+    }
+  }
 }
 
 void TagPosterior::renormalise()
@@ -377,6 +400,7 @@ void TagPosterior::rebuild(const Bounds& bounds)
                 &zero);
   max_bound_ = 0.0;
   updates_ = 0;
+  applyPrior();
   for (const AntennaObservation& o : history_) {
     if (!overlaps(supportBounds(o), bounds)) continue;
     apply(o);

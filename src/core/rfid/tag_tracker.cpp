@@ -221,9 +221,10 @@ void TagTracker::createTrack(const std::string& tag_id, const std::vector<int>& 
   const auto first = std::find_if(antennas.begin(), antennas.end(), [&](const CycleAntenna& a) {
     return a.antenna == seen_by.front();
   });
-  Track track{std::make_unique<TagPosterior>(params_.posterior, observation(*first, true)),
-              DetectionBuffer(static_cast<std::size_t>(params_.detection_buffer_cycles)),
-              TagEstimate{}, true};
+  Track track{
+      std::make_unique<TagPosterior>(params_.posterior, observation(*first, true), free_space_),
+      DetectionBuffer(static_cast<std::size_t>(params_.detection_buffer_cycles)), TagEstimate{},
+      true};
   for (const CycleAntenna& a : antennas) {
     if (a.antenna == first->antenna) continue;
     const bool seen = std::count(seen_by.begin(), seen_by.end(), a.antenna) > 0;

@@ -22,6 +22,7 @@ PosteriorParams loadPosterior(const YamlParams& y)
   y.get("growth_max_region_fraction", p.growth_max_region_fraction);
   y.get("likelihood_weight", p.likelihood_weight);
   y.get("credible_mass", p.credible_mass);
+  y.get("outside_free_space_prior", p.outside_free_space_prior);
   y.get("max_history", p.max_history);
   y.finish();
   return p;

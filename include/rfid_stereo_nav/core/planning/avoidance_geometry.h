@@ -7,6 +7,7 @@
 #include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +55,10 @@ std::string checkFreeSpace(const std::vector<CorridorStrip>& strips,
  * the distance to the union's boundary, which errs on the safe side.
  */
 double wallClearance(double x_m, double y_m, const std::vector<CorridorStrip>& strips);
+
+/// Whether (x, y) [m] lies in the strips' union (wallClearance >= 0): the prior of the tag
+/// posteriors (TagTracker::setFreeSpace). The strips are copied.
+std::function<bool(double x_m, double y_m)> insideStrips(std::vector<CorridorStrip> strips);
 
 /// The point of the strips' union nearest (@p x_m, @p y_m): itself when inside [m].
 PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStrip>& strips);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <vector>
 
 namespace rfid_stereo_nav::core
@@ -38,6 +39,11 @@ struct PosteriorParams
   double likelihood_weight = 1.0;
   /// Probability mass of the credible region reported as area (0.9 = the 90% region).
   double credible_mass = 0.9;
+  /// Prior density of a cell outside the free space (TagPosterior::FreeSpace) relative to one
+  /// inside, in (0, 1]: tagged things stand in the map's corridors, and a sensor model that
+  /// is not exact otherwise puts them beyond a wall as readily as before it. 1: no prior, as
+  /// without a free space.
+  double outside_free_space_prior = 1.0;
   /// Observations kept to rebuild the grid exactly when it grows; beyond, growth stops.
   int max_history = 3000;
 
@@ -89,15 +95,23 @@ struct PosteriorSummary
 
 /**
  * P_t(E | O) on a grid of cells, updated in log space as log P_t = log P_{t-1} + log P(o | E)
- * and normalised on read. Created on the first detection of a tag with a uniform prior over
- * the grid; the grid grows (exactly, by replaying the kept observations) when the credible
- * region reaches its border.
+ * and normalised on read. Created on the first detection of a tag with a prior uniform over
+ * the grid's free space (lower outside it); the grid grows (exactly, by replaying the kept
+ * observations) when the credible region reaches its border.
  */
 class TagPosterior
 {
  public:
-  /// Creates the grid around @p first_detection's detection area and applies it as update 1.
-  TagPosterior(const PosteriorParams& params, const AntennaObservation& first_detection);
+  /// Whether a tag may be at floor point (x, y) [m, map frame]: the map's free space.
+  using FreeSpace = std::function<bool(double x_m, double y_m)>;
+
+  /**
+   * Creates the grid around @p first_detection's detection area and applies it as update 1.
+   * Cells whose centre is outside @p free_space (when given) start at the prior
+   * outside_free_space_prior, also when the grid grows.
+   */
+  TagPosterior(const PosteriorParams& params, const AntennaObservation& first_detection,
+               FreeSpace free_space = {});
 
   /**
    * Applies one observation (seen or missed). Observations whose sensor support does not
@@ -139,10 +153,12 @@ class TagPosterior
   void apply(const AntennaObservation& observation);
   void applyPosition(const PositionMeasurement& measurement);
   void renormalise();
+  void applyPrior();
   void maybeGrow();
   void rebuild(const Bounds& bounds);
 
   PosteriorParams params_;
+  FreeSpace free_space_;
   LogGrid grid_;
   Bounds max_bounds_;
   std::deque<AntennaObservation> history_;

@@ -155,6 +155,8 @@ class TagTracker
 
   /// Descriptions for tags whose memory is blank or unreadable (maps/tag_registry.yaml).
   void setRegistry(TagRegistry registry) { registry_ = std::move(registry); }
+  /// The map's free space, the prior of the posteriors made from now on (none: uniform).
+  void setFreeSpace(TagPosterior::FreeSpace free_space) { free_space_ = std::move(free_space); }
 
   /// The posterior of @p tag_id, or null when it is not tracked.
   const TagPosterior* posterior(const std::string& tag_id) const;
@@ -186,6 +188,7 @@ class TagTracker
   std::map<int, SensorModelPtr> models_;
   std::map<std::string, Track> tags_;
   TagRegistry registry_;
+  TagPosterior::FreeSpace free_space_;
   std::deque<PastCycle> recent_;
   InputCounters counters_;
   double last_stamp_s_ = -std::numeric_limits<double>::infinity();
