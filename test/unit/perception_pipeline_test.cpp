@@ -29,8 +29,9 @@ struct View
   StereoInput input;
 };
 
-/// The red chair seen from 2 m, the camera 1 m up, tilted 10 deg down, as on the robot.
-View viewRedChair(double yaw_rad)
+/// The red chair seen from 2 m, the camera 1 m up, tilted 10 deg down, turned @p pan_rad to
+/// the left of the corridor's direction.
+View viewRedChair(double yaw_rad, double pan_rad = 0.0)
 {
   View v;
   v.world = loadWorld(std::string(RSN_SOURCE_DIR) + "/maps/corridor.world.yaml");
@@ -45,7 +46,8 @@ View viewRedChair(double yaw_rad)
   optical.translation() = Eigen::Vector3d(v.chair.x_m - 2.0, v.chair.y_m - 0.2, 1.0);
   Eigen::Matrix3d look;
   look << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  optical.linear() = Eigen::AngleAxisd(0.17, Eigen::Vector3d::UnitY()).toRotationMatrix() * look;
+  optical.linear() = Eigen::AngleAxisd(pan_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                     Eigen::AngleAxisd(0.17, Eigen::Vector3d::UnitY()).toRotationMatrix() * look;
   const StereoCameraModel cam;
   StereoRenderer renderer(cam, RenderOptions{});
   StereoFrame frame;
@@ -395,6 +397,28 @@ TEST(PerceptionPipeline, AnObjectFarFromItsTagsPosteriorIsSomethingElse)
   tag.posterior.mean_m = Eigen::Vector2d(v.chair.x_m + 0.1, v.chair.y_m);
   const PerceptionResult near = PerceptionPipeline(PerceptionParams{}).process(v.input, {tag});
   EXPECT_EQ(near.obstacles.size(), 1u) << toString(near.tags[0].outcome);
+}
+
+TEST(PerceptionPipeline, AChairCutByTheImagesSideIsNotPlaced)
+{
+  // Navigation seed 3: the blue chair at the right side of the view, half of it out of view,
+  // was placed 0.9 m from where it stood. Turned 22 deg left, the red chair reaches past the
+  // image's right side (its centre 16 deg right of the axis, the view 21.5 deg); turned
+  // 15 deg, all of it is in view and it is found. (Turned 26 deg or more, what is left in view
+  // is too small for a chair: no blob.)
+  const TagDescription& d = viewRedChair(0.4).chair.description;
+  for (const double pan_deg : {15.0, 22.0}) {
+    const View v = viewRedChair(0.4, pan_deg * M_PI / 180.0);
+    const TrackedTag tag = trackedTag(v.chair.tag_id, d, v.chair.x_m + 0.15, v.chair.y_m - 0.1);
+    const PerceptionResult r = PerceptionPipeline(PerceptionParams{}).process(v.input, {tag});
+    ASSERT_EQ(r.tags.size(), 1u);
+    if (pan_deg < 20.0) {
+      EXPECT_EQ(r.obstacles.size(), 1u) << toString(r.tags[0].outcome);
+    } else {
+      EXPECT_TRUE(r.obstacles.empty());
+      EXPECT_EQ(r.tags[0].outcome, TagOutcome::kCutByImageSide) << toString(r.tags[0].outcome);
+    }
+  }
 }
 
 TEST(PerceptionPipeline, DisparitiesBeyondTheImagesWidthGiveNoDepthNotAThrow)

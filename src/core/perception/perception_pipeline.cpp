@@ -65,6 +65,8 @@ const char* toString(TagOutcome outcome)
       return "blob did not fit the object's shape";
     case TagOutcome::kOutsidePosterior:
       return "found far from the tag's posterior (something else)";
+    case TagOutcome::kCutByImageSide:
+      return "the blob touches the image's side (partly out of view)";
   }
   return "?";
 }
@@ -307,6 +309,10 @@ std::optional<ObstacleDetection> PerceptionPipeline::detectObstacle(const Stereo
   }
   const ColourBlob& blob = blobs[*pick];
   report.blob_bbox = blob.bbox;
+  if (blob.bbox.x <= 0 || blob.bbox.x + blob.bbox.width >= input.left_bgr.cols) {
+    report.outcome = TagOutcome::kCutByImageSide;
+    return std::nullopt;
+  }
   const auto pose = estimateObstaclePose(blob, depth_m, input.camera, input.optical_in_map, d);
   // The object's centre at half its height stands for where its points were measured.
   const Eigen::Vector3d centre_in_optical =

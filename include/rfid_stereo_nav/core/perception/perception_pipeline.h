@@ -133,6 +133,9 @@ enum class TagOutcome : std::uint8_t
   kNoBlob,            ///< no blob of the tag's colour and size
   kNoPose,            ///< the blob's 3-D points did not fit the shape
   kOutsidePosterior,  ///< the object found lies outside the gate around the tag's posterior
+  /// The blob touches the image's left or right side: the object is partly out of view, and
+  /// the fit to its visible part misplaces it (up to 0.9 m in the navigation evaluation).
+  kCutByImageSide,
 };
 const char* toString(TagOutcome outcome);
 
