@@ -341,6 +341,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t avoidance_geometry dubins_curve local_planner yield_planner near_field_limit)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_planning ${GTEST_MAIN_LIBRARIES})
+    target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     rsn_strict(${t}_test)
   endforeach()
 

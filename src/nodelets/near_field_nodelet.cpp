@@ -16,7 +16,7 @@
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/nav/topological_map.h"
 #include "rfid_stereo_nav/core/perception/near_field_config.h"
-#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
+#include "rfid_stereo_nav/core/planning/avoidance_geometry.h"
 #include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/ros/nodelet_startup.h"
 #include "rfid_stereo_nav/ros/perception_conversions.h"

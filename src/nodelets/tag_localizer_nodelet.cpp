@@ -15,7 +15,7 @@
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/nav/topological_map.h"
-#include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
+#include "rfid_stereo_nav/core/planning/avoidance_geometry.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/inventory_conversions.h"

@@ -54,6 +54,19 @@ TEST(AvoidanceGeometry, WallClearanceInsideAndOutsideTheCorridor)
   EXPECT_NEAR(wallClearance(3.0, 1.0, with_branch), 0.165, 1e-12);
 }
 
+TEST(AvoidanceGeometry, StripsOfAMapAreItsCorridors)
+{
+  const std::vector<CorridorStrip> strips =
+      stripsOf(loadTopologicalMap(std::string(RSN_SOURCE_DIR) + "/maps/corridor.topo.yaml"));
+  ASSERT_EQ(strips.size(), 2u);
+  EXPECT_DOUBLE_EQ(strips[0].from.x_m, -1.0);
+  EXPECT_DOUBLE_EQ(strips[0].to.x_m, 16.0);
+  EXPECT_DOUBLE_EQ(strips[0].half_width_m, 1.165);
+  EXPECT_DOUBLE_EQ(strips[1].to.y_m, 6.0) << "the branch to E";
+  EXPECT_DOUBLE_EQ(strips[1].half_width_m, 1.0);
+  EXPECT_TRUE(stripsOf(TopologicalMap({}, {})).empty());
+}
+
 TEST(AvoidanceGeometry, InsideStripsIsTheFreeSpaceWallsIncluded)
 {
   const auto inside = insideStrips(kCorridor);
@@ -129,9 +142,8 @@ TEST(AvoidanceGeometry, DecisionFlipsAtRobotRadiusPlusMargin)
 
 TEST(AvoidanceGeometry, FirstBlockingIsTheFirstAlongThePath)
 {
-  const std::vector<CircularObstacle> obstacles{chair(7.0, 0.0, 0.05, "far"),
-                                                chair(3.0, 0.1, 0.05, "near"),
-                                                chair(5.0, 1.0, 0.02, "off")};
+  const std::vector<CircularObstacle> obstacles{
+      chair(7.0, 0.0, 0.05, "far"), chair(3.0, 0.1, 0.05, "near"), chair(5.0, 1.0, 0.02, "off")};
   const auto first = firstBlockingObstacle(kRoute, kCorridor, obstacles, SweepParams{});
   ASSERT_TRUE(first.has_value());
   EXPECT_EQ(obstacles[*first].id, "near");
@@ -174,9 +186,9 @@ TEST(AvoidanceGeometry, BadInputIsNamed)
   EXPECT_NE(checkFreeSpace({}, {}).find("no corridor strip"), std::string::npos);
   EXPECT_NE(checkFreeSpace({{PathPoint{0, 0}, PathPoint{1, 0}, 0.0}}, {}).find("strip 0"),
             std::string::npos);
-  EXPECT_NE(checkFreeSpace({kCorridor[0], {PathPoint{2, 0}, PathPoint{2, 0}, 1.0}}, {})
-                .find("strip 1"),
-            std::string::npos);
+  EXPECT_NE(
+      checkFreeSpace({kCorridor[0], {PathPoint{2, 0}, PathPoint{2, 0}, 1.0}}, {}).find("strip 1"),
+      std::string::npos);
   CircularObstacle bad = chair(5, 0, -0.1, "broken");
   EXPECT_NE(checkFreeSpace(kCorridor, {chair(1, 0, 0.0), bad}).find("obstacle 1 ('broken')"),
             std::string::npos);

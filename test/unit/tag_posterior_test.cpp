@@ -51,6 +51,39 @@ bool insideOf(const SensorModelPtr& m, const TPose2D& a, double x, double y)
   return m->detectionProbability(u, v) > m->outsideProbability();
 }
 
+/// Reads of a tag at (kGrowthTagX, 0) beyond the first grid: detected from antennas whose
+/// area contains it, missed otherwise, except a first, spurious read from x = 0 whose 2 m
+/// grid (x in [0, 2]) does not contain it. The growth tests' scenario.
+constexpr double kGrowthTagX = 2.6;
+
+PosteriorParams growthParams()
+{
+  PosteriorParams params;
+  params.initial_size_m = 2.0;
+  params.max_size_m = 8.0;
+  params.growth_check_interval = 5;
+  return params;
+}
+
+std::vector<AntennaObservation> readsBeyondTheFirstGrid()
+{
+  const SensorModelPtr m = model(2.0, 1.0, 0.9, 0.1);
+  const double tag_x = kGrowthTagX, tag_y = 0.0;
+  std::vector<AntennaObservation> obs;
+  // Antenna positions off the cell grid: a cell centre exactly on an area's edge may round
+  // either way in the raster and in detectionProbability().
+  for (double x = 0.013; x < 2.6; x += 0.1) {
+    const TPose2D a(x, 0.0, 0.0);
+    const bool seen = insideOf(m, a, tag_x, tag_y) || obs.empty();
+    obs.push_back({a, m, seen});
+  }
+  for (double y = -1.487; y <= 1.5; y += 0.1) {
+    const TPose2D a(1.513, y, 0.0);
+    obs.push_back({a, m, m->detectionProbability(tag_x - a.x, tag_y - y) > 0.5});
+  }
+  return obs;
+}
+
 }  // namespace
 
 TEST(TagPosterior, OneDetectionThenOneMissByHand)
@@ -181,26 +214,9 @@ TEST(TagPosterior, MeanAndCovarianceOfAUniformRectangle)
 
 TEST(TagPosterior, GridGrowsWhenTheMassReachesItsBorderAndStaysExact)
 {
-  PosteriorParams params;
-  params.initial_size_m = 2.0;
-  params.max_size_m = 8.0;
-  params.growth_check_interval = 5;
-  const SensorModelPtr m = model(2.0, 1.0, 0.9, 0.1);
-  // The tag is at (2.6, 0): detected from antennas whose area contains it, missed otherwise,
-  // except a first, spurious read from x = 0 whose grid (x in [0, 2]) does not contain it.
-  const double tag_x = 2.6, tag_y = 0.0;
-  std::vector<AntennaObservation> obs;
-  // Antenna positions off the cell grid: a cell centre exactly on an area's edge may round
-  // either way in the raster and in detectionProbability().
-  for (double x = 0.013; x < 2.6; x += 0.1) {
-    const TPose2D a(x, 0.0, 0.0);
-    const bool seen = insideOf(m, a, tag_x, tag_y) || obs.empty();
-    obs.push_back({a, m, seen});
-  }
-  for (double y = -1.487; y <= 1.5; y += 0.1) {
-    const TPose2D a(1.513, y, 0.0);
-    obs.push_back({a, m, m->detectionProbability(tag_x - a.x, tag_y - y) > 0.5});
-  }
+  const PosteriorParams params = growthParams();
+  const double tag_x = kGrowthTagX;
+  const std::vector<AntennaObservation> obs = readsBeyondTheFirstGrid();
   TagPosterior post(params, obs.front());
   const double initial_x_max = post.grid().getXMax();
   ASSERT_LT(initial_x_max, tag_x);
@@ -218,25 +234,12 @@ TEST(TagPosterior, GridGrowsWhenTheMassReachesItsBorderAndStaysExact)
 
 TEST(TagPosterior, TheFreeSpacePriorWeighsEveryCellOutsideAlsoAfterGrowth)
 {
-  // The growth scenario of the test above, with a wall at y = 0.3: cells beyond it start at
-  // the prior, in the first grid and in the grown one.
-  PosteriorParams params;
-  params.initial_size_m = 2.0;
-  params.max_size_m = 8.0;
-  params.growth_check_interval = 5;
+  // The growth scenario, with a wall at y = 0.3: cells beyond it start at the prior, in the
+  // first grid and in the grown one.
+  PosteriorParams params = growthParams();
   params.outside_free_space_prior = 0.01;
   const auto free_space = [](double, double y_m) { return y_m <= 0.3; };
-  const SensorModelPtr m = model(2.0, 1.0, 0.9, 0.1);
-  const double tag_x = 2.6, tag_y = 0.0;
-  std::vector<AntennaObservation> obs;
-  for (double x = 0.013; x < 2.6; x += 0.1) {
-    const TPose2D a(x, 0.0, 0.0);
-    obs.push_back({a, m, insideOf(m, a, tag_x, tag_y) || obs.empty()});
-  }
-  for (double y = -1.487; y <= 1.5; y += 0.1) {
-    const TPose2D a(1.513, y, 0.0);
-    obs.push_back({a, m, m->detectionProbability(tag_x - a.x, tag_y - y) > 0.5});
-  }
+  const std::vector<AntennaObservation> obs = readsBeyondTheFirstGrid();
   TagPosterior post(params, obs.front(), free_space);
   for (std::size_t i = 1; i < obs.size(); ++i) post.update(obs[i]);
   ASSERT_GE(post.growths(), 1u);

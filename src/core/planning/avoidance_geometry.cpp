@@ -29,6 +29,14 @@ bool finite(std::initializer_list<double> values)
 
 }  // namespace
 
+std::vector<CorridorStrip> stripsOf(const TopologicalMap& map)
+{
+  std::vector<CorridorStrip> strips;
+  for (const TopoCorridor& c : map.corridors())
+    strips.push_back(CorridorStrip{c.from, c.to, c.half_width_m});
+  return strips;
+}
+
 std::string checkFreeSpace(const std::vector<CorridorStrip>& strips,
                            const std::vector<CircularObstacle>& obstacles)
 {

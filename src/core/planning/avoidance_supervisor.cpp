@@ -45,14 +45,6 @@ std::vector<CircularObstacle> withErrorFraction(std::vector<CircularObstacle> ob
   return obstacles;
 }
 
-std::vector<CorridorStrip> stripsOf(const TopologicalMap& map)
-{
-  std::vector<CorridorStrip> strips;
-  for (const TopoCorridor& c : map.corridors())
-    strips.push_back(CorridorStrip{c.from, c.to, c.half_width_m});
-  return strips;
-}
-
 AvoidanceSupervisor::AvoidanceSupervisor(const NavigatorConfig& config,
                                          std::vector<CorridorStrip> strips)
     : config_(config), strips_(std::move(strips))

@@ -4,6 +4,7 @@
 // from the moment the obstacles were observed. ROS-free.
 #pragma once
 
+#include "rfid_stereo_nav/core/nav/topological_map.h"
 #include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
 
 #include <cstddef>
@@ -44,6 +45,9 @@ struct CorridorStrip
   PathPoint from, to;         ///< centre line [m]
   double half_width_m = 0.0;  ///< distance from the centre line to the walls [m]
 };
+
+/// The topological map's corridors as strips.
+std::vector<CorridorStrip> stripsOf(const TopologicalMap& map);
 
 /// Empty when the strips and obstacles are usable, else what is wrong with which element.
 std::string checkFreeSpace(const std::vector<CorridorStrip>& strips,

@@ -252,7 +252,4 @@ class AvoidanceSupervisor
 std::vector<CircularObstacle> withErrorFraction(std::vector<CircularObstacle> obstacles,
                                                 double fraction);
 
-/// The topological map's corridors as the planner's strips.
-std::vector<CorridorStrip> stripsOf(const TopologicalMap& map);
-
 }  // namespace rfid_stereo_nav::core
