@@ -3,6 +3,8 @@
 #include "rfid_stereo_nav/ros/inventory_conversions.h"
 #include "rfid_stereo_nav/ros/navigation_conversions.h"
 
+#include <algorithm>
+
 namespace rfid_stereo_nav
 {
 
@@ -60,7 +62,9 @@ void AvoidanceFeeds::onEstimates(const TagEstimateArray& msg)
     if (e.kind != TagEstimate::KIND_OBSTACLE || e.state == TagEstimate::STATE_LOST ||
         d == descriptions_.end())
       continue;
-    supervisor_.onPosterior(e.tag_id, toPositionEstimate(e.pose), e.area90_m2, d->second.radius_m,
+    const core::TagDescription& m = d->second;
+    supervisor_.onPosterior(e.tag_id, toPositionEstimate(e.pose), e.area90_m2, m.radius_m,
+                            0.5 * std::min(m.footprint_length_m, m.footprint_width_m),
                             msg.header.stamp.toSec());
   }
 }

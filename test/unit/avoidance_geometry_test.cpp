@@ -77,6 +77,29 @@ TEST(AvoidanceGeometry, InsideStripsIsTheFreeSpaceWallsIncluded)
   EXPECT_FALSE(inside(-1.1, 0.0));
 }
 
+TEST(AvoidanceGeometry, NearestFreePointIsItselfInsideElseOnTheInsetBoundary)
+{
+  const auto near = [](double x, double y, double inset) {
+    return nearestFreePoint(x, y, kCorridor, inset);
+  };
+  EXPECT_NEAR(near(3.0, 0.5, 0.0).y_m, 0.5, 1e-12) << "inside: itself";
+  EXPECT_NEAR(near(3.0, 0.5, 0.3).y_m, 0.5, 1e-12) << "0.665 m from the wall: itself";
+  EXPECT_NEAR(near(3.0, -1.5, 0.0).y_m, -1.165, 1e-12) << "beyond: onto the wall";
+  EXPECT_NEAR(near(3.0, -1.0, 0.3).y_m, -0.865, 1e-12) << "0.3 m from the wall";
+  EXPECT_NEAR(near(3.0, -1.0, 0.3).x_m, 3.0, 1e-12);
+  const PathPoint end = near(16.5, 1.1, 0.3);
+  EXPECT_NEAR(end.x_m, 15.7, 1e-12) << "the end is a wall too";
+  EXPECT_NEAR(end.y_m, 0.865, 1e-12);
+  EXPECT_NEAR(wallClearance(end.x_m, end.y_m, kCorridor), 0.3, 1e-12);
+  EXPECT_NEAR(near(3.0, 0.7, 2.0).y_m, 0.0, 1e-12) << "narrower than the inset: its centre";
+  // In the branch of a T, the nearest of the strips' points.
+  const std::vector<CorridorStrip> with_branch{kCorridor[0],
+                                               {PathPoint{7.0, 0.0}, PathPoint{7.0, 6.0}, 1.0}};
+  const PathPoint b = nearestFreePoint(8.2, 4.0, with_branch, 0.3);
+  EXPECT_NEAR(b.x_m, 7.7, 1e-12);
+  EXPECT_NEAR(b.y_m, 4.0, 1e-12);
+}
+
 TEST(AvoidanceGeometry, ClearanceIsTheNearestOfWallsAndCircles)
 {
   const std::vector<CircularObstacle> obstacles{chair(5.0, 0.0, 0.08)};

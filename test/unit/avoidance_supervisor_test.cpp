@@ -58,15 +58,15 @@ TEST(AvoidanceSupervisor, AvoidsNarrowPosteriorsStereoFirstAndWalkersWhereTheyWi
 {
   Fixture f;
   AvoidanceSupervisor& s = *f.supervisor;
-  s.onPosterior("wide", at(3.0, 0.0, 1.0), 9.0, 0.3, 0.0);  // 90 % region 9 m^2: not yet
+  s.onPosterior("wide", at(3.0, 0.0, 1.0), 9.0, 0.3, 0.0, 0.0);  // 90 % region 9 m^2: not yet
   // Long and thin, 0.43 m^2 but r_err 1.2 m along the corridor: not yet either.
-  s.onPosterior("thin", PositionEstimate{4.0, 0.0, 0.36, 0.0, 0.0025}, 0.43, 0.32, 0.0);
-  s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 0.0);
+  s.onPosterior("thin", PositionEstimate{4.0, 0.0, 0.36, 0.0, 0.0025}, 0.43, 0.32, 0.0, 0.0);
+  s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 0.0, 0.0);
   ASSERT_EQ(s.obstacles(0.0).size(), 1u);
   EXPECT_NEAR(s.obstacles(0.0)[0].position_error_m, 0.2, 1e-9);  // 2 sigma
   // Stereo refines it; a later posterior does not undo that.
   s.onObstacleSeen("chair", at(5.1, 0.45, 0.02), 0.32, 1.0);
-  s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 2.0);
+  s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 0.0, 2.0);
   EXPECT_NEAR(s.obstacles(2.0)[0].x_m, 5.1, 1e-9);
   // A walker seen twice 0.5 s apart: predicted on at 0.8 m/s, less certain with time.
   EXPECT_TRUE(s.onPersonSeen("walker", at(10.0, 0.0, 0.05), 0.25, 2.0));
@@ -306,7 +306,7 @@ TEST(AvoidanceSupervisor, MakesWayBesideAWidePosteriorRatherThanWaitInTheWalkers
   // a metre from the walker's line.
   Fixture f;
   AvoidanceSupervisor& s = *f.supervisor;
-  s.onPosterior("chair", at(9.0, -0.9, 0.49), 1.5, 0.32, 0.0);
+  s.onPosterior("chair", at(9.0, -0.9, 0.49), 1.5, 0.32, 0.0, 0.0);
   s.onPersonSeen("walker", at(12.25, 0.3, 0.02), 0.25, 0.0);
   s.onPersonSeen("walker", at(12.0, 0.3, 0.02), 0.25, 0.4);
   const TPose2D here(8.0, 0.3, 0.0);
@@ -436,7 +436,7 @@ TEST(AvoidanceSupervisor, LooksAtAnObstacleTheReadsAlonePlaceBeforeTryingOtherHe
   // 0.45 m), the robot turned to where a route passed with r alone, faced the wall, and the
   // camera never measured the table. Here even r alone closes the corridor.
   Fixture f;
-  f.supervisor->onPosterior("table", at(3.0, 0.0, 0.225), 0.8, 0.67, 0.0);
+  f.supervisor->onPosterior("table", at(3.0, 0.0, 0.225), 0.8, 0.67, 0.0, 0.0);
   const AvoidanceDecision d = f.supervisor->decide(f.navigator, TPose2D(1.0, 0.0, 1.2), 0.0);
   ASSERT_EQ(d.action, AvoidanceDecision::kStop) << d.why;
   ASSERT_TRUE(d.face_yaw_rad.has_value()) << d.why;
@@ -545,8 +545,14 @@ TEST(AvoidanceSupervisor, APosteriorsMeanBeyondAWallIsMovedOntoItItsErrorKept)
   // round the circle there and into the chair.
   Fixture f;
   AvoidanceSupervisor& s = *f.supervisor;
-  s.onPosterior("beyond", at(5.0, -1.82, 0.2), 0.5, 0.32, 0.0);
-  s.onPosterior("inside", at(9.0, -0.5, 0.2), 0.5, 0.32, 0.0);
+  s.onPosterior("beyond", at(5.0, -1.82, 0.2), 0.5, 0.32, 0.0, 0.0);
+  s.onPosterior("inside", at(9.0, -0.5, 0.2), 0.5, 0.32, 0.0, 0.0);
+  // Seeds 16 and 37: the table (1.2 x 0.6 m, 0.415 m from the wall) placed 0.1 m from it;
+  // passing that circle, the robot passed the table's true edge 5 cm away. Its centre stands
+  // at least half its 0.6 m width from the wall, also when the reads put it beyond one.
+  s.onPosterior("table", at(2.6, -1.06, 0.3), 0.9, 0.67, 0.3, 0.0);
+  s.onPosterior("table beyond", at(12.0, -1.5, 0.3), 0.9, 0.67, 0.3, 0.0);
+  s.onPosterior("table clear", at(14.0, 0.8, 0.3), 0.9, 0.67, 0.3, 0.0);
   std::map<std::string, CircularObstacle> by_id;
   for (const CircularObstacle& o : s.obstacles(0.0)) by_id[o.id] = o;
   ASSERT_EQ(by_id.count("beyond"), 1u);
@@ -555,6 +561,13 @@ TEST(AvoidanceSupervisor, APosteriorsMeanBeyondAWallIsMovedOntoItItsErrorKept)
   EXPECT_NEAR(by_id["beyond"].position_error_m, 0.4, 1e-9) << "r_err kept";
   ASSERT_EQ(by_id.count("inside"), 1u);
   EXPECT_NEAR(by_id["inside"].y_m, -0.5, 1e-9) << "where the reads put it";
+  for (const char* id : {"table", "table beyond"}) {
+    ASSERT_EQ(by_id.count(id), 1u) << id;
+    EXPECT_NEAR(by_id[id].y_m, -1.165 + 0.3, 1e-9) << id;
+    EXPECT_NEAR(by_id[id].position_error_m, 0.6, 1e-9) << id;
+  }
+  EXPECT_NEAR(by_id["table"].x_m, 2.6, 1e-9);
+  EXPECT_NEAR(by_id["table clear"].y_m, 0.8, 1e-9) << "0.365 m from the wall: where it was";
 }
 
 TEST(AvoidanceSupervisor, AfterALookItTurnsBackToItsHeadingBeforeItDrivesOn)

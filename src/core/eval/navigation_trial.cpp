@@ -232,8 +232,9 @@ class Trial
         continue;
       const PositionEstimate p{e.x_m, e.y_m, e.posterior.cov_xx_m2, e.posterior.cov_xy_m2,
                                e.posterior.cov_yy_m2};
-      supervisor_->onPosterior(e.tag_id, p, e.posterior.credible_area_m2, e.description.radius_m,
-                               t);
+      const TagDescription& m = e.description;
+      supervisor_->onPosterior(e.tag_id, p, e.posterior.credible_area_m2, m.radius_m,
+                               0.5 * std::min(m.footprint_length_m, m.footprint_width_m), t);
     }
   }
 

@@ -81,7 +81,8 @@ std::function<bool(double, double)> insideStrips(std::vector<CorridorStrip> stri
   };
 }
 
-PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStrip>& strips)
+PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStrip>& strips,
+                           double inset_m)
 {
   PathPoint best{x_m, y_m};
   double best_m = std::numeric_limits<double>::infinity();
@@ -90,8 +91,9 @@ PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStr
     const double len = std::hypot(dx, dy);
     const double ux = dx / len, uy = dy / len;
     const double rx = x_m - s.from.x_m, ry = y_m - s.from.y_m;
-    const double along = std::clamp(rx * ux + ry * uy, 0.0, len);
-    const double across = std::clamp(-rx * uy + ry * ux, -s.half_width_m, s.half_width_m);
+    const double end = std::min(inset_m, 0.5 * len), side = std::max(0.0, s.half_width_m - inset_m);
+    const double along = std::clamp(rx * ux + ry * uy, end, len - end);
+    const double across = std::clamp(-rx * uy + ry * ux, -side, side);
     const PathPoint q{s.from.x_m + along * ux - across * uy, s.from.y_m + along * uy + across * ux};
     const double d = std::hypot(q.x_m - x_m, q.y_m - y_m);
     if (d < best_m) {

@@ -53,7 +53,8 @@ AvoidanceSupervisor::AvoidanceSupervisor(const NavigatorConfig& config,
 }
 
 void AvoidanceSupervisor::onPosterior(const std::string& tag_id, const PositionEstimate& e,
-                                      double area90_m2, double radius_m, double time_s)
+                                      double area90_m2, double radius_m, double half_width_m,
+                                      double time_s)
 {
   auto it = known_.find(tag_id);
   // Stereo measured it more precisely: the posterior only refreshes it.
@@ -69,12 +70,14 @@ void AvoidanceSupervisor::onPosterior(const std::string& tag_id, const PositionE
     known_.erase(tag_id);
     return;
   }
-  // Obstacles stand in the corridors: a mean the reads put beyond a wall (the grid knows no
-  // walls) is moved onto the nearest wall, its r_err kept. (Moved r inside, a table's
-  // wide circle closed the corridor.)
+  // Obstacles stand in the corridors: a mean the reads put nearer a wall than half the
+  // footprint's narrower side, or beyond it, is moved to that distance, its r_err kept. (The
+  // table's mean 0.3 m from the wall let the robot pass its true edge 5 cm away, navigation
+  // seeds 16 and 37. Moved r inside, a table's wide circle closed the corridor.)
   PathPoint at{e.x_m, e.y_m};
-  if (!strips_.empty() && wallClearance(e.x_m, e.y_m, strips_) < 0.0)
-    at = nearestFreePoint(e.x_m, e.y_m, strips_);
+  const double inset_m = std::max(0.0, half_width_m);
+  if (!strips_.empty() && wallClearance(e.x_m, e.y_m, strips_) < inset_m)
+    at = nearestFreePoint(e.x_m, e.y_m, strips_, inset_m);
   known_[tag_id] = Known{CircularObstacle{tag_id, at.x_m, at.y_m, radius_m, radiusError(e), 0, 0},
                          time_s,
                          false,

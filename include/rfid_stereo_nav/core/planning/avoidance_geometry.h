@@ -64,8 +64,11 @@ double wallClearance(double x_m, double y_m, const std::vector<CorridorStrip>& s
 /// posteriors (TagTracker::setFreeSpace). The strips are copied.
 std::function<bool(double x_m, double y_m)> insideStrips(std::vector<CorridorStrip> strips);
 
-/// The point of the strips' union nearest (@p x_m, @p y_m): itself when inside [m].
-PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStrip>& strips);
+/// The point nearest (@p x_m, @p y_m) that lies at least @p inset_m inside one of the strips
+/// (wallClearance >= inset_m): itself when it does [m]. Strips narrower than twice the inset
+/// offer their centre line; with no strips, the point itself.
+PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStrip>& strips,
+                           double inset_m = 0.0);
 
 /// Signed distance from (x, y) to @p obstacle's avoidance circle at @p time_s [m].
 double obstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s);

@@ -74,12 +74,14 @@ class AvoidanceSupervisor
 
   /**
    * An obstacle tag's posterior at @p time_s: position, covariance and 90 % credible area
-   * [m^2]; @p radius_m is r from its memory. Not planned around while the area exceeds
-   * max_obstacle_area_m2 or its r_err max_obstacle_error_m. A stereo sighting of the same tag
-   * takes precedence.
+   * [m^2]; @p radius_m is r from its memory, @p half_width_m half the narrower side of its
+   * footprint (0: unknown). Not planned around while the area exceeds max_obstacle_area_m2 or
+   * its r_err max_obstacle_error_m. A mean nearer a wall than @p half_width_m (or beyond
+   * one) is moved to that distance from it, its r_err kept: the obstacle stands in the
+   * corridor. A stereo sighting of the same tag takes precedence.
    */
   void onPosterior(const std::string& tag_id, const PositionEstimate& e, double area90_m2,
-                   double radius_m, double time_s);
+                   double radius_m, double half_width_m, double time_s);
   /// An obstacle measured by stereo (fused with its posterior) at @p time_s.
   void onObstacleSeen(const std::string& tag_id, const PositionEstimate& e, double radius_m,
                       double time_s);
