@@ -104,8 +104,8 @@ bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const Position
   // there is something else.
   if (wallClearance(e.x_m, e.y_m, strips_) < kMinPersonWallClearanceM) return false;
   const std::string id = trackFor(tag_id, e, time_s);
-  double& seen_s = person_seen_s_[tag_id];
-  seen_s = std::max(seen_s, time_s);
+  std::optional<double>& seen_s = person_tags_[tag_id].seen_s;
+  seen_s = std::max(seen_s.value_or(time_s), time_s);
   Known k{CircularObstacle{id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0},
           time_s,
           true,
@@ -177,11 +177,10 @@ int AvoidanceSupervisor::onPeopleSearched(const std::vector<PathPoint>& searched
 void AvoidanceSupervisor::onPersonTagRead(const std::string& tag_id, double bearing_rad,
                                           double time_s)
 {
-  PersonRead& r = person_reads_[tag_id];
+  std::optional<PersonRead>& r = person_tags_[tag_id].read;
   // Both antennas in one cycle: the person is ahead, between their boresights.
-  r.bearing_rad =
-      std::abs(r.time_s - time_s) < 1e-6 ? 0.5 * (r.bearing_rad + bearing_rad) : bearing_rad;
-  r.time_s = time_s;
+  const bool both = r && std::abs(r->time_s - time_s) < 1e-6;
+  r = PersonRead{time_s, both ? 0.5 * (r->bearing_rad + bearing_rad) : bearing_rad};
 }
 
 std::optional<AvoidanceDecision> AvoidanceSupervisor::lookForUnseenPerson(
@@ -190,7 +189,9 @@ std::optional<AvoidanceDecision> AvoidanceSupervisor::lookForUnseenPerson(
   // A look that ran its course turns the robot back to its heading first, whatever is read
   // now. One that a sighting ended does not: the robot drove on from there, and a turn to a
   // heading it had elsewhere would be a turn off its way.
-  for (auto& [tag_id, look] : person_looks_by_tag_) {
+  for (auto& [tag_id, person] : person_tags_) {
+    if (!person.look) continue;
+    PersonLook& look = *person.look;
     const double since = time_s - look.began_s;
     if (look.resumed || since <= kPersonLookS) continue;
     if (!look.looked_last || since > 2.0 * kPersonLookS ||
@@ -207,30 +208,29 @@ std::optional<AvoidanceDecision> AvoidanceSupervisor::lookForUnseenPerson(
     return d;
   }
   // Whether each look still under way looks on this tick: set below when it does.
-  for (auto& [tag_id, look] : person_looks_by_tag_) {
-    if (time_s - look.began_s <= kPersonLookS) look.looked_last = false;
+  for (auto& [tag_id, person] : person_tags_) {
+    if (person.look && time_s - person.look->began_s <= kPersonLookS)
+      person.look->looked_last = false;
   }
-  for (const auto& [tag_id, read] : person_reads_) {
-    if (time_s - read.time_s > kPersonReadFreshS) continue;
-    const auto seen = person_seen_s_.find(tag_id);
+  for (auto& [tag_id, person] : person_tags_) {
+    if (!person.read || time_s - person.read->time_s > kPersonReadFreshS) continue;
+    const PersonRead& read = *person.read;
     // Not seen lately: nobody the robot lost, and perhaps someone beyond a wall.
-    if (seen == person_seen_s_.end() || time_s - seen->second > kPersonLookMemoryS) continue;
-    if (time_s - seen->second <= kPersonSeenFreshS) continue;
-    auto look = person_looks_by_tag_.find(tag_id);
-    if (look == person_looks_by_tag_.end() ||
-        time_s - look->second.began_s > kPersonLookS + kPersonLookCooldownS) {
-      const PersonLook began{time_s, std::remainder(pose.phi + read.bearing_rad, 2.0 * M_PI),
-                             read.bearing_rad, pose.phi};
-      look = person_looks_by_tag_.insert_or_assign(tag_id, began).first;
+    if (!person.seen_s || time_s - *person.seen_s > kPersonLookMemoryS) continue;
+    if (time_s - *person.seen_s <= kPersonSeenFreshS) continue;
+    if (!person.look || time_s - person.look->began_s > kPersonLookS + kPersonLookCooldownS) {
+      person.look = PersonLook{time_s, std::remainder(pose.phi + read.bearing_rad, 2.0 * M_PI),
+                               read.bearing_rad, pose.phi};
       ++person_looks_;
     }
-    if (time_s - look->second.began_s > kPersonLookS) continue;
-    look->second.looked_last = true;
+    PersonLook& look = *person.look;
+    if (time_s - look.began_s > kPersonLookS) continue;
+    look.looked_last = true;
     AvoidanceDecision d;
     d.action = AvoidanceDecision::kStop;
     d.looking = true;
-    d.face_yaw_rad = look->second.yaw_rad;
-    const double b = look->second.bearing_rad;
+    d.face_yaw_rad = look.yaw_rad;
+    const double b = look.bearing_rad;
     const char* side = b > 0.1 ? "left" : b < -0.1 ? "right" : "ahead";
     d.why = "looking for the person of tag '" + tag_id + "', read on the " + side + " but not seen";
     return d;

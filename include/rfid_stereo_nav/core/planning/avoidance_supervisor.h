@@ -235,7 +235,6 @@ class AvoidanceSupervisor
     double time_s = 0.0;
     double bearing_rad = 0.0;  // base_link
   };
-  std::map<std::string, PersonRead> person_reads_;
   struct PersonLook
   {
     double began_s = 0.0;
@@ -245,8 +244,14 @@ class AvoidanceSupervisor
     bool looked_last = false;     // it looked on its course's last tick (not ended by a sighting)
     bool resumed = false;
   };
-  std::map<std::string, double> person_seen_s_;  // a person tag's last sighting [s]
-  std::map<std::string, PersonLook> person_looks_by_tag_;
+  /// What the robot knows of a person tag for its looks (lookForUnseenPerson).
+  struct PersonTag
+  {
+    std::optional<PersonRead> read;  // the latest read
+    std::optional<double> seen_s;    // the latest sighting [s]
+    std::optional<PersonLook> look;  // the latest look for them
+  };
+  std::map<std::string, PersonTag> person_tags_;
   int person_looks_ = 0;
 };
 
