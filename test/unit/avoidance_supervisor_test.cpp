@@ -122,38 +122,6 @@ TEST(AvoidanceSupervisor, AWalkerIsPredictedOnForALimitedTimeAndNeverIntoAWall)
   EXPECT_NEAR(walker("ahead", 1.2)->y_m, 0.0, 1e-9) << "the track is kept";
 }
 
-// A visitor walked towards the robot's left, stood aside for it and was not seen again: their
-// track, last seen walking, predicted them on out of its way, and making way from that the
-// robot drove into where they stood. Unseen for kPersonMayHaveStoppedS, they are avoided
-// standing where predicted too.
-TEST(AvoidanceSupervisor, AWalkerUnseenForAWhileIsAlsoAvoidedStandingWherePredicted)
-{
-  Fixture f;
-  AvoidanceSupervisor& s = *f.supervisor;
-  // Crossing the corridor at x 3, from the right towards the left wall at 0.5 m/s.
-  ASSERT_TRUE(s.onPersonSeen("crossing", at(3.0, -0.6, 0.05), 0.25, 0.0));
-  ASSERT_TRUE(s.onPersonSeen("crossing", at(3.0, -0.1, 0.05), 0.25, 1.0));
-  const double soon = 1.0 + 0.5 * AvoidanceSupervisor::kPersonMayHaveStoppedS;
-  ASSERT_EQ(s.obstacles(soon).size(), 1u) << "seen lately: walking on only";
-  const double later = 1.0 + 1.2;
-  const std::vector<CircularObstacle> obs = s.obstacles(later);
-  ASSERT_EQ(obs.size(), 2u);
-  EXPECT_NEAR(obs[0].vy_mps, 0.5, 1e-9) << "walking on first";
-  EXPECT_FALSE(obs[1].moving());
-  EXPECT_EQ(obs[1].id, "crossing");
-  EXPECT_NEAR(obs[1].x_m, obs[0].x_m, 1e-9);
-  EXPECT_NEAR(obs[1].y_m, -0.1 + 0.5 * 1.2, 1e-9) << "where predicted by now";
-  EXPECT_NEAR(obs[1].position_error_m, obs[0].position_error_m, 1e-9);
-  // Walking on, they leave the route before the robot gets there; standing, they are on it:
-  // the robot does not keep its straight way through them.
-  const AvoidanceDecision d = s.decide(f.navigator, f.start, later);
-  EXPECT_NE(d.action, AvoidanceDecision::kKeep) << d.why;
-  const NavigatorConfig c = testConfig();
-  for (const PathPoint& q : d.path)
-    EXPECT_GE(obstacleClearance(q.x_m, q.y_m, obs[1], 0.0), c.planner.robot_radius_m - 1e-6)
-        << q.x_m << ", " << q.y_m;
-}
-
 // A walker last seen walking away who turned back while unseen: the camera looks where they
 // are predicted, frame after frame, and does not find them there. The track goes after
 // kMissesToDrop such frames; one predicted outside the looked-at region, or seen in it, stays.
@@ -244,7 +212,7 @@ TEST(AvoidanceSupervisor, AWalkersVelocityComesFromTheirRecentTrackNotOneJittery
   // reaches restarts the tag's track there.
   ASSERT_TRUE(s.onPersonSeen("walker", at(1.0, 0.5, 0.05), 0.25, 2.4 + 3.5));
   o = s.obstacles(5.9);
-  ASSERT_EQ(o.size(), 3u) << "the other person, unseen for 3.3 s, walking on and standing";
+  ASSERT_EQ(o.size(), 2u);
   EXPECT_NEAR(o[0].x_m, 1.0, 1e-9);
   EXPECT_DOUBLE_EQ(o[0].vx_mps, 0.0);
 }

@@ -298,15 +298,7 @@ std::vector<CircularObstacle> AvoidanceSupervisor::obstacles(double time_s) cons
       if (age <= config_.obstacle_timeout_s) out.push_back(k.circle);
       continue;
     }
-    if (age > config_.person_timeout_s) continue;
-    out.push_back(predicted(k, time_s));
-    // Unseen, they may have stopped where they are predicted: a walker who gives way stands
-    // aside, and one who stood is not walking on out of the robot's way.
-    if (age > kPersonMayHaveStoppedS) {
-      CircularObstacle standing = out.back();
-      standing.vx_mps = standing.vy_mps = 0.0;
-      out.push_back(standing);
-    }
+    if (age <= config_.person_timeout_s) out.push_back(predicted(k, time_s));
   }
   return out;
 }

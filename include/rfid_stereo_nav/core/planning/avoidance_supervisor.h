@@ -135,14 +135,8 @@ class AvoidanceSupervisor
 
   /// What is avoided at @p time_s: obstacles, and people predicted to then (their circle
   /// growing with the time since they were seen, moved on for person_prediction_s at most
-  /// and stopped before a wall); people unseen for person_timeout_s are not. A person unseen
-  /// for more than kPersonMayHaveStoppedS comes twice, walking on and standing (velocity 0)
-  /// where predicted, walking one first.
+  /// and stopped before a wall); people unseen for person_timeout_s are not.
   std::vector<CircularObstacle> obstacles(double time_s) const;
-  /// A walker unseen this long may have stopped [s]: five frames of the 5 Hz camera. (A
-  /// track predicted walking on, out of the robot's way, let it drive into a visitor who had
-  /// stood aside for it.)
-  static constexpr double kPersonMayHaveStoppedS = 1.0;
 
   /// One planning tick for @p navigator (following its route or a detour) at @p pose.
   AvoidanceDecision decide(const RouteNavigator& navigator, const mrpt::math::TPose2D& pose,
