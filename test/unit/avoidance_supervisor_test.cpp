@@ -516,7 +516,7 @@ TEST(AvoidanceSupervisor, APosteriorsMeanBeyondAWallIsMovedOntoItItsErrorKept)
   s.onPosterior("beyond", at(5.0, -1.82, 0.2), 0.5, 0.32, 0.0, 0.0);
   s.onPosterior("inside", at(9.0, -0.5, 0.2), 0.5, 0.32, 0.0, 0.0);
   // Seeds 16 and 37: the table (1.2 x 0.6 m, 0.415 m from the wall) placed 0.1 m from it;
-  // passing that circle, the robot passed the table's true edge 5 cm away. Its centre stands
+  // passing that circle, the robot passed within 5 cm of the table's true edge. Its centre stands
   // at least half its 0.6 m width from the wall, also when the reads put it beyond one.
   s.onPosterior("table", at(2.6, -1.06, 0.3), 0.9, 0.67, 0.3, 0.0);
   s.onPosterior("table beyond", at(12.0, -1.5, 0.3), 0.9, 0.67, 0.3, 0.0);

@@ -72,8 +72,8 @@ void AvoidanceSupervisor::onPosterior(const std::string& tag_id, const PositionE
   }
   // Obstacles stand in the corridors: a mean the reads put nearer a wall than half the
   // footprint's narrower side, or beyond it, is moved to that distance, its r_err kept. (The
-  // table's mean 0.3 m from the wall let the robot pass its true edge 5 cm away, navigation
-  // seeds 16 and 37. Moved r inside, a table's wide circle closed the corridor.)
+  // table's mean, placed 0.1-0.2 m from the wall, let the robot pass within 5 cm of its true
+  // edge, navigation seeds 16 and 37. Moved r inside, a table's wide circle closed the corridor.)
   PathPoint at{e.x_m, e.y_m};
   const double inset_m = std::max(0.0, half_width_m);
   if (!strips_.empty() && wallClearance(e.x_m, e.y_m, strips_) < inset_m)
