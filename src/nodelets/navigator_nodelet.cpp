@@ -10,8 +10,8 @@
 //             perception/people (rfid_stereo_nav/DetectedObjectArray, stereo),
 //             near_field/range (sensor_msgs/Range in ~base_frame: the nearest thing ahead; no
 //             forward motion within navigator.yaml's near_field.stop_gap_m of it, nor without
-//             a reading younger than near_field.max_age_s; held for max_blocked_s, the goal
-//             is aborted)
+//             a reading younger than near_field.max_age_s; held back_off_after_s, it backs
+//             off a little; held for max_blocked_s, the goal is aborted)
 // Action:     go_to_node (rfid_stereo_nav/GoToNode): goal node id; feedback: the last node
 //             passed, the nodes ahead, the distance left [m], what it is doing; cancel stops
 //             the robot.
@@ -145,6 +145,7 @@ class NavigatorNodelet : public nodelet::Nodelet
     result.message = why;
     navigator_->cancel();
     executor_->reset();
+    near_field_->reset();
     finish(false, result);
   }
 
@@ -170,6 +171,7 @@ class NavigatorNodelet : public nodelet::Nodelet
   {
     const std::string goal = server_->acceptNewGoal()->node_id;
     executor_->reset();
+    near_field_->reset();
     GoToNodeResult result;
     const std::optional<mrpt::math::TPose2D> now = pose();
     if (!now) {

@@ -64,8 +64,7 @@ void AvoidanceFeeds::onEstimates(const TagEstimateArray& msg)
       continue;
     const core::TagDescription& m = d->second;
     supervisor_.onPosterior(e.tag_id, toPositionEstimate(e.pose), e.area90_m2, m.radius_m,
-                            0.5 * std::min(m.footprint_length_m, m.footprint_width_m),
-                            msg.header.stamp.toSec());
+                            m.halfNarrowerSideM(), msg.header.stamp.toSec());
   }
 }
 

@@ -208,7 +208,7 @@ int main(int argc, char** argv)
   params.near_field_config_file = root + "/launch/config/near_field.yaml";
 
   int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0, yields = 0;
-  int tracks_dropped = 0, person_looks = 0, walker_stops = 0, walker_turnbacks = 0;
+  int tracks_dropped = 0, person_looks = 0, walker_stops = 0, walker_turnbacks = 0, back_offs = 0;
   bool walkers_gave_way = false;
   double min_clearance = 1e9, min_wall = 1e9, near_field_stop_s = 0.0;
   std::vector<double> times, clearances;
@@ -236,6 +236,7 @@ int main(int argc, char** argv)
     walker_stops += r.walker_stops;
     walker_turnbacks += r.walker_turnbacks;
     near_field_stop_s += r.near_field_stop_s;
+    back_offs += r.near_field_back_offs;
     min_clearance = std::min(min_clearance, r.min_clearance_m);
     min_wall = std::min(min_wall, r.min_wall_clearance_m);
     clearances.push_back(r.min_clearance_m);
@@ -258,13 +259,14 @@ int main(int argc, char** argv)
     for (const TrackSample& t : r.track) ekf.add(t.estimate, t.truth);
     std::printf(
         "seed %3llu: %-8s %5.1f s  collisions %d (struck %d)  clearance %.2f m (%s)  walls %.2f m  "
-        "detours %d  replans %d  stops %d  yields %d  near-field stop %.1f s  fixes %zu  "
+        "detours %d  replans %d  stops %d  yields %d  near-field stop %.1f s (%d back-offs)  "
+        "fixes %zu  "
         "fix error %.3f m  goal error %.2f m%s%s\n",
         static_cast<unsigned long long>(seed), r.success ? "arrived" : "FAILED", r.time_s,
         r.collisions, r.struck_by_people, r.min_clearance_m, r.min_clearance_to.c_str(),
         r.min_wall_clearance_m, r.detours, r.replans, r.stops, r.yields, r.near_field_stop_s,
-        r.fixes.size(), mean(seed_ls.position_m), r.final_error_m, r.success ? "" : "  ",
-        r.success ? "" : r.outcome.c_str());
+        r.near_field_back_offs, r.fixes.size(), mean(seed_ls.position_m), r.final_error_m,
+        r.success ? "" : "  ", r.success ? "" : r.outcome.c_str());
     std::fflush(stdout);
     if (!out_dir.empty()) writeCsv(out_dir, seed, r);
   }
@@ -299,6 +301,7 @@ int main(int argc, char** argv)
   j.add("tracks_dropped_unseen", tracks_dropped);
   j.add("person_looks", person_looks);
   j.add("near_field_stop_s", near_field_stop_s);
+  j.add("near_field_back_offs", back_offs);
   j.add("walker_stops", walker_stops);
   j.add("walker_turnbacks", walker_turnbacks);
   std::cout << j.str() << std::endl;

@@ -104,6 +104,77 @@ TEST(NearFieldGate, KeepsTheLastReadingAndHowLongItHasHeldTheRobot)
   EXPECT_THROW(NearFieldGate(kRadiusM, bad), ConfigError);
 }
 
+// Seed 32 of eval navigation: a visitor waiting for the robot to pass, 0.56 m ahead and too
+// near for the person detector, held it until it gave up. Held long enough, it backs off.
+TEST(NearFieldGate, HeldLongItBacksOffAndTheHoldGoesOnCounting)
+{
+  NearFieldLimitParams p;
+  p.back_off_after_s = 5.0;
+  p.back_off_m = 0.3;
+  p.back_off_speed_mps = 0.1;
+  NearFieldGate gate(kRadiusM, p);
+  const double dt = 0.05;
+  int tick = 0;
+  double t = 0.0;
+  NearFieldLimited l;
+  // Something 0.5 m ahead: a gap of 0.2 m. Held from t = 0 on.
+  for (; tick * dt < p.back_off_after_s - 0.5 * dt; ++tick) {
+    t = tick * dt;
+    gate.onReading(0.5, t);
+    l = gate.limit(kForward, t);
+    ASSERT_EQ(l.hold, NearFieldHold::kTooClose) << "at " << t;
+  }
+  // Then straight back at back_off_speed_mps, whatever the command, for back_off_m.
+  double backed_m = 0.0;
+  for (; tick * dt < 20.0; ++tick) {
+    t = tick * dt;
+    gate.onReading(0.5, t);
+    l = gate.limit(kForward, t);
+    if (l.hold != NearFieldHold::kBackingOff) break;
+    EXPECT_DOUBLE_EQ(l.twist.linear_mps, -p.back_off_speed_mps);
+    EXPECT_DOUBLE_EQ(l.twist.angular_radps, 0.0) << "straight back, the way it came";
+    backed_m += p.back_off_speed_mps * dt;
+  }
+  EXPECT_EQ(gate.backOffs(), 1);
+  EXPECT_NEAR(backed_m, p.back_off_m, p.back_off_speed_mps * dt + 1e-9);
+  EXPECT_NE(gate.describe(NearFieldHold::kBackingOff).find("backing off 0.30 m"), std::string::npos)
+      << gate.describe(NearFieldHold::kBackingOff);
+  // Still too close: held again, and the count has gone on from the first hold.
+  EXPECT_EQ(l.hold, NearFieldHold::kTooClose);
+  EXPECT_NEAR(gate.heldForS(), t, 1e-9);
+  // It drives clear for longer than back_off_after_s: a hold after that counts afresh.
+  gate.onReading(std::numeric_limits<double>::infinity(), t);
+  const double clear_until = t + p.back_off_after_s + 0.5;
+  for (; t < clear_until; t = ++tick * dt) {
+    gate.onReading(std::numeric_limits<double>::infinity(), t);
+    ASSERT_EQ(gate.limit(kForward, t).hold, NearFieldHold::kNone);
+  }
+  gate.onReading(0.5, t);
+  EXPECT_EQ(gate.limit(kForward, t).hold, NearFieldHold::kTooClose);
+  EXPECT_DOUBLE_EQ(gate.heldForS(), 0.0);
+  // A new goal: the hold is forgotten.
+  gate.reset();
+  gate.onReading(0.5, t + dt);
+  EXPECT_EQ(gate.limit(kForward, t + dt).hold, NearFieldHold::kTooClose);
+  EXPECT_DOUBLE_EQ(gate.heldForS(), 0.0);
+}
+
+TEST(NearFieldGate, WithBackingOffOffABreakInTheHoldStartsTheCountAgain)
+{
+  NearFieldLimitParams p;
+  p.back_off_after_s = 0.0;
+  NearFieldGate gate(kRadiusM, p);
+  for (double t = 0.0; t < 40.0; t += 0.1) {
+    gate.onReading(0.5, t);
+    ASSERT_EQ(gate.limit(kForward, t).hold, NearFieldHold::kTooClose) << "never backs off";
+  }
+  EXPECT_GT(gate.heldForS(), 39.0);
+  EXPECT_EQ(gate.limit(BodyTwist{0.0, 0.5}, 40.0).hold, NearFieldHold::kNone);
+  EXPECT_EQ(gate.limit(kForward, 40.1).hold, NearFieldHold::kTooClose);
+  EXPECT_DOUBLE_EQ(gate.heldForS(), 0.0);
+  EXPECT_EQ(gate.backOffs(), 0);
+}
+
 TEST(NearFieldLimit, RejectsBadParameters)
 {
   NearFieldLimitParams p;
@@ -114,6 +185,15 @@ TEST(NearFieldLimit, RejectsBadParameters)
   EXPECT_THROW(p.validate(), ConfigError);
   p = NearFieldLimitParams{};
   p.stop_gap_m = -0.1;
+  EXPECT_THROW(p.validate(), ConfigError);
+  p = NearFieldLimitParams{};
+  p.back_off_after_s = -1.0;
+  EXPECT_THROW(p.validate(), ConfigError);
+  p = NearFieldLimitParams{};
+  p.back_off_m = 0.0;
+  EXPECT_THROW(p.validate(), ConfigError);
+  p = NearFieldLimitParams{};
+  p.back_off_speed_mps = 0.0;
   EXPECT_THROW(p.validate(), ConfigError);
 }
 

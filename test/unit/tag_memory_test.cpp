@@ -52,6 +52,16 @@ TEST(TagMemory, RoundTripKeepsEveryFieldToTheMillimetre)
   EXPECT_EQ(out.label, "red chair");
 }
 
+TEST(TagMemory, HalfTheNarrowerSideIsHowNearAWallTheCentreCanStand)
+{
+  TagDescription d = chair();  // 0.45 x 0.5 m
+  EXPECT_DOUBLE_EQ(d.halfNarrowerSideM(), 0.225);
+  d.footprint_length_m = 1.2;
+  d.footprint_width_m = 0.6;
+  EXPECT_DOUBLE_EQ(d.halfNarrowerSideM(), 0.3) << "a table, whichever side is the length";
+  EXPECT_DOUBLE_EQ(TagDescription{}.halfNarrowerSideM(), 0.0) << "no footprint";
+}
+
 TEST(TagMemory, LayoutIsLittleEndianAtTheDocumentedOffsets)
 {
   const std::vector<std::uint8_t> b = bytesOf(chair());

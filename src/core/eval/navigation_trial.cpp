@@ -158,6 +158,7 @@ class Trial
     result_.time_s = t;
     result_.tracks_dropped_unseen = supervisor_->tracksDroppedUnseen();
     result_.person_looks = supervisor_->personLooks();
+    result_.near_field_back_offs = near_gate_.backOffs();
     result_.walkers_gave_way = walkers_.has_value();
     if (walkers_) {
       result_.walker_stops = walkers_->stops();
@@ -234,7 +235,7 @@ class Trial
                                e.posterior.cov_yy_m2};
       const TagDescription& m = e.description;
       supervisor_->onPosterior(e.tag_id, p, e.posterior.credible_area_m2, m.radius_m,
-                               0.5 * std::min(m.footprint_length_m, m.footprint_width_m), t);
+                               m.halfNarrowerSideM(), t);
     }
   }
 

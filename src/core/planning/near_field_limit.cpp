@@ -14,6 +14,9 @@ void NearFieldLimitParams::validate() const
   if (!(stop_gap_m >= 0.0)) throw ConfigError("near_field.stop_gap_m must be >= 0");
   if (!(slow_gap_m > stop_gap_m)) throw ConfigError("near_field.slow_gap_m must be > stop_gap_m");
   if (!(max_age_s > 0.0)) throw ConfigError("near_field.max_age_s must be > 0");
+  if (!(back_off_after_s >= 0.0)) throw ConfigError("near_field.back_off_after_s must be >= 0");
+  if (!(back_off_m > 0.0)) throw ConfigError("near_field.back_off_m must be > 0");
+  if (!(back_off_speed_mps > 0.0)) throw ConfigError("near_field.back_off_speed_mps must be > 0");
 }
 
 const char* toString(NearFieldHold hold)
@@ -25,6 +28,8 @@ const char* toString(NearFieldHold hold)
       return "no_reading";
     case NearFieldHold::kTooClose:
       return "too_close";
+    case NearFieldHold::kBackingOff:
+      return "backing_off";
   }
   return "unknown";
 }
@@ -62,15 +67,47 @@ void NearFieldGate::onReading(double ahead_m, double stamp_s)
 
 NearFieldLimited NearFieldGate::limit(const BodyTwist& command, double now_s)
 {
-  const double age_s = stamp_s_ < 0.0 ? -1.0 : now_s - stamp_s_;
-  const NearFieldLimited limited =
-      limitForNearField(command, ahead_m_, age_s, robot_radius_m_, params_);
-  if (limited.hold == NearFieldHold::kNone)
-    held_since_s_ = -1.0;
-  else if (held_since_s_ < 0.0)
-    held_since_s_ = now_s;
+  NearFieldLimited limited;
+  if (now_s < backing_until_s_) {
+    limited.twist = BodyTwist{-params_.back_off_speed_mps, 0.0};
+    limited.hold = NearFieldHold::kBackingOff;
+  } else {
+    const double age_s = stamp_s_ < 0.0 ? -1.0 : now_s - stamp_s_;
+    limited = limitForNearField(command, ahead_m_, age_s, robot_radius_m_, params_);
+  }
+  if (limited.hold == NearFieldHold::kTooClose) {
+    if (too_close_since_s_ < 0.0) too_close_since_s_ = now_s;
+    if (params_.back_off_after_s > 0.0 && now_s - too_close_since_s_ >= params_.back_off_after_s) {
+      backing_until_s_ = now_s + params_.back_off_m / params_.back_off_speed_mps;
+      too_close_since_s_ = -1.0;
+      backed_off_ = true;
+      ++back_offs_;
+      limited.twist = BodyTwist{-params_.back_off_speed_mps, 0.0};
+      limited.hold = NearFieldHold::kBackingOff;
+    }
+  } else if (limited.hold == NearFieldHold::kNone) {
+    too_close_since_s_ = -1.0;
+  }
+  const bool was_held = held_now_;
+  held_now_ = limited.hold != NearFieldHold::kNone;
+  if (held_now_) {
+    // Held, backing off and driving back into the hold by turns stays one hold; any other
+    // break ends it, as does one longer than back_off_after_s after a back-off.
+    const bool resumed = backed_off_ && now_s - last_held_s_ <= params_.back_off_after_s;
+    if (held_since_s_ < 0.0 || (!was_held && !resumed)) {
+      held_since_s_ = now_s;
+      backed_off_ = false;
+    }
+    last_held_s_ = now_s;
+  }
   last_limit_s_ = now_s;
   return limited;
+}
+
+void NearFieldGate::reset()
+{
+  held_since_s_ = last_held_s_ = too_close_since_s_ = backing_until_s_ = -1.0;
+  held_now_ = backed_off_ = false;
 }
 
 std::string NearFieldGate::describe(NearFieldHold hold) const
@@ -86,6 +123,10 @@ std::string NearFieldGate::describe(NearFieldHold hold) const
       return text;
     case NearFieldHold::kTooClose:
       std::snprintf(text, sizeof(text), "held: something %.2f m ahead", ahead_m_);
+      return text;
+    case NearFieldHold::kBackingOff:
+      std::snprintf(text, sizeof(text), "held: backing off %.2f m from something %.2f m ahead",
+                    params_.back_off_m, ahead_m_);
       return text;
   }
   return "";

@@ -2,6 +2,7 @@
 // object it is attached to.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -57,6 +58,10 @@ struct TagDescription
   int marker_id = -1;
   /// Free text, at most 37 ASCII characters ("red chair").
   std::string label;
+
+  /// Half the footprint's narrower side [m]: the object's centre is never nearer a wall than
+  /// this, whichever way it stands; 0 without a footprint.
+  double halfNarrowerSideM() const { return 0.5 * std::min(footprint_length_m, footprint_width_m); }
 };
 
 enum class TagMemoryStatus

@@ -147,6 +147,8 @@ struct NavigationTrialResult
   int walker_turnbacks = 0;  ///< times one went back along their way to let it past
   /// Time the near field held the robot back from driving forwards as commanded [s].
   double near_field_stop_s = 0.0;
+  /// Times it backed off from what the near field held it back from (NearFieldGate).
+  int near_field_back_offs = 0;
   std::vector<LocalizationFix> fixes;
   std::vector<TrackSample> track;
   std::vector<std::vector<PathPoint>> local_plans;  ///< every detour planned

@@ -1,7 +1,9 @@
 // The last safety layer of the navigator: whatever the route and the avoidance say, the robot
 // does not drive forwards into what the near field (core/perception/near_field.h) sees close
 // ahead. It slows as the gap closes and stops at stop_gap_m; turning on the spot and backing
-// are left alone. ROS-free.
+// are left alone. Held for long by something it does not know, it backs off a little, so that
+// whatever stands there (a person waiting for the robot to pass, too near for the detectors to
+// see as one) has room to move. ROS-free.
 #pragma once
 
 #include "rfid_stereo_nav/core/base/diff_drive.h"
@@ -29,6 +31,12 @@ struct NearFieldLimitParams
   double slow_gap_m = 0.90;
   /// A reading older than this (or none) stops forward motion: no look, no drive [s].
   double max_age_s = 0.6;
+  /// Held this long without a break by something within stop_gap_m, the robot backs off
+  /// back_off_m straight back [s]; 0: never. The space behind is the way it drove into the
+  /// hold, so backing a little is safe without a look back.
+  double back_off_after_s = 5.0;
+  double back_off_m = 0.30;          ///< how far it backs off [m], > 0
+  double back_off_speed_mps = 0.10;  ///< how fast [m/s], > 0
 
   /// Throws ConfigError naming the bad field.
   void validate() const;
@@ -37,16 +45,18 @@ struct NearFieldLimitParams
 /// Why the near field stopped forward motion.
 enum class NearFieldHold
 {
-  kNone,       ///< not held (perhaps slowed)
-  kNoReading,  ///< no reading younger than max_age_s: no look, no drive
-  kTooClose,   ///< something within stop_gap_m of the robot's disc
+  kNone,        ///< not held (perhaps slowed)
+  kNoReading,   ///< no reading younger than max_age_s: no look, no drive
+  kTooClose,    ///< something within stop_gap_m of the robot's disc
+  kBackingOff,  ///< held too close for back_off_after_s: backing off, whatever the command
 };
 const char* toString(NearFieldHold hold);
 
 struct NearFieldLimited
 {
   BodyTwist twist;
-  NearFieldHold hold = NearFieldHold::kNone;  ///< kNone unless forward motion was cut to 0
+  /// kNone unless forward motion was cut to 0 (or replaced by backing off)
+  NearFieldHold hold = NearFieldHold::kNone;
 };
 
 /**
@@ -69,12 +79,18 @@ class NearFieldGate
   /// @p stamp_s.
   void onReading(double ahead_m, double stamp_s);
 
-  /// @p command limited by the last reading at @p now_s (see limitForNearField).
+  /// @p command limited by the last reading at @p now_s (see limitForNearField). Held too
+  /// close for back_off_after_s, the command is replaced by backing off (kBackingOff).
   NearFieldLimited limit(const BodyTwist& command, double now_s);
 
-  /// How long forward motion has been held without a break up to the last limit() [s]; 0
-  /// when the last limit() did not hold it.
-  double heldForS() const { return held_since_s_ < 0.0 ? 0.0 : last_limit_s_ - held_since_s_; }
+  /// How long the robot has been held up to the last limit() [s]; 0 when the last limit() did
+  /// not hold it. A break starts the count again, unless it follows a back-off and is shorter
+  /// than back_off_after_s: held, backing off and driving back into the hold is still held.
+  double heldForS() const { return held_now_ ? last_limit_s_ - held_since_s_ : 0.0; }
+  /// Back-offs since construction or reset().
+  int backOffs() const { return back_offs_; }
+  /// A new goal: not held, nor backing off.
+  void reset();
 
   /// In words, for the action's feedback: "held: something 0.45 m ahead".
   std::string describe(NearFieldHold hold) const;
@@ -87,9 +103,15 @@ class NearFieldGate
   double robot_radius_m_;
   NearFieldLimitParams params_;
   double ahead_m_ = std::numeric_limits<double>::infinity();
-  double stamp_s_ = -1.0;  ///< of the last reading; negative: none yet
-  double held_since_s_ = -1.0;
+  double stamp_s_ = -1.0;            ///< of the last reading; negative: none yet
+  double held_since_s_ = -1.0;       ///< the first hold since a break; negative: none
+  double last_held_s_ = -1.0;        ///< the last limit() that held
+  double too_close_since_s_ = -1.0;  ///< kTooClose without a break since; negative: not
+  double backing_until_s_ = -1.0;
+  bool held_now_ = false;
+  bool backed_off_ = false;  ///< in the hold since held_since_s_
   double last_limit_s_ = 0.0;
+  int back_offs_ = 0;
 };
 
 /**
