@@ -81,14 +81,13 @@ TEST(AvoidanceSupervisor, AvoidsNarrowPosteriorsStereoFirstAndWalkersWhereTheyWi
   ASSERT_TRUE(w);
   // The line through the two sightings: -0.8 m/s.
   EXPECT_NEAR(w->vx_mps, -0.8, 1e-9);
+  EXPECT_NEAR(w->x_m, 9.6 - 0.8 * 2.0, 1e-9);
   const NavigatorConfig c = testConfig();
-  EXPECT_LT(w->x_m, 9.6 - 0.8 * 1.0) << "walked on";
-  EXPECT_GT(w->x_m, 9.6 - 0.8 * 2.0) << "slowing (AWalkerIsPredictedOnSlowingToAStop...)";
   EXPECT_NEAR(w->position_error_m, 0.1 + c.person_error_growth_mps * 2.0, 1e-9);
   EXPECT_FALSE(walkerAt(2.5 + c.person_timeout_s + 0.1)) << "forgotten";
 }
 
-TEST(AvoidanceSupervisor, AWalkerIsPredictedOnSlowingToAStopAndNeverIntoAWall)
+TEST(AvoidanceSupervisor, AWalkerIsPredictedOnForALimitedTimeAndNeverIntoAWall)
 {
   Fixture f;
   AvoidanceSupervisor& s = *f.supervisor;
@@ -101,27 +100,12 @@ TEST(AvoidanceSupervisor, AWalkerIsPredictedOnSlowingToAStopAndNeverIntoAWall)
   // Towards the corridor's end wall (x 16) at 0.6 m/s, last seen at 13.0 m at t = 1.
   ASSERT_TRUE(s.onPersonSeen("ahead", at(12.4, 0.0, 0.05), 0.25, 0.0));
   ASSERT_TRUE(s.onPersonSeen("ahead", at(13.0, 0.0, 0.05), 0.25, 1.0));
-  const double tau = c.person_prediction_s;
-  ASSERT_GT(tau, 1.0);
-  ASSERT_GT(c.person_timeout_s, 2.0 * tau) << "the test looks at them while still predicted";
-  // Just after the sighting, at their pace; slower and slower after.
-  EXPECT_NEAR((walker("ahead", 1.1)->x_m - 13.0) / 0.1, 0.6, 0.6 * 0.1 / tau + 1e-6)
-      << "walks on at their pace when just seen";
-  double last_x = 13.0, last_step = 1e9;
-  const double far = 1.0 + c.person_timeout_s - 0.1;
-  for (double t = 2.0; t <= far; t += 1.0) {
-    const double x = walker("ahead", t)->x_m;
-    EXPECT_GT(x, last_x) << "walks on at t " << t;
-    EXPECT_LT(x - last_x, last_step) << "ever slower at t " << t;
-    last_step = x - last_x;
-    last_x = x;
-  }
-  // One time constant on, 1 - 1/e of the way they would walk in all.
-  EXPECT_NEAR(walker("ahead", 1.0 + tau)->x_m, 13.0 + 0.6 * tau * (1.0 - std::exp(-1.0)), 1e-6);
-  EXPECT_LE(walker("ahead", far)->x_m, 13.0 + 0.6 * tau + 1e-9)
-      << "never moved on for longer than person_prediction_s in all";
-  EXPECT_NEAR(walker("ahead", far)->position_error_m, 0.1 + c.person_error_growth_mps * (far - 1.0),
-              1e-9)
+  EXPECT_NEAR(walker("ahead", 2.0)->x_m, 13.6, 1e-9) << "moved on while recently seen";
+  const double far = 1.0 + c.person_prediction_s;
+  EXPECT_NEAR(walker("ahead", far + 2.0)->x_m, 13.0 + 0.6 * c.person_prediction_s, 1e-9)
+      << "not moved on beyond person_prediction_s";
+  EXPECT_NEAR(walker("ahead", far + 2.0)->position_error_m,
+              0.1 + c.person_error_growth_mps * (far + 1.0), 1e-9)
       << "but less and less certain";
   // A clock that went back (a bag played again from its start) neither walks them backwards
   // nor makes them more certain than their last sighting.
@@ -130,7 +114,7 @@ TEST(AvoidanceSupervisor, AWalkerIsPredictedOnSlowingToAStopAndNeverIntoAWall)
   // Towards the right wall (y -1.165) at 0.5 m/s: held half a body's depth before it.
   ASSERT_TRUE(s.onPersonSeen("across", at(5.0, -0.2, 0.05), 0.25, 0.0));
   ASSERT_TRUE(s.onPersonSeen("across", at(5.0, -0.7, 0.05), 0.25, 1.0));
-  const double y = walker("across", far)->y_m;
+  const double y = walker("across", 1.0 + c.person_prediction_s)->y_m;
   EXPECT_GE(y, -1.165 + AvoidanceSupervisor::kMinPersonWallClearanceM - 1e-9);
   EXPECT_LT(y, -1.165 + AvoidanceSupervisor::kMinPersonWallClearanceM + 0.06);
   // A "person" with their centre against a wall is something on it: not taken for them.

@@ -273,14 +273,11 @@ std::string AvoidanceSupervisor::trackFor(const std::string& tag_id, const Posit
 
 CircularObstacle AvoidanceSupervisor::predicted(const Known& k, double time_s) const
 {
-  // Less certain the longer they are unseen (a walker may turn), and slowing: a walker who
-  // meets the robot stops, or steps aside, more often than they walk on unseen at their pace.
-  // Walked on for tau (1 - exp(-age / tau)), tau = person_prediction_s: at their pace at first,
-  // never for longer than tau in all, and only while clear of the walls.
+  // Less certain the longer they are unseen (a walker may turn); walked on no longer than
+  // person_prediction_s, and only while clear of the walls.
   const double age = std::max(0.0, time_s - k.seen_s);
   CircularObstacle now = k.circle;
-  const double tau_s = config_.person_prediction_s;
-  const double horizon_s = tau_s > 0.0 ? tau_s * -std::expm1(-age / tau_s) : 0.0;
+  const double horizon_s = std::min(age, config_.person_prediction_s);
   const int steps = static_cast<int>(std::ceil(horizon_s / 0.1));  // 0.1 s: 6 cm walked
   for (int i = 1; i <= steps; ++i) {
     const PathPoint next = k.circle.centreAt(horizon_s * i / steps);
