@@ -56,6 +56,7 @@ near_field:                 # the last look ahead (launch/config/near_field.yaml
   stop_gap_m: 0.30          # no forward motion at this gap or less between the disc and the nearest thing ahead [m]
   slow_gap_m: 0.90          # forward speed falls linearly from full at this gap to 0 at stop_gap_m [m]
   max_age_s: 0.6            # an older near-field reading (or none) stops forward motion [s]
+  release_gap_m: 0.05       # held at stop_gap_m, it drives on only once the gap opens this much more [m]
   # Held this long without a break, the robot backs off straight back (the way it came), to
   # give room to whatever holds it: a person waiting for it, too near to be seen as one.
   back_off_after_s: 5.0     # 0: never [s]

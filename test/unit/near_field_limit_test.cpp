@@ -104,6 +104,32 @@ TEST(NearFieldGate, KeepsTheLastReadingAndHowLongItHasHeldTheRobot)
   EXPECT_THROW(NearFieldGate(kRadiusM, bad), ConfigError);
 }
 
+// Seed 32 of eval navigation: held by a visitor, the reading crossed stop_gap_m back and
+// forth and the robot crept on into them. Held, it drives on only once the gap has opened
+// release_gap_m more.
+TEST(NearFieldGate, HeldItDrivesOnOnlyOnceTheGapHasOpenedBeyondTheStopGap)
+{
+  NearFieldLimitParams p;
+  p.back_off_after_s = 0.0;
+  NearFieldGate gate(kRadiusM, p);
+  const double just_beyond = kRadiusM + p.stop_gap_m + 0.5 * p.release_gap_m;
+  gate.onReading(just_beyond, 0.0);
+  EXPECT_EQ(gate.limit(kForward, 0.0).hold, NearFieldHold::kNone) << "not held before: slowed";
+  EXPECT_GT(gate.limit(kForward, 0.05).twist.linear_mps, 0.0);
+  gate.onReading(kRadiusM + p.stop_gap_m - 0.01, 0.1);
+  EXPECT_EQ(gate.limit(kForward, 0.1).hold, NearFieldHold::kTooClose);
+  gate.onReading(just_beyond, 0.2);
+  NearFieldLimited l = gate.limit(kForward, 0.2);
+  EXPECT_EQ(l.hold, NearFieldHold::kTooClose) << "still held just beyond stop_gap_m";
+  EXPECT_DOUBLE_EQ(l.twist.linear_mps, 0.0);
+  EXPECT_DOUBLE_EQ(l.twist.angular_radps, kForward.angular_radps) << "turning stays allowed";
+  gate.onReading(kRadiusM + p.stop_gap_m + p.release_gap_m + 0.01, 0.3);
+  l = gate.limit(kForward, 0.3);
+  EXPECT_EQ(l.hold, NearFieldHold::kNone) << "released";
+  EXPECT_GT(l.twist.linear_mps, 0.0);
+  EXPECT_LT(l.twist.linear_mps, kForward.linear_mps) << "slowed as before";
+}
+
 // Seed 32 of eval navigation: a visitor waiting for the robot to pass, 0.56 m ahead and too
 // near for the person detector, held it until it gave up. Held long enough, it backs off.
 TEST(NearFieldGate, HeldLongItBacksOffAndTheHoldGoesOnCounting)
@@ -185,6 +211,9 @@ TEST(NearFieldLimit, RejectsBadParameters)
   EXPECT_THROW(p.validate(), ConfigError);
   p = NearFieldLimitParams{};
   p.stop_gap_m = -0.1;
+  EXPECT_THROW(p.validate(), ConfigError);
+  p = NearFieldLimitParams{};
+  p.release_gap_m = -0.01;
   EXPECT_THROW(p.validate(), ConfigError);
   p = NearFieldLimitParams{};
   p.back_off_after_s = -1.0;

@@ -91,6 +91,7 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
     n.get("stop_gap_m", c.near_field.stop_gap_m);
     n.get("slow_gap_m", c.near_field.slow_gap_m);
     n.get("max_age_s", c.near_field.max_age_s);
+    n.get("release_gap_m", c.near_field.release_gap_m);
     n.get("back_off_after_s", c.near_field.back_off_after_s);
     n.get("back_off_m", c.near_field.back_off_m);
     n.get("back_off_speed_mps", c.near_field.back_off_speed_mps);

@@ -14,6 +14,7 @@ void NearFieldLimitParams::validate() const
   if (!(stop_gap_m >= 0.0)) throw ConfigError("near_field.stop_gap_m must be >= 0");
   if (!(slow_gap_m > stop_gap_m)) throw ConfigError("near_field.slow_gap_m must be > stop_gap_m");
   if (!(max_age_s > 0.0)) throw ConfigError("near_field.max_age_s must be > 0");
+  if (!(release_gap_m >= 0.0)) throw ConfigError("near_field.release_gap_m must be >= 0");
   if (!(back_off_after_s >= 0.0)) throw ConfigError("near_field.back_off_after_s must be >= 0");
   if (!(back_off_m > 0.0)) throw ConfigError("near_field.back_off_m must be > 0");
   if (!(back_off_speed_mps > 0.0)) throw ConfigError("near_field.back_off_speed_mps must be > 0");
@@ -74,6 +75,12 @@ NearFieldLimited NearFieldGate::limit(const BodyTwist& command, double now_s)
   } else {
     const double age_s = stamp_s_ < 0.0 ? -1.0 : now_s - stamp_s_;
     limited = limitForNearField(command, ahead_m_, age_s, robot_radius_m_, params_);
+    const bool was_too_close = too_close_since_s_ >= 0.0;
+    if (limited.hold == NearFieldHold::kNone && was_too_close && command.linear_mps > 0.0 &&
+        ahead_m_ - robot_radius_m_ < params_.stop_gap_m + params_.release_gap_m) {
+      limited.twist.linear_mps = 0.0;
+      limited.hold = NearFieldHold::kTooClose;
+    }
   }
   if (limited.hold == NearFieldHold::kTooClose) {
     if (too_close_since_s_ < 0.0) too_close_since_s_ = now_s;

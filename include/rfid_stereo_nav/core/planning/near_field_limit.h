@@ -31,6 +31,10 @@ struct NearFieldLimitParams
   double slow_gap_m = 0.90;
   /// A reading older than this (or none) stops forward motion: no look, no drive [s].
   double max_age_s = 0.6;
+  /// Held within stop_gap_m, forward motion is let on again only once the gap has opened
+  /// this much beyond it [m]: a reading that crossed stop_gap_m back and forth let the robot
+  /// creep on into a person (navigation seed 32, at up to 2 cm/s).
+  double release_gap_m = 0.05;
   /// Held this long without a break by something within stop_gap_m, the robot backs off
   /// back_off_m straight back [s]; 0: never. The space behind is the way it drove into the
   /// hold, so backing a little is safe without a look back.
@@ -79,8 +83,9 @@ class NearFieldGate
   /// @p stamp_s.
   void onReading(double ahead_m, double stamp_s);
 
-  /// @p command limited by the last reading at @p now_s (see limitForNearField). Held too
-  /// close for back_off_after_s, the command is replaced by backing off (kBackingOff).
+  /// @p command limited by the last reading at @p now_s (see limitForNearField), held too
+  /// close until the gap exceeds stop_gap_m + release_gap_m. Held too close for
+  /// back_off_after_s, the command is replaced by backing off (kBackingOff).
   NearFieldLimited limit(const BodyTwist& command, double now_s);
 
   /// How long the robot has been held up to the last limit() [s]; 0 when the last limit() did
