@@ -68,53 +68,64 @@ void NearFieldGate::onReading(double ahead_m, double stamp_s)
 
 NearFieldLimited NearFieldGate::limit(const BodyTwist& command, double now_s)
 {
-  NearFieldLimited limited;
-  if (now_s < backing_until_s_) {
-    limited.twist = BodyTwist{-params_.back_off_speed_mps, 0.0};
-    limited.hold = NearFieldHold::kBackingOff;
-  } else {
-    const double age_s = stamp_s_ < 0.0 ? -1.0 : now_s - stamp_s_;
-    limited = limitForNearField(command, ahead_m_, age_s, robot_radius_m_, params_);
-    const bool was_too_close = too_close_since_s_ >= 0.0;
-    if (limited.hold == NearFieldHold::kNone && was_too_close && command.linear_mps > 0.0 &&
-        ahead_m_ - robot_radius_m_ < params_.stop_gap_m + params_.release_gap_m) {
-      limited.twist.linear_mps = 0.0;
-      limited.hold = NearFieldHold::kTooClose;
-    }
-  }
+  NearFieldLimited limited = now_s < backing_until_s_ ? backingOff() : limitHeld(command, now_s);
   if (limited.hold == NearFieldHold::kTooClose) {
     if (too_close_since_s_ < 0.0) too_close_since_s_ = now_s;
-    if (params_.back_off_after_s > 0.0 && now_s - too_close_since_s_ >= params_.back_off_after_s) {
-      backing_until_s_ = now_s + params_.back_off_m / params_.back_off_speed_mps;
-      too_close_since_s_ = -1.0;
-      backed_off_ = true;
-      ++back_offs_;
-      limited.twist = BodyTwist{-params_.back_off_speed_mps, 0.0};
-      limited.hold = NearFieldHold::kBackingOff;
-    }
+    if (params_.back_off_after_s > 0.0 && now_s - too_close_since_s_ >= params_.back_off_after_s)
+      limited = startBackOff(now_s);
   } else if (limited.hold == NearFieldHold::kNone) {
     too_close_since_s_ = -1.0;
   }
-  const bool was_held = held_now_;
-  held_now_ = limited.hold != NearFieldHold::kNone;
-  if (held_now_) {
+  countHold(limited.hold != NearFieldHold::kNone, now_s);
+  return limited;
+}
+
+NearFieldLimited NearFieldGate::backingOff() const
+{
+  return {BodyTwist{-params_.back_off_speed_mps, 0.0}, NearFieldHold::kBackingOff};
+}
+
+NearFieldLimited NearFieldGate::limitHeld(const BodyTwist& command, double now_s) const
+{
+  const double age_s = stamp_s_ < 0.0 ? -1.0 : now_s - stamp_s_;
+  NearFieldLimited limited = limitForNearField(command, ahead_m_, age_s, robot_radius_m_, params_);
+  if (limited.hold == NearFieldHold::kNone && too_close_since_s_ >= 0.0 &&
+      command.linear_mps > 0.0 &&
+      ahead_m_ - robot_radius_m_ < params_.stop_gap_m + params_.release_gap_m) {
+    limited.twist.linear_mps = 0.0;
+    limited.hold = NearFieldHold::kTooClose;
+  }
+  return limited;
+}
+
+NearFieldLimited NearFieldGate::startBackOff(double now_s)
+{
+  backing_until_s_ = now_s + params_.back_off_m / params_.back_off_speed_mps;
+  too_close_since_s_ = -1.0;
+  backed_off_ = true;
+  ++back_offs_;
+  return backingOff();
+}
+
+void NearFieldGate::countHold(bool held, double now_s)
+{
+  if (held) {
     // Held, backing off and driving back into the hold by turns stays one hold; any other
     // break ends it, as does one longer than back_off_after_s after a back-off.
     const bool resumed = backed_off_ && now_s - last_held_s_ <= params_.back_off_after_s;
-    if (held_since_s_ < 0.0 || (!was_held && !resumed)) {
+    if (held_since_s_ < 0.0 || (!heldAtLastLimit() && !resumed)) {
       held_since_s_ = now_s;
       backed_off_ = false;
     }
     last_held_s_ = now_s;
   }
   last_limit_s_ = now_s;
-  return limited;
 }
 
 void NearFieldGate::reset()
 {
   held_since_s_ = last_held_s_ = too_close_since_s_ = backing_until_s_ = -1.0;
-  held_now_ = backed_off_ = false;
+  backed_off_ = false;
 }
 
 std::string NearFieldGate::describe(NearFieldHold hold) const

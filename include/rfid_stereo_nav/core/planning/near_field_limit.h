@@ -91,7 +91,7 @@ class NearFieldGate
   /// How long the robot has been held up to the last limit() [s]; 0 when the last limit() did
   /// not hold it. A break starts the count again, unless it follows a back-off and is shorter
   /// than back_off_after_s: held, backing off and driving back into the hold is still held.
-  double heldForS() const { return held_now_ ? last_limit_s_ - held_since_s_ : 0.0; }
+  double heldForS() const { return heldAtLastLimit() ? last_limit_s_ - held_since_s_ : 0.0; }
   /// Back-offs since construction or reset().
   int backOffs() const { return back_offs_; }
   /// A new goal: not held, nor backing off.
@@ -105,6 +105,16 @@ class NearFieldGate
   std::string abortReason(NearFieldHold hold, double max_blocked_s) const;
 
  private:
+  /// Backing off, whatever the command.
+  NearFieldLimited backingOff() const;
+  /// @p command limited by the last reading, held until the gap opens beyond the release gap.
+  NearFieldLimited limitHeld(const BodyTwist& command, double now_s) const;
+  /// Held too close for back_off_after_s: back off, and count it.
+  NearFieldLimited startBackOff(double now_s);
+  /// Keeps the hold's count for heldForS() after a limit() at @p now_s that @p held.
+  void countHold(bool held, double now_s);
+  bool heldAtLastLimit() const { return last_held_s_ == last_limit_s_; }
+
   double robot_radius_m_;
   NearFieldLimitParams params_;
   double ahead_m_ = std::numeric_limits<double>::infinity();
@@ -113,7 +123,6 @@ class NearFieldGate
   double last_held_s_ = -1.0;        ///< the last limit() that held
   double too_close_since_s_ = -1.0;  ///< kTooClose without a break since; negative: not
   double backing_until_s_ = -1.0;
-  bool held_now_ = false;
   bool backed_off_ = false;  ///< in the hold since held_since_s_
   double last_limit_s_ = 0.0;
   int back_offs_ = 0;
