@@ -1,5 +1,6 @@
 #include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <vector>
 
 using namespace rfid_stereo_nav::core;
+using rfid_stereo_nav::test::expectRejected;
 
 namespace
 {
@@ -203,27 +205,14 @@ TEST(NearFieldGate, WithBackingOffOffABreakInTheHoldStartsTheCountAgain)
 
 TEST(NearFieldLimit, RejectsBadParameters)
 {
-  NearFieldLimitParams p;
-  p.slow_gap_m = p.stop_gap_m;
-  EXPECT_THROW(p.validate(), ConfigError);
-  p = NearFieldLimitParams{};
-  p.max_age_s = 0.0;
-  EXPECT_THROW(p.validate(), ConfigError);
-  p = NearFieldLimitParams{};
-  p.stop_gap_m = -0.1;
-  EXPECT_THROW(p.validate(), ConfigError);
-  p = NearFieldLimitParams{};
-  p.release_gap_m = -0.01;
-  EXPECT_THROW(p.validate(), ConfigError);
-  p = NearFieldLimitParams{};
-  p.back_off_after_s = -1.0;
-  EXPECT_THROW(p.validate(), ConfigError);
-  p = NearFieldLimitParams{};
-  p.back_off_m = 0.0;
-  EXPECT_THROW(p.validate(), ConfigError);
-  p = NearFieldLimitParams{};
-  p.back_off_speed_mps = 0.0;
-  EXPECT_THROW(p.validate(), ConfigError);
+  using P = NearFieldLimitParams;
+  expectRejected<P>("slow_gap_m", [](P& p) { p.slow_gap_m = p.stop_gap_m; });
+  expectRejected<P>("max_age_s", [](P& p) { p.max_age_s = 0.0; });
+  expectRejected<P>("stop_gap_m", [](P& p) { p.stop_gap_m = -0.1; });
+  expectRejected<P>("release_gap_m", [](P& p) { p.release_gap_m = -0.01; });
+  expectRejected<P>("back_off_after_s", [](P& p) { p.back_off_after_s = -1.0; });
+  expectRejected<P>("back_off_m", [](P& p) { p.back_off_m = 0.0; });
+  expectRejected<P>("back_off_speed_mps", [](P& p) { p.back_off_speed_mps = 0.0; });
 }
 
 TEST(NearFieldLimit, TheMapsWallsAreWhereTheRobotBelievesItself)

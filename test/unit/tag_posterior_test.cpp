@@ -3,6 +3,7 @@
 #include "rfid_stereo_nav/core/rfid/tag_posterior.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,7 @@
 
 using namespace rfid_stereo_nav::core;
 using mrpt::math::TPose2D;
+using rfid_stereo_nav::test::expectRejected;
 
 namespace
 {
@@ -303,22 +305,14 @@ TEST(TagPosterior, StaysNormalisedOverThousandsOfUpdates)
 
 TEST(PosteriorParams, ValidateRefusesNonsense)
 {
-  PosteriorParams p;
-  p.cell_size_m = 0.0;
-  EXPECT_THROW(p.validate(), ConfigError);
-  p = PosteriorParams{};
-  p.max_size_m = 1.0;
-  EXPECT_THROW(p.validate(), ConfigError);
-  p = PosteriorParams{};
-  p.credible_mass = 1.0;
-  EXPECT_THROW(p.validate(), ConfigError);
-  p = PosteriorParams{};
-  p.likelihood_weight = 0.0;
-  EXPECT_THROW(p.validate(), ConfigError);
+  using P = PosteriorParams;
+  expectRejected<P>("cell_size_m", [](P& p) { p.cell_size_m = 0.0; });
+  expectRejected<P>("max_size_m", [](P& p) { p.max_size_m = 1.0; });
+  expectRejected<P>("credible_mass", [](P& p) { p.credible_mass = 1.0; });
+  expectRejected<P>("likelihood_weight", [](P& p) { p.likelihood_weight = 0.0; });
   for (const double prior : {0.0, -0.1, 1.5, std::nan("")}) {
-    p = PosteriorParams{};
-    p.outside_free_space_prior = prior;
-    EXPECT_THROW(p.validate(), ConfigError) << prior;
+    expectRejected<P>("outside_free_space_prior",
+                      [prior](P& p) { p.outside_free_space_prior = prior; });
   }
 }
 

@@ -32,6 +32,18 @@ std::string configErrorOf(F&& f)
   return "";
 }
 
+/// Expects Params::validate() to throw a ConfigError naming @p field once @p spoil has changed
+/// the defaults: a check that throws for another field, or not at all, fails.
+template <class Params, class Spoil>
+void expectRejected(const std::string& field, Spoil&& spoil)
+{
+  Params p;
+  spoil(p);
+  const std::string error = configErrorOf([&p] { p.validate(); });
+  EXPECT_NE(error.find(field), std::string::npos)
+      << "spoiling " << field << ", validate() said \"" << error << "\"";
+}
+
 /// A drive with round numbers: wheel radius 0.1 m, separation 0.5 m, gear 10, 1000 counts/rev.
 inline core::DiffDriveParams roundDrive()
 {

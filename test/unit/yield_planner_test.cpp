@@ -6,6 +6,7 @@
 #include "rfid_stereo_nav/core/planning/yield_planner.h"
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "test_helpers.h"
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 
 using namespace rfid_stereo_nav::core;
 using mrpt::math::TPose2D;
+using rfid_stereo_nav::test::expectRejected;
 
 namespace
 {
@@ -177,16 +179,10 @@ TEST(YieldPlanner, ASpotBehindIsBackedToFacingTheWalker)
 
 TEST(YieldPlanner, BadParametersAreErrors)
 {
+  expectRejected<YieldParams>("max_horizon_s", [](YieldParams& y) { y.max_horizon_s = 0.0; });
+  expectRejected<YieldParams>("pass_distance_m", [](YieldParams& y) { y.pass_distance_m = -1.0; });
+  expectRejected<YieldParams>("lateral_step_m", [](YieldParams& y) { y.lateral_step_m = -0.1; });
   YieldParams y;
-  y.max_horizon_s = 0.0;
-  EXPECT_THROW(y.validate(), ConfigError);
-  y = YieldParams{};
-  y.pass_distance_m = -1.0;
-  EXPECT_THROW(y.validate(), ConfigError);
-  y = YieldParams{};
-  y.lateral_step_m = -0.1;
-  EXPECT_THROW(y.validate(), ConfigError);
-  y = YieldParams{};
   y.ahead_m.clear();
   EXPECT_THROW(planYield(TPose2D(0, 0, 0), kRoute, kCorridor, {}, LocalPlannerParams{}, y),
                ConfigError);
