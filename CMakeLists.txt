@@ -175,6 +175,7 @@ add_library(rfid_stereo_nav_core_planning
   src/core/planning/avoidance_geometry.cpp
   src/core/planning/avoidance_executor.cpp
   src/core/planning/avoidance_supervisor.cpp
+  src/core/planning/command_guard.cpp
   src/core/planning/dubins_curve.cpp
   src/core/planning/dubins_segment.cpp
   src/core/planning/local_planner.cpp
@@ -338,7 +339,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(landmark_detector_test PRIVATE
     RSN_LANDMARK_DETECT="$<TARGET_FILE:landmark_detect>")
 
-  foreach(t avoidance_geometry dubins_curve local_planner yield_planner near_field_limit)
+  foreach(t avoidance_geometry command_guard dubins_curve local_planner yield_planner
+      near_field_limit)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_planning ${GTEST_MAIN_LIBRARIES})
     target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

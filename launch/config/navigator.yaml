@@ -62,3 +62,15 @@ near_field:                 # the last look ahead (launch/config/near_field.yaml
   back_off_after_s: 5.0     # 0: never [s]
   back_off_m: 0.30          # [m]
   back_off_speed_mps: 0.10  # [m/s]
+
+command_guard:              # each command's next second under the base's ramps (core/planning/command_guard.h)
+  # The tracker pursues its arc as if the base turned at once; a base still turning the other
+  # way sweeps on towards what it turned from. Where that motion would come within gap_m of a
+  # known obstacle (standing ones at r, walkers at R where predicted now) and nearer than the
+  # command meant, the forward speed is cut (by halves, to 0) and the turn kept. A command the
+  # base already follows is never cut: where to go is the planner's choice.
+  horizon_s: 1.0            # rolled out this far ahead [s]
+  step_s: 0.05              # in steps of [s]
+  gap_m: 0.0                # within this gap of a circle the lag may not bring the disc nearer [m]
+  linear_accel_mps2: 0.5    # the base's ramps: base_driver.yaml's max_linear_accel_mps2 [m/s^2]
+  angular_accel_radps2: 2.0 # and max_angular_accel_radps2 [rad/s^2]

@@ -2,7 +2,9 @@
 // node nearest the robot to the goal node and drives it (pure pursuit through the nodes),
 // around the obstacles and people it knows of (core::AvoidanceSupervisor: R = r + r_err,
 // local routes with OMPL); it makes way for walkers it cannot pass, stops when no safe route
-// exists and gives up after a while (core::AvoidanceExecutor).
+// exists and gives up after a while (core::AvoidanceExecutor). Each command's next second under
+// the base's ramps is checked against the obstacles it knows, its speed cut rather than let
+// a base still turning the other way close in on one (core::guardCommand, command_guard).
 //
 // Subscribes: rfid/tag_estimates (rfid_stereo_nav/TagEstimateArray: obstacle posteriors),
 //             rfid/inventory (tag memory: r of each obstacle; person tags' reads: a walker
@@ -30,6 +32,7 @@
 #include "rfid_stereo_nav/core/nav/route_navigator.h"
 #include "rfid_stereo_nav/core/planning/avoidance_executor.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
+#include "rfid_stereo_nav/core/planning/command_guard.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/ros/avoidance_feeds.h"
@@ -205,16 +208,29 @@ class NavigatorNodelet : public nodelet::Nodelet
 
   void onTimer(const ros::TimerEvent&)
   {
+    // What the base applies, as its controller ramps what was sent (zero between goals).
+    const double period_s = 1.0 / config_.rate_hz;
+    applied_ = core::appliedAfter(applied_, sent_, period_s, config_.command_guard);
     if (!server_->isActive() || !navigator_->active()) return;
     const std::optional<mrpt::math::TPose2D> now = pose();
     if (!now) {
       stop();  // without a pose the robot must not drive on an old command
       return;
     }
+    const double now_s = ros::Time::now().toSec();
     // Without a safe route it stands, turning at most to keep a walker in view, or it backs to
     // a yield spot: then the executor commands the base, else the route navigator.
     const core::BodyTwist planned = executor_->command(*navigator_, *now);
-    const core::NearFieldLimited limited = near_field_->limit(planned, ros::Time::now().toSec());
+    const core::GuardedCommand guarded = core::guardCommand(
+        planned, applied_, *now, core::withErrorFraction(supervisor_->obstacles(now_s), 0.0),
+        config_.planner.robot_radius_m, config_.command_guard);
+    if (guarded.cut) {
+      NODELET_DEBUG_THROTTLE(1.0,
+                             "speed cut from %.2f to %.2f m/s: the base's turn would close "
+                             "in on an obstacle",
+                             planned.linear_mps, guarded.twist.linear_mps);
+    }
+    const core::NearFieldLimited limited = near_field_->limit(guarded.twist, now_s);
     publishTwist(limited.twist);
     std::string state = executor_->state(*navigator_);
     if (limited.hold != core::NearFieldHold::kNone) {
@@ -257,9 +273,13 @@ class NavigatorNodelet : public nodelet::Nodelet
     }
   }
 
-  void stop() { cmd_pub_.publish(geometry_msgs::Twist()); }
+  void stop() { publishTwist(core::BodyTwist{}); }
 
-  void publishTwist(const core::BodyTwist& twist) { cmd_pub_.publish(toTwistMsg(twist)); }
+  void publishTwist(const core::BodyTwist& twist)
+  {
+    cmd_pub_.publish(toTwistMsg(twist));
+    sent_ = twist;
+  }
 
   void publishRoute()
   {
@@ -275,6 +295,8 @@ class NavigatorNodelet : public nodelet::Nodelet
   std::unique_ptr<AvoidanceFeeds> feeds_;
   ros::Subscriber near_field_sub_;
   std::unique_ptr<core::NearFieldGate> near_field_;
+  core::BodyTwist sent_;     ///< the last cmd_vel
+  core::BodyTwist applied_;  ///< what the base applies of it by now (its ramps)
   ros::Publisher obstacle_markers_pub_;
   ros::Timer plan_timer_;
   std::unique_ptr<core::AvoidanceExecutor> executor_;

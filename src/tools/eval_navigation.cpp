@@ -210,7 +210,7 @@ int main(int argc, char** argv)
   int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0, yields = 0;
   int tracks_dropped = 0, person_looks = 0, walker_stops = 0, walker_turnbacks = 0, back_offs = 0;
   bool walkers_gave_way = false;
-  double min_clearance = 1e9, min_wall = 1e9, near_field_stop_s = 0.0;
+  double min_clearance = 1e9, min_wall = 1e9, near_field_stop_s = 0.0, guard_cut_s = 0.0;
   std::vector<double> times, clearances;
   Errors ls, cf, ekf;
   int fixes = 0, cf_fixes = 0, cf_single_frame = 0, cf_attempts = 0, rejected = 0;
@@ -237,6 +237,7 @@ int main(int argc, char** argv)
     walker_turnbacks += r.walker_turnbacks;
     near_field_stop_s += r.near_field_stop_s;
     back_offs += r.near_field_back_offs;
+    guard_cut_s += r.command_guard_cut_s;
     min_clearance = std::min(min_clearance, r.min_clearance_m);
     min_wall = std::min(min_wall, r.min_wall_clearance_m);
     clearances.push_back(r.min_clearance_m);
@@ -260,13 +261,13 @@ int main(int argc, char** argv)
     std::printf(
         "seed %3llu: %-8s %5.1f s  collisions %d (struck %d)  clearance %.2f m (%s)  walls %.2f m  "
         "detours %d  replans %d  stops %d  yields %d  near-field stop %.1f s (%d back-offs)  "
-        "fixes %zu  "
+        "guard cut %.1f s  fixes %zu  "
         "fix error %.3f m  goal error %.2f m%s%s\n",
         static_cast<unsigned long long>(seed), r.success ? "arrived" : "FAILED", r.time_s,
         r.collisions, r.struck_by_people, r.min_clearance_m, r.min_clearance_to.c_str(),
         r.min_wall_clearance_m, r.detours, r.replans, r.stops, r.yields, r.near_field_stop_s,
-        r.near_field_back_offs, r.fixes.size(), mean(seed_ls.position_m), r.final_error_m,
-        r.success ? "" : "  ", r.success ? "" : r.outcome.c_str());
+        r.near_field_back_offs, r.command_guard_cut_s, r.fixes.size(), mean(seed_ls.position_m),
+        r.final_error_m, r.success ? "" : "  ", r.success ? "" : r.outcome.c_str());
     std::fflush(stdout);
     if (!out_dir.empty()) writeCsv(out_dir, seed, r);
   }
@@ -302,6 +303,7 @@ int main(int argc, char** argv)
   j.add("person_looks", person_looks);
   j.add("near_field_stop_s", near_field_stop_s);
   j.add("near_field_back_offs", back_offs);
+  j.add("command_guard_cut_s", guard_cut_s);
   j.add("walker_stops", walker_stops);
   j.add("walker_turnbacks", walker_turnbacks);
   std::cout << j.str() << std::endl;

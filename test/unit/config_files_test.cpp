@@ -90,6 +90,15 @@ TEST(ConfigFiles, EveryShippedConfigLoads)
       const SimulatorConfig sim =
           loadSimulatorConfig(std::string(RSN_SOURCE_DIR) + "/launch/config/simulator.yaml");
       EXPECT_DOUBLE_EQ(c.planner.robot_radius_m, sim.robot.robot_radius_m) << f;
+      // The command guard rolls commands out under the ramps of the base that runs them.
+      const BaseDriverConfig base =
+          loadBaseDriverConfig(std::string(RSN_SOURCE_DIR) + "/launch/config/base_driver.yaml");
+      EXPECT_DOUBLE_EQ(c.command_guard.linear_accel_mps2,
+                       base.controller.drive.max_linear_accel_mps2)
+          << f;
+      EXPECT_DOUBLE_EQ(c.command_guard.angular_accel_radps2,
+                       base.controller.drive.max_angular_accel_radps2)
+          << f;
       // A person tag read is looked for on the side of the antenna the tracker knows it by.
       const TagLocalizerConfig tags =
           loadTagLocalizerConfig(std::string(RSN_SOURCE_DIR) + "/launch/config/tag_localizer.yaml");

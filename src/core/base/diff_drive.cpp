@@ -41,16 +41,22 @@ BodyTwist DiffDrive::clampVelocity(const BodyTwist& c) const
   return BodyTwist{c.linear_mps * scale, c.angular_radps * scale};
 }
 
-BodyTwist DiffDrive::rampTowards(const BodyTwist& current, const BodyTwist& target,
-                                 double dt_s) const
+BodyTwist rampTwist(const BodyTwist& current, const BodyTwist& target, double dt_s,
+                    double linear_accel_mps2, double angular_accel_radps2)
 {
   auto step = [dt_s](double from, double to, double max_rate) {
     const double max_step = max_rate * std::max(0.0, dt_s);
     return from + std::clamp(to - from, -max_step, max_step);
   };
-  return BodyTwist{
-      step(current.linear_mps, target.linear_mps, params_.max_linear_accel_mps2),
-      step(current.angular_radps, target.angular_radps, params_.max_angular_accel_radps2)};
+  return BodyTwist{step(current.linear_mps, target.linear_mps, linear_accel_mps2),
+                   step(current.angular_radps, target.angular_radps, angular_accel_radps2)};
+}
+
+BodyTwist DiffDrive::rampTowards(const BodyTwist& current, const BodyTwist& target,
+                                 double dt_s) const
+{
+  return rampTwist(current, target, dt_s, params_.max_linear_accel_mps2,
+                   params_.max_angular_accel_radps2);
 }
 
 MotorRpm DiffDrive::toMotorRpm(const BodyTwist& t) const

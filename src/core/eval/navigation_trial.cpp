@@ -10,6 +10,7 @@
 #include "rfid_stereo_nav/core/perception/search_region.h"
 #include "rfid_stereo_nav/core/planning/avoidance_executor.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
+#include "rfid_stereo_nav/core/planning/command_guard.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
@@ -136,6 +137,11 @@ class Trial
         }
       }
       BodyTwist target = executor_.command(navigator_, localizer_.pose());
+      const GuardedCommand guarded = guardCommand(
+          target, current, localizer_.pose(), withErrorFraction(supervisor_->obstacles(t), 0.0),
+          nav_config_.planner.robot_radius_m, nav_config_.command_guard);
+      if (guarded.cut) result_.command_guard_cut_s += dt;
+      target = guarded.twist;
       if (p_.use_near_field) {
         const NearFieldLimited limited = near_gate_.limit(target, t);
         if (limited.hold != NearFieldHold::kNone) result_.near_field_stop_s += dt;

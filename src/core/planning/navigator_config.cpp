@@ -11,6 +11,7 @@ void NavigatorConfig::validate() const
   planner.validate();
   yield.validate();
   near_field.validate();
+  command_guard.validate();
   auto bad = [](const std::string& what) { throw ConfigError("navigator: " + what); };
   if (!(rate_hz > 0.0)) bad("rate_hz must be > 0");
   if (!(planning_rate_hz > 0.0)) bad("planning_rate_hz must be > 0");
@@ -96,6 +97,15 @@ NavigatorConfig loadNavigatorConfig(const std::string& path)
     n.get("back_off_m", c.near_field.back_off_m);
     n.get("back_off_speed_mps", c.near_field.back_off_speed_mps);
     n.finish();
+  }
+  if (y.has("command_guard")) {
+    const YamlParams g = y.child("command_guard");
+    g.get("horizon_s", c.command_guard.horizon_s);
+    g.get("step_s", c.command_guard.step_s);
+    g.get("gap_m", c.command_guard.gap_m);
+    g.get("linear_accel_mps2", c.command_guard.linear_accel_mps2);
+    g.get("angular_accel_radps2", c.command_guard.angular_accel_radps2);
+    g.finish();
   }
   y.finish();
   validateIn(c, path);

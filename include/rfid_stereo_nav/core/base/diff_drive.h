@@ -45,6 +45,11 @@ struct MotorRpm
   double right_rpm = 0.0;
 };
 
+/// One period of @p dt_s [s] from @p current towards @p target, the change of each component
+/// limited by its acceleration [m/s^2, rad/s^2]: the ramp the base controller applies.
+BodyTwist rampTwist(const BodyTwist& current, const BodyTwist& target, double dt_s,
+                    double linear_accel_mps2, double angular_accel_radps2);
+
 class DiffDrive
 {
  public:

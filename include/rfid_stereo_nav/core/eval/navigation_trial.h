@@ -149,6 +149,9 @@ struct NavigationTrialResult
   double near_field_stop_s = 0.0;
   /// Times it backed off from what the near field held it back from (NearFieldGate).
   int near_field_back_offs = 0;
+  /// Time the command guard cut the speed commanded, lest the robot close in on an obstacle
+  /// it knows (core/planning/command_guard.h) [s].
+  double command_guard_cut_s = 0.0;
   std::vector<LocalizationFix> fixes;
   std::vector<TrackSample> track;
   std::vector<std::vector<PathPoint>> local_plans;  ///< every detour planned

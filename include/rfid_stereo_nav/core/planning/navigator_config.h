@@ -4,6 +4,7 @@
 #pragma once
 
 #include "rfid_stereo_nav/core/nav/route_navigator.h"
+#include "rfid_stereo_nav/core/planning/command_guard.h"
 #include "rfid_stereo_nav/core/planning/local_planner.h"
 #include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/core/planning/yield_planner.h"
@@ -22,6 +23,9 @@ struct NavigatorConfig
   YieldParams yield;
   /// No driving into what the near field sees close ahead (near_field).
   NearFieldLimitParams near_field;
+  /// No command whose next second under the base's ramps closes in on a known obstacle
+  /// (command_guard).
+  CommandGuardParams command_guard;
   /// Walkers farther than this are not made way for [m].
   double yield_range_m = 6.0;
   double rate_hz = 20.0;          ///< control rate [Hz]

@@ -1,0 +1,72 @@
+// A command's next second, checked against what the robot knows. The path tracker pursues a
+// point on an arc as if the base turned at once; the base ramps its turn rate at
+// max_angular_accel_radps2, and a robot still turning one way when the tracker wants the
+// other sweeps on for a while towards the side it came from. After a turn on the spot (to
+// back to a yield spot, to face a walker) that side is where the walker or the chair is: in
+// navigation seed 39 the robot, still turning left at 1 rad/s as it set off to the right,
+// drove into a visitor 0.6 m to its left whom the camera no longer saw. So before a command
+// goes to the base, the motion it gives under the base's ramps is rolled out, and its forward
+// speed is cut while that motion would bring the robot within gap_m of a known obstacle, and
+// nearer than the command itself meant to. Where the robot goes is the planner's to decide:
+// a command the base already follows is never cut, so the guard cannot hold the robot where
+// the planner drives it. Turning on the spot is left alone. ROS-free.
+#pragma once
+
+#include "rfid_stereo_nav/core/base/diff_drive.h"
+#include "rfid_stereo_nav/core/planning/avoidance_geometry.h"
+
+#include <mrpt/math/TPose2D.h>
+
+#include <vector>
+
+namespace rfid_stereo_nav::core
+{
+
+struct CommandGuardParams
+{
+  /// The command is rolled out this far ahead [s], > 0: about the time the base takes to
+  /// reverse a full turn rate (2 x 1 rad/s at 2 rad/s^2).
+  double horizon_s = 1.0;
+  double step_s = 0.05;  ///< the roll-out's time step [s], in (0, horizon_s]
+  /// Within this gap [m] between the robot's disc and an obstacle's circle, the motion under
+  /// the ramps may come no nearer to it than the command meant; >= 0. The circles are the least
+  /// any plan keeps: standing obstacles at r, walkers at R = r + r_err where predicted now.
+  /// Walkers are held where they are over the horizon: what differs between the two motions
+  /// is the robot's, and a walker's track predicted on past its last sighting keeps its
+  /// velocity, so that it would walk away from the robot in the roll-out (seed 39).
+  double gap_m = 0.0;
+  /// The base's ramps [m/s^2, rad/s^2], > 0: base_driver.yaml's max_linear_accel_mps2 and
+  /// max_angular_accel_radps2 (config_files_test checks that they agree).
+  double linear_accel_mps2 = 0.5;
+  double angular_accel_radps2 = 2.0;
+
+  /// Throws ConfigError naming the bad field.
+  void validate() const;
+};
+
+/// What the base applies one control period of @p dt_s [s] after it was applying @p current
+/// and was sent @p sent: the guard's model of the base (rampTwist with the params' ramps).
+BodyTwist appliedAfter(const BodyTwist& current, const BodyTwist& sent, double dt_s,
+                       const CommandGuardParams& params);
+
+struct GuardedCommand
+{
+  BodyTwist twist;
+  bool cut = false;  ///< the forward (or backward) speed was cut
+};
+
+/**
+ * @p command from a robot at @p pose (map frame) moving at @p current (what the base applies
+ * now), its linear speed scaled by 1, 1/2, 1/4 or 0 (the first that passes), the turn rate
+ * kept. A command passes when, for each of @p obstacles (where they are at time 0, now), the
+ * least gap between the robot's disc of @p robot_radius_m and its circle over the roll-out
+ * under the ramps is no less than the least of gap_m and that of the command as meant (the
+ * unscaled @p command followed at once), but for a millimetre. Throws ConfigError for bad
+ * @p params or a non-positive radius.
+ */
+GuardedCommand guardCommand(const BodyTwist& command, const BodyTwist& current,
+                            const mrpt::math::TPose2D& pose,
+                            const std::vector<CircularObstacle>& obstacles, double robot_radius_m,
+                            const CommandGuardParams& params);
+
+}  // namespace rfid_stereo_nav::core
