@@ -81,6 +81,8 @@ class NavigatorNodelet : public nodelet::Nodelet
     }
     near_field_ =
         std::make_unique<core::NearFieldGate>(config_.planner.robot_radius_m, config_.near_field);
+    guard_ =
+        std::make_unique<core::CommandGuard>(config_.planner.robot_radius_m, config_.command_guard);
     supervisor_ =
         std::make_unique<core::AvoidanceSupervisor>(config_, core::stripsOf(navigator_->map()));
     executor_ = std::make_unique<core::AvoidanceExecutor>(config_.max_blocked_s,
@@ -208,9 +210,7 @@ class NavigatorNodelet : public nodelet::Nodelet
 
   void onTimer(const ros::TimerEvent&)
   {
-    // What the base applies, as its controller ramps what was sent (zero between goals).
-    const double period_s = 1.0 / config_.rate_hz;
-    applied_ = core::appliedAfter(applied_, sent_, period_s, config_.command_guard);
+    guard_->tick(1.0 / config_.rate_hz);  // the base ramps what was sent (zero between goals)
     if (!server_->isActive() || !navigator_->active()) return;
     const std::optional<mrpt::math::TPose2D> now = pose();
     if (!now) {
@@ -221,15 +221,9 @@ class NavigatorNodelet : public nodelet::Nodelet
     // Without a safe route it stands, turning at most to keep a walker in view, or it backs to
     // a yield spot: then the executor commands the base, else the route navigator.
     const core::BodyTwist planned = executor_->command(*navigator_, *now);
-    const core::GuardedCommand guarded = core::guardCommand(
-        planned, applied_, *now, core::withErrorFraction(supervisor_->obstacles(now_s), 0.0),
-        config_.planner.robot_radius_m, config_.command_guard);
-    if (guarded.cut) {
-      NODELET_DEBUG_THROTTLE(1.0,
-                             "speed cut from %.2f to %.2f m/s: the base's turn would close "
-                             "in on an obstacle",
-                             planned.linear_mps, guarded.twist.linear_mps);
-    }
+    const core::GuardedCommand guarded =
+        guard_->guard(planned, *now, supervisor_->obstacles(now_s));
+    if (guarded.cut) NODELET_DEBUG_THROTTLE(1.0, "speed cut: the base's turn would close in");
     const core::NearFieldLimited limited = near_field_->limit(guarded.twist, now_s);
     publishTwist(limited.twist);
     std::string state = executor_->state(*navigator_);
@@ -278,7 +272,7 @@ class NavigatorNodelet : public nodelet::Nodelet
   void publishTwist(const core::BodyTwist& twist)
   {
     cmd_pub_.publish(toTwistMsg(twist));
-    sent_ = twist;
+    guard_->sent(twist);
   }
 
   void publishRoute()
@@ -295,8 +289,7 @@ class NavigatorNodelet : public nodelet::Nodelet
   std::unique_ptr<AvoidanceFeeds> feeds_;
   ros::Subscriber near_field_sub_;
   std::unique_ptr<core::NearFieldGate> near_field_;
-  core::BodyTwist sent_;     ///< the last cmd_vel
-  core::BodyTwist applied_;  ///< what the base applies of it by now (its ramps)
+  std::unique_ptr<core::CommandGuard> guard_;
   ros::Publisher obstacle_markers_pub_;
   ros::Timer plan_timer_;
   std::unique_ptr<core::AvoidanceExecutor> executor_;

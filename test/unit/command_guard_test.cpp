@@ -106,6 +106,36 @@ TEST(CommandGuard, WithinGapMTheLagMayNotBringTheRobotNearer)
   EXPECT_TRUE(guardCommand(command, turning_left, TPose2D(0, 0, 0), {walker}, kRadiusM, p).cut);
 }
 
+TEST(CommandGuard, StandingObstaclesAreJudgedAtRWalkersAtR)
+{
+  // As above, at gap_m 0: the chair at r is never entered. With r_err 0.3 m it would be, and
+  // the guard keeps only what any plan keeps: a standing obstacle's r, a walker's whole R.
+  CircularObstacle chair = standing(0.6, 0.6, 0.25);
+  chair.position_error_m = 0.3;
+  const BodyTwist command{0.25, -1.0}, turning_left{0.2, 1.0};
+  EXPECT_FALSE(guardCommand(command, turning_left, TPose2D(0, 0, 0), {chair}, kRadiusM, {}).cut);
+  CircularObstacle walker = chair;
+  walker.vx_mps = 0.01;
+  EXPECT_TRUE(guardCommand(command, turning_left, TPose2D(0, 0, 0), {walker}, kRadiusM, {}).cut);
+}
+
+TEST(CommandGuard, TheClassFollowsTheBaseFromWhatWasSent)
+{
+  CommandGuard guard(kRadiusM, CommandGuardParams{});
+  guard.sent(BodyTwist{0.2, 1.0});
+  guard.tick(0.1);
+  // 0.1 s of the ramps: 0.05 m/s and 0.2 rad/s of the way.
+  EXPECT_NEAR(guard.applied().linear_mps, 0.05, 1e-12);
+  EXPECT_NEAR(guard.applied().angular_radps, 0.2, 1e-12);
+  for (int i = 0; i < 9; ++i) guard.tick(0.1);
+  EXPECT_NEAR(guard.applied().linear_mps, 0.2, 1e-12);
+  EXPECT_NEAR(guard.applied().angular_radps, 1.0, 1e-12);
+  // Now as the base of the first test: turning left, the start to the right is cut.
+  const std::vector<CircularObstacle> chair{standing(0.45, 0.45, 0.25)};
+  EXPECT_TRUE(guard.guard(BodyTwist{0.25, -1.0}, TPose2D(0, 0, 0), chair).cut);
+  EXPECT_THROW(CommandGuard(0.0, {}), ConfigError);
+}
+
 TEST(CommandGuard, RejectsBadParameters)
 {
   using P = CommandGuardParams;

@@ -137,9 +137,9 @@ class Trial
         }
       }
       BodyTwist target = executor_.command(navigator_, localizer_.pose());
-      const GuardedCommand guarded = guardCommand(
-          target, current, localizer_.pose(), withErrorFraction(supervisor_->obstacles(t), 0.0),
-          nav_config_.planner.robot_radius_m, nav_config_.command_guard);
+      const GuardedCommand guarded =
+          guardCommand(target, current, localizer_.pose(), supervisor_->obstacles(t),
+                       nav_config_.planner.robot_radius_m, nav_config_.command_guard);
       if (guarded.cut) result_.command_guard_cut_s += dt;
       target = guarded.twist;
       if (p_.use_near_field) {

@@ -23,9 +23,16 @@ void CommandGuardParams::validate() const
 namespace
 {
 
-/// Per obstacle, the least gap [m] between the disc and its circle (where it is now) over the
-/// horizon while the base ramps from @p twist towards @p target (@p ramped), or drives
-/// @p target from the start.
+/// The gap [m] between a disc of @p radius_m at (@p x, @p y) and @p o's circle where it is now:
+/// r for a standing obstacle, R for a walker.
+double gapTo(double x, double y, double radius_m, const CircularObstacle& o)
+{
+  const double circle_m = o.moving() ? o.avoidanceRadius() : o.radius_m;
+  return std::hypot(x - o.x_m, y - o.y_m) - circle_m - radius_m;
+}
+
+/// Per obstacle, the least gap [m] between the disc and its circle over the horizon while the
+/// base ramps from @p twist towards @p target (@p ramped), or drives @p target from the start.
 std::vector<double> leastGaps(const BodyTwist& target, BodyTwist twist, mrpt::math::TPose2D pose,
                               const std::vector<CircularObstacle>& obstacles, double robot_radius_m,
                               const CommandGuardParams& p, bool ramped)
@@ -40,8 +47,7 @@ std::vector<double> leastGaps(const BodyTwist& target, BodyTwist twist, mrpt::ma
     pose.y += twist.linear_mps * p.step_s * std::sin(mid);
     pose.phi += twist.angular_radps * p.step_s;
     for (std::size_t k = 0; k < obstacles.size(); ++k)
-      least[k] =
-          std::min(least[k], obstacleClearance(pose.x, pose.y, obstacles[k], 0.0) - robot_radius_m);
+      least[k] = std::min(least[k], gapTo(pose.x, pose.y, robot_radius_m, obstacles[k]));
   }
   return least;
 }
@@ -83,6 +89,13 @@ GuardedCommand guardCommand(const BodyTwist& command, const BodyTwist& current,
   guarded.twist = BodyTwist{0.0, command.angular_radps};
   guarded.cut = true;
   return guarded;
+}
+
+CommandGuard::CommandGuard(double robot_radius_m, const CommandGuardParams& params)
+    : robot_radius_m_(robot_radius_m), params_(params)
+{
+  params_.validate();
+  if (!(robot_radius_m > 0.0)) throw ConfigError("the robot's radius must be > 0");
 }
 
 }  // namespace rfid_stereo_nav::core

@@ -30,7 +30,8 @@ struct CommandGuardParams
   double step_s = 0.05;  ///< the roll-out's time step [s], in (0, horizon_s]
   /// Within this gap [m] between the robot's disc and an obstacle's circle, the motion under
   /// the ramps may come no nearer to it than the command meant; >= 0. The circles are the least
-  /// any plan keeps: standing obstacles at r, walkers at R = r + r_err where predicted now.
+  /// any plan keeps: standing obstacles at r (their r_err left out), walkers at R = r + r_err
+  /// where predicted now.
   /// Walkers are held where they are over the horizon: what differs between the two motions
   /// is the robot's, and a walker's track predicted on past its last sighting keeps its
   /// velocity, so that it would walk away from the robot in the roll-out (seed 39).
@@ -58,15 +59,43 @@ struct GuardedCommand
 /**
  * @p command from a robot at @p pose (map frame) moving at @p current (what the base applies
  * now), its linear speed scaled by 1, 1/2, 1/4 or 0 (the first that passes), the turn rate
- * kept. A command passes when, for each of @p obstacles (where they are at time 0, now), the
- * least gap between the robot's disc of @p robot_radius_m and its circle over the roll-out
- * under the ramps is no less than the least of gap_m and that of the command as meant (the
- * unscaled @p command followed at once), but for a millimetre. Throws ConfigError for bad
+ * kept. A command passes when, for each of @p obstacles (as AvoidanceSupervisor::obstacles
+ * gives them, where they are at time 0, now), the least gap between the robot's disc of @p
+ * robot_radius_m and its circle over the roll-out under the ramps is no less than the least of
+ * gap_m and that of the command as meant (the unscaled @p command followed at once), but for a
+ * millimetre. Throws ConfigError for bad
  * @p params or a non-positive radius.
  */
 GuardedCommand guardCommand(const BodyTwist& command, const BodyTwist& current,
                             const mrpt::math::TPose2D& pose,
                             const std::vector<CircularObstacle>& obstacles, double robot_radius_m,
                             const CommandGuardParams& params);
+
+/// guardCommand with its own model of the base, for a node that knows only what it sent: what
+/// the base applies follows the commands sent under the ramps, one control period per tick().
+class CommandGuard
+{
+ public:
+  /// Throws ConfigError for bad @p params or a non-positive @p robot_radius_m.
+  CommandGuard(double robot_radius_m, const CommandGuardParams& params);
+
+  /// @p dt_s [s] has passed since the last tick.
+  void tick(double dt_s) { applied_ = appliedAfter(applied_, sent_, dt_s, params_); }
+  /// @p command guarded for a robot at @p pose among @p obstacles (see guardCommand).
+  GuardedCommand guard(const BodyTwist& command, const mrpt::math::TPose2D& pose,
+                       const std::vector<CircularObstacle>& obstacles) const
+  {
+    return guardCommand(command, applied_, pose, obstacles, robot_radius_m_, params_);
+  }
+  /// @p twist went to the base.
+  void sent(const BodyTwist& twist) { sent_ = twist; }
+  /// What the base applies by now, by the model [m/s, rad/s].
+  const BodyTwist& applied() const { return applied_; }
+
+ private:
+  double robot_radius_m_;
+  CommandGuardParams params_;
+  BodyTwist sent_, applied_;
+};
 
 }  // namespace rfid_stereo_nav::core
