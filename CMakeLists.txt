@@ -176,6 +176,7 @@ add_library(rfid_stereo_nav_core_planning
   src/core/planning/avoidance_executor.cpp
   src/core/planning/avoidance_supervisor.cpp
   src/core/planning/command_guard.cpp
+  src/core/planning/command_safety.cpp
   src/core/planning/dubins_curve.cpp
   src/core/planning/dubins_segment.cpp
   src/core/planning/local_planner.cpp
@@ -339,7 +340,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(landmark_detector_test PRIVATE
     RSN_LANDMARK_DETECT="$<TARGET_FILE:landmark_detect>")
 
-  foreach(t avoidance_geometry command_guard dubins_curve local_planner yield_planner
+  foreach(t avoidance_geometry command_guard command_safety dubins_curve local_planner yield_planner
       near_field_limit)
     catkin_add_gtest(${t}_test test/unit/${t}_test.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     target_link_libraries(${t}_test rfid_stereo_nav_core_planning ${GTEST_MAIN_LIBRARIES})

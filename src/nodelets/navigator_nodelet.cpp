@@ -2,9 +2,9 @@
 // node nearest the robot to the goal node and drives it (pure pursuit through the nodes),
 // around the obstacles and people it knows of (core::AvoidanceSupervisor: R = r + r_err,
 // local routes with OMPL); it makes way for walkers it cannot pass, stops when no safe route
-// exists and gives up after a while (core::AvoidanceExecutor). Each command's next second under
-// the base's ramps is checked against the obstacles it knows, its speed cut rather than let
-// a base still turning the other way close in on one (core::guardCommand, command_guard).
+// exists and gives up after a while (core::AvoidanceExecutor). Each command then passes
+// core::CommandSafety: its next second under the base's ramps is checked against the obstacles
+// it knows (command_guard), and it is limited by what the near field sees ahead (near_field).
 //
 // Subscribes: rfid/tag_estimates (rfid_stereo_nav/TagEstimateArray: obstacle posteriors),
 //             rfid/inventory (tag memory: r of each obstacle; person tags' reads: a walker
@@ -32,9 +32,8 @@
 #include "rfid_stereo_nav/core/nav/route_navigator.h"
 #include "rfid_stereo_nav/core/planning/avoidance_executor.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
-#include "rfid_stereo_nav/core/planning/command_guard.h"
+#include "rfid_stereo_nav/core/planning/command_safety.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
-#include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/ros/avoidance_feeds.h"
 #include "rfid_stereo_nav/ros/conversions.h"
 #include "rfid_stereo_nav/ros/navigation_conversions.h"
@@ -79,10 +78,8 @@ class NavigatorNodelet : public nodelet::Nodelet
     } catch (const core::ConfigError& e) {
       failStartup(getName(), e.what());
     }
-    near_field_ =
-        std::make_unique<core::NearFieldGate>(config_.planner.robot_radius_m, config_.near_field);
-    guard_ =
-        std::make_unique<core::CommandGuard>(config_.planner.robot_radius_m, config_.command_guard);
+    safety_ = std::make_unique<core::CommandSafety>(config_);
+    base_model_ = std::make_unique<core::BaseRampModel>(config_.command_guard);
     supervisor_ =
         std::make_unique<core::AvoidanceSupervisor>(config_, core::stripsOf(navigator_->map()));
     executor_ = std::make_unique<core::AvoidanceExecutor>(config_.max_blocked_s,
@@ -120,7 +117,7 @@ class NavigatorNodelet : public nodelet::Nodelet
       NODELET_WARN_THROTTLE(5.0, "near_field/range ignored: %s", why.c_str());
       return;
     }
-    near_field_->onReading(*ahead_m, msg->header.stamp.toSec());
+    safety_->onNearField(*ahead_m, msg->header.stamp.toSec());
   }
 
   /// The planning tick: the path ahead against what is known; a detour, or a stop.
@@ -138,19 +135,20 @@ class NavigatorNodelet : public nodelet::Nodelet
       NODELET_INFO("detour keeps only %.0f %% of r_err clear: the corridor leaves no more",
                    100.0 * d.error_fraction);
     if (s.block_began) NODELET_WARN("stopped: %s", d.why.c_str());
-    if (executor_->commandsBase()) publishTwist(executor_->baseCommand(*now));
-    if (s.gave_up) abandon(executor_->abortReason());
+    if (s.gave_up) {
+      abandon(executor_->abortReason());
+    } else if (executor_->commandsBase()) {
+      control(*now, now_s);  // a stop, or backing to a yield spot, at once
+    }
   }
 
   /// Aborts the goal: the robot stops where it is.
   void abandon(const std::string& why)
   {
-    GoToNodeResult result;
-    result.final_node = navigator_->currentNode();
-    result.message = why;
+    const GoToNodeResult result = resultHere(why);
     navigator_->cancel();
     executor_->reset();
-    near_field_->reset();
+    safety_->reset();
     finish(false, result);
   }
 
@@ -176,7 +174,7 @@ class NavigatorNodelet : public nodelet::Nodelet
   {
     const std::string goal = server_->acceptNewGoal()->node_id;
     executor_->reset();
-    near_field_->reset();
+    safety_->reset();
     GoToNodeResult result;
     const std::optional<mrpt::math::TPose2D> now = pose();
     if (!now) {
@@ -199,9 +197,7 @@ class NavigatorNodelet : public nodelet::Nodelet
 
   void onPreempt()
   {
-    GoToNodeResult result;
-    result.final_node = navigator_->currentNode();
-    result.message = "cancelled";
+    const GoToNodeResult result = resultHere("cancelled");
     navigator_->cancel();
     stop();
     server_->setPreempted(result, result.message);
@@ -210,54 +206,52 @@ class NavigatorNodelet : public nodelet::Nodelet
 
   void onTimer(const ros::TimerEvent&)
   {
-    guard_->tick(1.0 / config_.rate_hz);  // the base ramps what was sent (zero between goals)
+    base_model_->tick(1.0 / config_.rate_hz);  // the base ramps what was sent (zero between goals)
     if (!server_->isActive() || !navigator_->active()) return;
     const std::optional<mrpt::math::TPose2D> now = pose();
     if (!now) {
       stop();  // without a pose the robot must not drive on an old command
       return;
     }
-    const double now_s = ros::Time::now().toSec();
+    control(*now, ros::Time::now().toSec());
+  }
+
+  /// One command to the base at @p now (at @p now_s), past the command safety; the goal ends
+  /// when the robot arrives or the near field has held it too long.
+  void control(const mrpt::math::TPose2D& now, double now_s)
+  {
     // Without a safe route it stands, turning at most to keep a walker in view, or it backs to
     // a yield spot: then the executor commands the base, else the route navigator.
-    const core::BodyTwist planned = executor_->command(*navigator_, *now);
-    const core::GuardedCommand guarded =
-        guard_->guard(planned, *now, supervisor_->obstacles(now_s));
-    if (guarded.cut) NODELET_DEBUG_THROTTLE(1.0, "speed cut: the base's turn would close in");
-    const core::NearFieldLimited limited = near_field_->limit(guarded.twist, now_s);
-    publishTwist(limited.twist);
-    std::string state = executor_->state(*navigator_);
-    if (limited.hold != core::NearFieldHold::kNone) {
-      state = near_field_->describe(limited.hold);
-      NODELET_WARN_THROTTLE(5.0, "%s", state.c_str());
-      if (near_field_->heldForS() > config_.max_blocked_s) {
-        abandon(near_field_->abortReason(limited.hold, config_.max_blocked_s));
-        return;
-      }
+    const core::SafeCommand c =
+        safety_->apply(executor_->command(*navigator_, now), base_model_->applied(), now,
+                       supervisor_->obstacles(now_s), now_s);
+    if (c.guard_cut) NODELET_DEBUG_THROTTLE(1.0, "speed cut: the base's turn would close in");
+    publishTwist(c.twist);
+    if (!c.held.empty()) NODELET_WARN_THROTTLE(5.0, "%s", c.held.c_str());
+    if (!c.abort_reason.empty()) {
+      abandon(c.abort_reason);
+      return;
     }
-    publishFeedback(*now, state);
+    server_->publishFeedback(toGoToNodeFeedback(
+        *navigator_, now, c.held.empty() ? executor_->state(*navigator_) : c.held));
     if (navigator_->arrived()) {
-      GoToNodeResult result;
-      result.success = true;
-      result.final_node = navigator_->currentNode();
-      result.message = "arrived";
-      NODELET_INFO("go_to_node: arrived at %s", result.final_node.c_str());
-      finish(true, result);
+      NODELET_INFO("go_to_node: arrived at %s", navigator_->currentNode().c_str());
+      finish(true, resultHere("arrived"));
     }
   }
 
-  void publishFeedback(const mrpt::math::TPose2D& now, const std::string& state)
+  /// The goal's result at the node last passed.
+  GoToNodeResult resultHere(const std::string& message) const
   {
-    GoToNodeFeedback feedback;
-    feedback.current_node = navigator_->currentNode();
-    feedback.remaining_route = navigator_->remainingNodes();
-    feedback.distance_remaining_m = static_cast<float>(navigator_->distanceRemaining(now));
-    feedback.state = state;
-    server_->publishFeedback(feedback);
+    GoToNodeResult result;
+    result.final_node = navigator_->currentNode();
+    result.message = message;
+    return result;
   }
 
-  void finish(bool success, const GoToNodeResult& result)
+  void finish(bool success, GoToNodeResult result)
   {
+    result.success = success;
     stop();
     if (success) {
       server_->setSucceeded(result, result.message);
@@ -272,7 +266,7 @@ class NavigatorNodelet : public nodelet::Nodelet
   void publishTwist(const core::BodyTwist& twist)
   {
     cmd_pub_.publish(toTwistMsg(twist));
-    guard_->sent(twist);
+    base_model_->sent(twist);
   }
 
   void publishRoute()
@@ -288,8 +282,8 @@ class NavigatorNodelet : public nodelet::Nodelet
   std::unique_ptr<AntennaBoresights> boresights_;  // before feeds_: outlives its callbacks
   std::unique_ptr<AvoidanceFeeds> feeds_;
   ros::Subscriber near_field_sub_;
-  std::unique_ptr<core::NearFieldGate> near_field_;
-  std::unique_ptr<core::CommandGuard> guard_;
+  std::unique_ptr<core::CommandSafety> safety_;
+  std::unique_ptr<core::BaseRampModel> base_model_;
   ros::Publisher obstacle_markers_pub_;
   ros::Timer plan_timer_;
   std::unique_ptr<core::AvoidanceExecutor> executor_;

@@ -108,6 +108,17 @@ core::PositionEstimate toPositionEstimate(const geometry_msgs::PoseWithCovarianc
                                 p.covariance[1], p.covariance[7]};
 }
 
+GoToNodeFeedback toGoToNodeFeedback(const core::RouteNavigator& navigator,
+                                    const mrpt::math::TPose2D& now, const std::string& state)
+{
+  GoToNodeFeedback feedback;
+  feedback.current_node = navigator.currentNode();
+  feedback.remaining_route = navigator.remainingNodes();
+  feedback.distance_remaining_m = static_cast<float>(navigator.distanceRemaining(now));
+  feedback.state = state;
+  return feedback;
+}
+
 geometry_msgs::Twist toTwistMsg(const core::BodyTwist& twist)
 {
   geometry_msgs::Twist cmd;

@@ -119,21 +119,25 @@ TEST(CommandGuard, StandingObstaclesAreJudgedAtRWalkersAtR)
   EXPECT_TRUE(guardCommand(command, turning_left, TPose2D(0, 0, 0), {walker}, kRadiusM, {}).cut);
 }
 
-TEST(CommandGuard, TheClassFollowsTheBaseFromWhatWasSent)
+TEST(CommandGuard, TheBaseModelFollowsWhatWasSentUnderTheRamps)
 {
-  CommandGuard guard(kRadiusM, CommandGuardParams{});
-  guard.sent(BodyTwist{0.2, 1.0});
-  guard.tick(0.1);
+  BaseRampModel base(CommandGuardParams{});
+  base.sent(BodyTwist{0.2, 1.0});
+  base.tick(0.1);
   // 0.1 s of the ramps: 0.05 m/s and 0.2 rad/s of the way.
-  EXPECT_NEAR(guard.applied().linear_mps, 0.05, 1e-12);
-  EXPECT_NEAR(guard.applied().angular_radps, 0.2, 1e-12);
-  for (int i = 0; i < 9; ++i) guard.tick(0.1);
-  EXPECT_NEAR(guard.applied().linear_mps, 0.2, 1e-12);
-  EXPECT_NEAR(guard.applied().angular_radps, 1.0, 1e-12);
+  EXPECT_NEAR(base.applied().linear_mps, 0.05, 1e-12);
+  EXPECT_NEAR(base.applied().angular_radps, 0.2, 1e-12);
+  for (int i = 0; i < 9; ++i) base.tick(0.1);
+  EXPECT_NEAR(base.applied().linear_mps, 0.2, 1e-12);
+  EXPECT_NEAR(base.applied().angular_radps, 1.0, 1e-12);
   // Now as the base of the first test: turning left, the start to the right is cut.
   const std::vector<CircularObstacle> chair{standing(0.45, 0.45, 0.25)};
-  EXPECT_TRUE(guard.guard(BodyTwist{0.25, -1.0}, TPose2D(0, 0, 0), chair).cut);
-  EXPECT_THROW(CommandGuard(0.0, {}), ConfigError);
+  EXPECT_TRUE(
+      guardCommand(BodyTwist{0.25, -1.0}, base.applied(), TPose2D(0, 0, 0), chair, kRadiusM, {})
+          .cut);
+  CommandGuardParams bad;
+  bad.linear_accel_mps2 = 0.0;
+  EXPECT_THROW(BaseRampModel{bad}, ConfigError);
 }
 
 TEST(CommandGuard, RejectsBadParameters)

@@ -2,7 +2,9 @@
 // messages for rviz.
 #pragma once
 
+#include "rfid_stereo_nav/GoToNodeFeedback.h"
 #include "rfid_stereo_nav/core/base/diff_drive.h"
+#include "rfid_stereo_nav/core/nav/route_navigator.h"
 #include "rfid_stereo_nav/core/nav/topological_map.h"
 #include "rfid_stereo_nav/core/nav/waypoint_tracker.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
@@ -47,6 +49,11 @@ visualization_msgs::MarkerArray toAvoidanceMarkers(
 
 /// The planar position and its 2x2 covariance [m, m^2] of @p pose.
 core::PositionEstimate toPositionEstimate(const geometry_msgs::PoseWithCovariance& pose);
+
+/// go_to_node's feedback for a robot at @p now (map frame) on @p navigator's route: the last
+/// node passed, the nodes ahead, the distance left [m] and @p state, what it is doing.
+GoToNodeFeedback toGoToNodeFeedback(const core::RouteNavigator& navigator,
+                                    const mrpt::math::TPose2D& now, const std::string& state);
 
 /// A body-frame command as cmd_vel (REP 103: x forwards [m/s], z up [rad/s]).
 geometry_msgs::Twist toTwistMsg(const core::BodyTwist& twist);

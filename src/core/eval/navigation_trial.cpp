@@ -10,9 +10,8 @@
 #include "rfid_stereo_nav/core/perception/search_region.h"
 #include "rfid_stereo_nav/core/planning/avoidance_executor.h"
 #include "rfid_stereo_nav/core/planning/avoidance_supervisor.h"
-#include "rfid_stereo_nav/core/planning/command_guard.h"
+#include "rfid_stereo_nav/core/planning/command_safety.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
-#include "rfid_stereo_nav/core/planning/near_field_limit.h"
 #include "rfid_stereo_nav/core/rfid/tracker_config.h"
 #include "rfid_stereo_nav/core/sim/camera_mount.h"
 #include "rfid_stereo_nav/core/sim/clearance.h"
@@ -136,22 +135,15 @@ class Trial
           break;
         }
       }
-      BodyTwist target = executor_.command(navigator_, localizer_.pose());
-      const GuardedCommand guarded =
-          guardCommand(target, current, localizer_.pose(), supervisor_->obstacles(t),
-                       nav_config_.planner.robot_radius_m, nav_config_.command_guard);
-      if (guarded.cut) result_.command_guard_cut_s += dt;
-      target = guarded.twist;
-      if (p_.use_near_field) {
-        const NearFieldLimited limited = near_gate_.limit(target, t);
-        if (limited.hold != NearFieldHold::kNone) result_.near_field_stop_s += dt;
-        if (near_gate_.heldForS() > nav_config_.max_blocked_s) {
-          result_.outcome = near_gate_.abortReason(limited.hold, nav_config_.max_blocked_s);
-          break;
-        }
-        target = limited.twist;
+      const SafeCommand c = safety_.apply(executor_.command(navigator_, localizer_.pose()), current,
+                                          localizer_.pose(), supervisor_->obstacles(t), t);
+      if (c.guard_cut) result_.command_guard_cut_s += dt;
+      if (c.hold != NearFieldHold::kNone) result_.near_field_stop_s += dt;
+      if (!c.abort_reason.empty()) {
+        result_.outcome = c.abort_reason;
+        break;
       }
-      current = drive_.rampTowards(current, drive_.clampVelocity(target), dt);
+      current = drive_.rampTowards(current, drive_.clampVelocity(c.twist), dt);
       step(current, t, dt);
       if (walkers_) walkers_->step(world_, dt, base_.state().pose, sim_.robot.robot_radius_m);
       in_collision = measure(t + dt, in_collision);
@@ -164,7 +156,7 @@ class Trial
     result_.time_s = t;
     result_.tracks_dropped_unseen = supervisor_->tracksDroppedUnseen();
     result_.person_looks = supervisor_->personLooks();
-    result_.near_field_back_offs = near_gate_.backOffs();
+    result_.near_field_back_offs = safety_.backOffs();
     result_.walkers_gave_way = walkers_.has_value();
     if (walkers_) {
       result_.walker_stops = walkers_->stops();
@@ -270,12 +262,12 @@ class Trial
     const StereoCameraModel& cam = sim_.camera.model;
     if (p_.use_near_field) {
       const auto wall = mapWalls(strips_, localizer_.pose(), near_config_.wall_margin_m);
-      near_gate_.onReading(near_field_
-                               .measure(frame.left, frame.right,
-                                        PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()},
-                                        cam.baseline_m, leftOpticalInMap(0.0, 0.0, 0.0), wall)
-                               .ahead_m,
-                           t);
+      safety_.onNearField(near_field_
+                              .measure(frame.left, frame.right,
+                                       PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()},
+                                       cam.baseline_m, leftOpticalInMap(0.0, 0.0, 0.0), wall)
+                              .ahead_m,
+                          t);
     }
     if (landmarks) localize(t, frame, truth);
     if (!tags.empty()) {
@@ -496,7 +488,7 @@ class Trial
   NearFieldConfig near_config_ = loadNearFieldConfig(p_.near_field_config_file);
   NearField near_field_{near_config_.near_field};
   std::vector<CorridorStrip> strips_ = stripsOf(navigator_.map());
-  NearFieldGate near_gate_{nav_config_.planner.robot_radius_m, nav_config_.near_field};
+  CommandSafety safety_{nav_config_, p_.use_near_field};
   std::map<std::string, std::vector<std::uint8_t>> memories_;
   std::map<std::string, TagDescription> descriptions_;
   std::vector<TagEstimate> estimates_;

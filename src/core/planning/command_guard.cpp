@@ -91,11 +91,9 @@ GuardedCommand guardCommand(const BodyTwist& command, const BodyTwist& current,
   return guarded;
 }
 
-CommandGuard::CommandGuard(double robot_radius_m, const CommandGuardParams& params)
-    : robot_radius_m_(robot_radius_m), params_(params)
+BaseRampModel::BaseRampModel(const CommandGuardParams& params) : params_(params)
 {
   params_.validate();
-  if (!(robot_radius_m > 0.0)) throw ConfigError("the robot's radius must be > 0");
 }
 
 }  // namespace rfid_stereo_nav::core

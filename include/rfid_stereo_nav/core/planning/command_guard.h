@@ -71,29 +71,23 @@ GuardedCommand guardCommand(const BodyTwist& command, const BodyTwist& current,
                             const std::vector<CircularObstacle>& obstacles, double robot_radius_m,
                             const CommandGuardParams& params);
 
-/// guardCommand with its own model of the base, for a node that knows only what it sent: what
-/// the base applies follows the commands sent under the ramps, one control period per tick().
-class CommandGuard
+/// What the base applies, for a node that knows only what it sent: the commands sent, followed
+/// under the ramps of @p params, one control period per tick(). The navigator nodelet's
+/// `current` for CommandSafety::apply.
+class BaseRampModel
 {
  public:
-  /// Throws ConfigError for bad @p params or a non-positive @p robot_radius_m.
-  CommandGuard(double robot_radius_m, const CommandGuardParams& params);
+  /// Throws ConfigError for bad @p params.
+  explicit BaseRampModel(const CommandGuardParams& params);
 
   /// @p dt_s [s] has passed since the last tick.
   void tick(double dt_s) { applied_ = appliedAfter(applied_, sent_, dt_s, params_); }
-  /// @p command guarded for a robot at @p pose among @p obstacles (see guardCommand).
-  GuardedCommand guard(const BodyTwist& command, const mrpt::math::TPose2D& pose,
-                       const std::vector<CircularObstacle>& obstacles) const
-  {
-    return guardCommand(command, applied_, pose, obstacles, robot_radius_m_, params_);
-  }
   /// @p twist went to the base.
   void sent(const BodyTwist& twist) { sent_ = twist; }
   /// What the base applies by now, by the model [m/s, rad/s].
   const BodyTwist& applied() const { return applied_; }
 
  private:
-  double robot_radius_m_;
   CommandGuardParams params_;
   BodyTwist sent_, applied_;
 };
