@@ -136,7 +136,7 @@ add_library(rfid_stereo_nav_core_eval
 target_link_libraries(rfid_stereo_nav_core_eval PUBLIC rfid_stereo_nav_core_sim)
 rsn_strict(rfid_stereo_nav_core_eval)
 
-# Stereo perception (issue 5): disparity, segmentation, poses and the per-frame pipeline.
+# Stereo perception: disparity, segmentation, poses and the per-frame pipeline.
 add_library(rfid_stereo_nav_core_perception
   src/core/perception/colour_blobs.cpp
   src/core/perception/disparity_io.cpp
@@ -169,7 +169,7 @@ add_library(rfid_stereo_nav_core_nav
 target_link_libraries(rfid_stereo_nav_core_nav PUBLIC rfid_stereo_nav_core_base mrpt::math)
 rsn_strict(rfid_stereo_nav_core_nav)
 
-# Local obstacle avoidance (issue 6): the only core library that needs OMPL.
+# Local obstacle avoidance: the only core library that needs OMPL.
 find_package(ompl REQUIRED)
 add_library(rfid_stereo_nav_core_planning
   src/core/planning/avoidance_decision.cpp
@@ -204,7 +204,7 @@ target_link_libraries(rfid_stereo_nav_core_localization PUBLIC rfid_stereo_nav_c
   rfid_stereo_nav_core_nav)
 rsn_strict(rfid_stereo_nav_core_localization)
 
-# The closed-loop navigation trial (issue 6's evaluation): everything together, in simulation.
+# The closed-loop navigation trial (scripts/eval navigation): everything together, in simulation.
 add_library(rfid_stereo_nav_core_eval_navigation src/core/eval/navigation_trial.cpp)
 target_link_libraries(rfid_stereo_nav_core_eval_navigation PUBLIC
   rfid_stereo_nav_core_localization rfid_stereo_nav_core_planning rfid_stereo_nav_core_render
@@ -300,93 +300,115 @@ endif()
 # ---------------------------------------------------------------- tests
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
-  set(RSN_UNIT_TESTS
-    crc16 json yaml_params tag_memory serial_port des_protocol des_amplifier des_simulator
-    rfid_protocol rfid_reader tag_registry tag_memory_cache diff_drive odometry base_controller base_end_to_end
-    detection_buffer sensor_model table_sensor_model
-    tag_posterior tag_tracker detection_trajectory sensor_model_fit cycle_csv
-    rfid_truth_model config_files rfid_localization world run_metrics
-    sim_base rfid_scene robot_simulator waypoint_tracker frame_worker topological_map
-    route_navigator landmark_pose pose_ekf giving_way_walkers)
-  foreach(t ${RSN_UNIT_TESTS})
-    catkin_add_gtest(${t}_test test/unit/${t}_test.cpp
+  # rsn_gtest(NAME [SANITIZE] [SOURCES file...] LIBS lib...): the gtest test/unit/NAME_test.cpp
+  # (and SOURCES), linked to LIBS only, run from the package root with RSN_SOURCE_DIR defined.
+  # SANITIZE adds it to core_unit_tests, the ROS-free tests scripts/test reruns under ASan/UBSan.
+  function(rsn_gtest name)
+    cmake_parse_arguments(ARG "SANITIZE" "" "SOURCES;LIBS" ${ARGN})
+    catkin_add_gtest(${name}_test test/unit/${name}_test.cpp ${ARG_SOURCES}
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${t}_test rfid_stereo_nav_core_sim rfid_stereo_nav_core_base
-      rfid_stereo_nav_core_eval rfid_stereo_nav_core_render rfid_stereo_nav_core_nav
-      rfid_stereo_nav_core_perception rfid_stereo_nav_core_eval_navigation
-      ${GTEST_MAIN_LIBRARIES})
-    target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    rsn_strict(${t}_test)
-    list(APPEND RSN_CORE_TEST_TARGETS ${t}_test)
-  endforeach()
+    target_link_libraries(${name}_test ${ARG_LIBS} ${GTEST_MAIN_LIBRARIES})
+    target_compile_definitions(${name}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    rsn_strict(${name}_test)
+    if(ARG_SANITIZE)
+      set_property(GLOBAL APPEND PROPERTY RSN_SANITIZED_TESTS ${name}_test)
+    endif()
+  endfunction()
+
+  # Byte-level pieces: CRC, JSON, YAML parameters.
+  rsn_gtest(crc16 SANITIZE LIBS rfid_stereo_nav_core_common)
+  rsn_gtest(json SANITIZE LIBS rfid_stereo_nav_core_common)
+  rsn_gtest(yaml_params SANITIZE LIBS rfid_stereo_nav_core_base)
+
+  # Drivers: serial line, protocols, tag memory and registry.
+  rsn_gtest(tag_memory SANITIZE LIBS rfid_stereo_nav_core_drivers)
+  rsn_gtest(serial_port SANITIZE LIBS rfid_stereo_nav_core_drivers)
+  rsn_gtest(des_protocol SANITIZE LIBS rfid_stereo_nav_core_drivers)
+  rsn_gtest(rfid_protocol SANITIZE LIBS rfid_stereo_nav_core_drivers)
+  rsn_gtest(tag_memory_cache SANITIZE LIBS rfid_stereo_nav_core_drivers)
+  rsn_gtest(tag_registry SANITIZE LIBS rfid_stereo_nav_core_base)
+
+  # The base: kinematics, odometry, the controller; against the emulated amplifiers.
+  rsn_gtest(diff_drive SANITIZE LIBS rfid_stereo_nav_core_base)
+  rsn_gtest(odometry SANITIZE LIBS rfid_stereo_nav_core_base)
+  rsn_gtest(base_controller SANITIZE LIBS rfid_stereo_nav_core_base)
+  rsn_gtest(des_amplifier SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(des_simulator SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(rfid_reader SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(base_end_to_end SANITIZE LIBS rfid_stereo_nav_core_sim)
+
+  # RFID tag localization.
+  rsn_gtest(detection_buffer SANITIZE LIBS rfid_stereo_nav_core_rfid)
+  rsn_gtest(sensor_model SANITIZE LIBS rfid_stereo_nav_core_rfid)
+  rsn_gtest(table_sensor_model SANITIZE LIBS rfid_stereo_nav_core_rfid)
+  rsn_gtest(tag_tracker SANITIZE LIBS rfid_stereo_nav_core_rfid)
+  rsn_gtest(detection_trajectory SANITIZE LIBS rfid_stereo_nav_core_rfid)
+  rsn_gtest(sensor_model_fit SANITIZE LIBS rfid_stereo_nav_core_rfid)
+  rsn_gtest(cycle_csv SANITIZE LIBS rfid_stereo_nav_core_rfid)
+  rsn_gtest(tag_posterior SANITIZE LIBS rfid_stereo_nav_core_base rfid_stereo_nav_core_rfid)
+
+  # The simulator and its truth models.
+  rsn_gtest(rfid_truth_model SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(rfid_localization SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(world SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(sim_base SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(rfid_scene SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(robot_simulator SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(frame_worker SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(giving_way_walkers SANITIZE LIBS rfid_stereo_nav_core_sim)
+  rsn_gtest(run_metrics SANITIZE LIBS rfid_stereo_nav_core_eval)
+
+  # Landmark poses and routes.
+  rsn_gtest(waypoint_tracker SANITIZE LIBS rfid_stereo_nav_core_nav)
+  rsn_gtest(route_navigator SANITIZE LIBS rfid_stereo_nav_core_nav)
+  rsn_gtest(pose_ekf SANITIZE LIBS rfid_stereo_nav_core_nav)
+  rsn_gtest(topological_map SANITIZE LIBS rfid_stereo_nav_core_nav rfid_stereo_nav_core_sim)
+  rsn_gtest(landmark_pose SANITIZE LIBS rfid_stereo_nav_core_nav rfid_stereo_nav_core_sim)
+  # The configuration files the launch files load, each through its loader.
+  rsn_gtest(config_files SANITIZE LIBS rfid_stereo_nav_core_localization
+    rfid_stereo_nav_core_planning rfid_stereo_nav_core_render)
   # docs/nodes.md against the config loaders and the nodes' sources.
-  catkin_add_gtest(nodes_doc_test test/unit/nodes_doc_test.cpp test/unit/nodes_doc.cpp)
-  target_link_libraries(nodes_doc_test rfid_stereo_nav_core_sim rfid_stereo_nav_core_base
-    rfid_stereo_nav_core_eval_navigation ${GTEST_MAIN_LIBRARIES})
-  target_compile_definitions(nodes_doc_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  rsn_strict(nodes_doc_test)
-  list(APPEND RSN_CORE_TEST_TARGETS nodes_doc_test)
-  # The ROS-free unit tests alone, for the sanitizer build (scripts/test).
-  add_custom_target(core_unit_tests DEPENDS ${RSN_CORE_TEST_TARGETS})
+  rsn_gtest(nodes_doc SANITIZE SOURCES test/unit/nodes_doc.cpp LIBS
+    rfid_stereo_nav_core_localization rfid_stereo_nav_core_planning rfid_stereo_nav_core_render)
+  get_property(RSN_SANITIZED_TESTS GLOBAL PROPERTY RSN_SANITIZED_TESTS)
+  add_custom_target(core_unit_tests DEPENDS ${RSN_SANITIZED_TESTS})
 
-  # Generic rostest checkers (gtest executables, not tests of their own).
-  foreach(checker tag_estimate_checker rosout_checker driver_checker sim_checker)
-    catkin_add_executable_with_gtest(${checker} src/tools/${checker}.cpp EXCLUDE_FROM_ALL)
-    target_link_libraries(${checker} rfid_stereo_nav_ros ${catkin_LIBRARIES})
-    add_dependencies(tests ${checker})
-    rsn_strict(${checker})
-  endforeach()
-
-  catkin_add_gtest(stereo_renderer_test test/unit/stereo_renderer_test.cpp)
-  target_link_libraries(stereo_renderer_test rfid_stereo_nav_core_render ${GTEST_MAIN_LIBRARIES})
-  rsn_strict(stereo_renderer_test)
-
-  foreach(t stereo_matcher obstacle_detection obstacle_measurement perception_pipeline
-      person_detector landmark_detector near_field)
-    catkin_add_gtest(${t}_test test/unit/${t}_test.cpp)
-    target_link_libraries(${t}_test rfid_stereo_nav_core_perception rfid_stereo_nav_core_render
-      ${GTEST_MAIN_LIBRARIES})
-    target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    rsn_strict(${t}_test)
+  # Stereo perception, on rendered scenes.
+  rsn_gtest(stereo_renderer LIBS rfid_stereo_nav_core_render)
+  rsn_gtest(obstacle_measurement LIBS rfid_stereo_nav_core_perception)
+  foreach(t stereo_matcher obstacle_detection perception_pipeline person_detector
+      landmark_detector near_field)
+    rsn_gtest(${t} LIBS rfid_stereo_nav_core_perception rfid_stereo_nav_core_render)
   endforeach()
   # The CLI test runs the built tool.
   add_dependencies(landmark_detector_test landmark_detect)
   target_compile_definitions(landmark_detector_test PRIVATE
     RSN_LANDMARK_DETECT="$<TARGET_FILE:landmark_detect>")
-
-  foreach(t avoidance_geometry command_guard command_safety dubins_curve local_planner yield_planner
-      near_field_limit navigator_config obstacle_memory person_looks person_tracks)
-    catkin_add_gtest(${t}_test test/unit/${t}_test.cpp WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${t}_test rfid_stereo_nav_core_planning ${GTEST_MAIN_LIBRARIES})
-    target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    rsn_strict(${t}_test)
-  endforeach()
-
-  catkin_add_gtest(avoidance_supervisor_test test/unit/avoidance_supervisor_test.cpp)
-  target_link_libraries(avoidance_supervisor_test rfid_stereo_nav_core_planning
-    ${GTEST_MAIN_LIBRARIES})
-  target_compile_definitions(avoidance_supervisor_test PRIVATE
-    RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  rsn_strict(avoidance_supervisor_test)
-
-  foreach(t landmark_localizer navigation_trial)
-    catkin_add_gtest(${t}_test test/unit/${t}_test.cpp)
-    target_link_libraries(${t}_test rfid_stereo_nav_core_eval_navigation ${GTEST_MAIN_LIBRARIES})
-    target_compile_definitions(${t}_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    rsn_strict(${t}_test)
-  endforeach()
-
   # Real data, fetched into the build folder by scripts/fetch_middlebury.
-  catkin_add_gtest(middlebury_test test/unit/middlebury_test.cpp)
-  target_link_libraries(middlebury_test rfid_stereo_nav_core_perception ${GTEST_MAIN_LIBRARIES})
+  rsn_gtest(middlebury LIBS rfid_stereo_nav_core_perception)
   target_compile_definitions(middlebury_test PRIVATE
     RSN_MIDDLEBURY_DIR="${CMAKE_BINARY_DIR}/data/middlebury")
-  rsn_strict(middlebury_test)
 
-  catkin_add_gtest(ros_conversions_test test/unit/ros_conversions_test.cpp)
-  target_link_libraries(ros_conversions_test rfid_stereo_nav_ros ${GTEST_MAIN_LIBRARIES})
-  target_compile_definitions(ros_conversions_test PRIVATE RSN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  rsn_strict(ros_conversions_test)
+  # Local avoidance and the navigator's pieces.
+  foreach(t avoidance_geometry command_guard command_safety dubins_curve local_planner yield_planner
+      near_field_limit navigator_config obstacle_memory person_looks person_tracks
+      avoidance_supervisor)
+    rsn_gtest(${t} LIBS rfid_stereo_nav_core_planning)
+  endforeach()
+  # Landmark localization and the closed-loop trial.
+  rsn_gtest(landmark_localizer LIBS rfid_stereo_nav_core_localization rfid_stereo_nav_core_render)
+  rsn_gtest(navigation_trial LIBS rfid_stereo_nav_core_eval_navigation)
+
+  # The ROS tier's conversions.
+  rsn_gtest(ros_conversions LIBS rfid_stereo_nav_ros)
+
+  # Generic rostest checkers (gtest executables run by the .test files, not tests of their own).
+  foreach(checker tag_estimate_checker rosout_checker driver_checker sim_checker)
+    catkin_add_executable_with_gtest(${checker} test/ros/checkers/${checker}.cpp EXCLUDE_FROM_ALL)
+    target_link_libraries(${checker} rfid_stereo_nav_ros ${catkin_LIBRARIES})
+    add_dependencies(tests ${checker})
+    rsn_strict(${checker})
+  endforeach()
 
   add_rostest(test/ros/tag_localizer_bag.test)
   add_rostest(test/ros/drivers_sim_devices.test)

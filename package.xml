@@ -37,12 +37,25 @@
   <depend>message_filters</depend>
   <depend>actionlib</depend>
   <depend>actionlib_msgs</depend>
-  <depend>mrpt2</depend>
+  <!-- System libraries by rosdep key (the Debian package name where they coincide);
+       scripts/setup installs them on Debian 12. -->
+  <depend>libmrpt-dev</depend>           <!-- mrpt-containers, mrpt-math: the posterior grids -->
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
+  <depend>libopencv-dev</depend>         <!-- stereo matching, segmentation, Hu moments, HOG -->
+  <depend>libopencv-contrib-dev</depend> <!-- aruco: the landmark markers -->
+  <depend>ompl</depend>                  <!-- the local avoidance planner -->
+
+  <!-- Nodes in Python: the frame grabber of sim.launch and the rostest checkers. -->
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>rosnode</test_depend>
   <test_depend>gtest</test_depend>
+  <test_depend>libbenchmark-dev</test_depend>   <!-- scripts/bench -->
+  <test_depend>python3-matplotlib</test_depend> <!-- scripts/eval's plots -->
+  <test_depend>python3-yaml</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

@@ -1,6 +1,6 @@
-// perception: stereo only inside the regions of interest the tags' RFID posteriors give
-// (issue 5), and for people read lately the stretch of corridor ahead of the robot (their
-// static posterior lags a walker; core/perception/search_region.h); core::PerceptionPipeline
+// perception: stereo only inside the regions of interest the tags' RFID posteriors give, and
+// for people read lately the stretch of corridor ahead of the robot (their static posterior
+// lags a walker; core/perception/search_region.h); core::PerceptionPipeline
 // does the work, this class only feeds and publishes.
 //
 // Subscribes  rfid/tag_estimates        (rfid_stereo_nav/TagEstimateArray; always)

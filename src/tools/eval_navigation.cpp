@@ -14,7 +14,7 @@
 // the robot. The default is kEvaluationPlanningIterations (core/eval/navigation_trial.h, which
 // says how it was chosen). --out-dir (created if missing)
 // writes per seed track_<seed>.csv (time, truth, estimate, odometry), fixes_<seed>.csv and
-// plans_<seed>.csv (every local route planned) for scripts/plot_navigation.py, and
+// plans_<seed>.csv (every local route planned) for scripts/lib/plot_navigation.py, and
 // contacts_<seed>.csv (each collision or strike as it began, with what the robot believed) and
 // decisions_<seed>.csv (every planning tick: the truth, the decision, the circles avoided).
 

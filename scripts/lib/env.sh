@@ -1,7 +1,7 @@
 # Sourced by the project's scripts: the environment for building and running the package.
 # Debian's python3 has the ROS modules; another python3 first on PATH does not.
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:${PATH}"
-RSN_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+RSN_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 RSN_BUILD="${RSN_BUILD:-${RSN_ROOT}/build}"
 export RSN_ROOT RSN_BUILD
 # Logs and ROS_HOME inside the build folder: a test run leaves nothing in $HOME.

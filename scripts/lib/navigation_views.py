@@ -9,7 +9,7 @@ avoided). For each DIR, over all its seeds:
 - ticks avoiding a track of the visitor's tag (or its "/other" track) whose centre is more than
   2 m from where the visitor truly is, of all ticks avoiding such a track.
 
-usage: scripts/navigation_views.py DIR [DIR ...]
+usage: scripts/lib/navigation_views.py DIR [DIR ...]
 """
 import csv
 import glob
