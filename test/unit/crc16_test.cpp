@@ -29,7 +29,7 @@ TEST(Crc16, CanBeContinuedAcrossChunks)
 
 TEST(Crc16, MaxonDesVectorSetVelocity)
 {
-  // ../shared/PROTOCOLS.md: SetVelocity(+1000) = 21 | 00 E8 03 8F 68; the CRC runs over
+  // docs/des_protocol.md, test vectors: SetVelocity(+1000) = 21 | 00 E8 03 8F 68; the CRC runs over
   // OpCode, LenM1, then each word high byte first.
   const std::vector<std::uint8_t> over{0x21, 0x00, 0x03, 0xE8};
   EXPECT_EQ(crc16Xmodem(over.data(), over.size()), 0x688F);

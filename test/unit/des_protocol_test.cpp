@@ -27,7 +27,7 @@ std::vector<DesFrameParser::Event> feedAll(DesFrameParser& parser, const Bytes& 
 
 }  // namespace
 
-// ../shared/PROTOCOLS.md section 1, "Test vectors": whole host byte streams.
+// docs/des_protocol.md, "Test vectors": whole host byte streams.
 TEST(DesProtocol, VectorReadSysStatus)
 {
   EXPECT_EQ(encodeDesFrame(des_command::readSysStatus()),

@@ -1,6 +1,6 @@
 // Maxon DES (4-Q-EC DES 50/5, DES 70/10) RS-232 protocol codec: frames, CRC, command builders,
-// status and error words (../shared/PROTOCOLS.md section 1, docs/des_protocol.md). Pure: bytes in,
-// frames out, no I/O. The host client (des_amplifier.h), the device simulator (des_simulator.h)
+// status and error words (docs/des_protocol.md, with its test vectors). Pure: bytes in, frames
+// out, no I/O. The host client (des_amplifier.h), the device simulator (des_simulator.h)
 // and the fuzz target all use this one codec.
 #pragma once
 

@@ -1,8 +1,6 @@
-// The near field ahead of the robot from the whole stereo pair, shrunk: the nearest thing in
-// the band the robot sweeps, whatever it is. The detectors (perception_pipeline.h) look only
-// where a tag's posterior points and need a person's head in view, which a level camera 1 m
-// up loses within about 2.5 m; this is the last look before the robot drives into someone.
-// ROS-free.
+// The near field ahead of the robot from the whole stereo pair, shrunk: the distance of the
+// nearest thing in the band the robot sweeps, whatever it is, tagged or not (why the detectors
+// are not enough: docs/perception.md, near field). base_link [m]. ROS-free.
 #pragma once
 
 #include "rfid_stereo_nav/core/perception/obstacle_pose.h"
@@ -19,7 +17,7 @@ namespace rfid_stereo_nav::core
 struct NearFieldParams
 {
   /// The pair is shrunk by this factor before matching [-], >= 1: near things are large in
-  /// the image, and at 4 the 640 x 480 pair matches in a few milliseconds.
+  /// the image.
   int downscale = 4;
   /// Disparity search range of the shrunk pair [px], a positive multiple of 16: with 64 at
   /// downscale 4, depths from about 0.4 m on (the camera's 810 px focal length, 12 cm baseline).

@@ -53,9 +53,8 @@ struct PerceptionParams
   /// The matcher; min_disparity and num_disparities are replaced by the regions' range.
   StereoMatcherParams stereo;
   /// Obstacles' stereo at 1/this of the resolution (1, 2 or 4); their colour blobs stay at
-  /// full resolution. eval_perception: 1 gives chairs within 0.039 m and 1.7 deg in 62 ms,
-  /// 2 within 0.047 m and 3.9 deg in 17 ms, but 2 lost a chair seen from 10 deg above
-  /// (perception_pipeline_test): edge pixels take the background's depth.
+  /// full resolution. Above 1 it is faster and coarser: a blob's edge pixels take the
+  /// background's depth (docs/perception.md).
   int obstacle_downscale = 1;
   ColourBlobParams blobs;
   StereoNoiseParams noise;
@@ -134,7 +133,7 @@ enum class TagOutcome : std::uint8_t
   kNoPose,            ///< the blob's 3-D points did not fit the shape
   kOutsidePosterior,  ///< the object found lies outside the gate around the tag's posterior
   /// The blob touches the image's left or right side: the object is partly out of view, and
-  /// the fit to its visible part misplaces it (up to 0.9 m in the navigation evaluation).
+  /// a fit to its visible part would misplace it.
   kCutByImageSide,
 };
 const char* toString(TagOutcome outcome);

@@ -87,9 +87,8 @@ struct PersonDetectorParams
   double min_shoulder_head_ratio = 1.1;
   /**
    * A segment the image's top cuts, nearer than this, is taken for a person without the
-   * head-shoulder test, by depth, width and flatness alone [m]: the level camera at 1 m cuts
-   * a 1.75 m person's head nearer than about 2.3 m, and a walker the robot has seen coming
-   * must not vanish as they close in. Furniture (below 1 m) never reaches the top. 0: never.
+   * head-shoulder test, by depth, width and flatness alone [m]; 0: never. Why:
+   * docs/perception.md, people.
    */
   double head_cut_max_range_m = 2.5;
   /// Such a cut segment spans at least this much height [m].

@@ -10,9 +10,9 @@
 namespace rfid_stereo_nav::core
 {
 
-/// The defaults are the post-filtered SGBM that scripts/eval stereo measures (block 3,
-/// uniqueness 20 %, hole filling over 40 px, a 5 x 5 median), chosen on the Middlebury
-/// Motorcycle pair; plain SGBM is uniqueness 10, no filling, no median.
+/// The defaults are the post-filtered SGBM (block 3, uniqueness 20 %, hole filling over 40 px,
+/// a 5 x 5 median); plain SGBM is uniqueness 10, no filling, no median. How they were chosen
+/// and what they measure: docs/perception.md, docs/evaluation.md (scripts/eval stereo).
 struct StereoMatcherParams
 {
   enum class Algorithm

@@ -12,9 +12,7 @@ struct CameraMount
 {
   double x_m = 0.20;  ///< ahead of base_link [m]
   double z_m = 1.00;  ///< above the floor [m]
-  /// Tilt down [rad]. Level: from 1 m up the camera sees a 1.75 m person whole from 2.5 m
-  /// and a chair's seat from 1.9 m; tilting it down would cut the heads the people detector
-  /// needs.
+  /// Tilt down [rad]; 0: level (why level: docs/perception.md, the camera).
   double pitch_rad = 0.0;
   double half_baseline_m = 0.06;  ///< the left optical centre is this far left [m]
 };

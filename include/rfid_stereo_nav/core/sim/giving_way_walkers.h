@@ -1,14 +1,11 @@
-// Walkers who give way to the robot, as people in a corridor do: the navigation trial's model
-// of the people who walk (the world's path is the line each means to walk). A walker who
-// finds the robot on their way steps aside to pass it, as far as walls and furniture allow;
-// with no room, they stop short of it; kept waiting by a robot that does not come past, they
-// go back along their way to a place where it can pass, and step aside there. Once it is
-// behind them, they return to their line. They never dodge a robot that drives at them: not
-// driving into people stays the robot's task.
-//
-// The avoidance predicts a person at constant velocity; these walkers leave their line, stop
-// and turn back, so the estimator's model and the world's differ (../shared/DATA.md). The
-// blind walker (the world's path alone, whatever stands on it) stays as the stress test.
+// Walkers who give way to the robot, as people in a corridor do: the simulator's and the
+// navigation trial's model of the people who walk (the world's path is the line each means to
+// walk). A walker who finds the robot on their way steps aside to pass it, as far as walls and
+// furniture allow; with no room, they stop short of it; kept waiting by a robot that does not
+// come past, they go back along their way to a place where it can pass, and step aside there.
+// Once it is behind them, they return to their line. They never dodge a robot that drives at
+// them. Without this class the world's people walk their paths whatever stands on them (the
+// stress test). Why the walkers differ from the avoidance's model: docs/simulator.md.
 // All positions in the map frame [m].
 #pragma once
 

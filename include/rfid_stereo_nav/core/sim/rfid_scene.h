@@ -1,6 +1,7 @@
 // Which tags of a simulated world each antenna of the robot reads in one inventory cycle:
-// every landmark, obstacle and person tag of the world, through issue 2's truth model (not
-// the filter's model). ROS-free; not thread-safe (the owner serialises calls).
+// every landmark, obstacle and person tag of the world, through the truth model
+// (rfid_truth_model.h, not the tag localizer's sensor model). ROS-free; not thread-safe (the
+// owner serialises calls).
 #pragma once
 
 #include "rfid_stereo_nav/core/sim/rfid_reader_simulator.h"

@@ -1,6 +1,9 @@
-// How simulated RFID reads are generated. Deliberately NOT the filter's model (see
-// ../shared/DATA.md): a soft-edged lobe whose range falls off the antenna axis, tag
-// orientation and sensitivity, bursts of multipath fading, a back lobe and spurious reads.
+// How simulated RFID reads are generated: P(read | tag, antenna pose in the map frame) from a
+// soft-edged lobe whose range falls off the antenna axis, the tag's orientation and
+// sensitivity, multipath fades that last several cycles, a back lobe and spurious reads. It is
+// not the tag localizer's sensor model (core/rfid/sensor_model.h); the formulas and how the
+// two differ: docs/simulator.md. Map frame [m, rad]; ROS-free. The const methods may run in
+// several threads, each with its own random generator.
 #pragma once
 
 #include <mrpt/math/TPose2D.h>

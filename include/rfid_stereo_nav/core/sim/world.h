@@ -1,5 +1,6 @@
-// A simulated world (maps/*.world.yaml): walls, landmark nodes with their four wall tags,
-// tagged obstacles and people. Loaded with errors that name the file and the entry.
+// A simulated world (maps/*.world.yaml; every key: docs/simulator.md): walls, landmark nodes
+// with their four wall tags, tagged obstacles and people, decoys. Map frame [m, rad]. Loaded
+// with errors that name the file and the entry.
 #pragma once
 
 #include "rfid_stereo_nav/core/drivers/tag_memory.h"
@@ -38,8 +39,7 @@ struct WorldLandmarkTag
   int marker_id = -1;
   /// The way the print faces [rad, map]. NaN: flat on the wall (facing_rad). Otherwise it is
   /// a blade sign on a bracket across the wall, centred on the tag's position (up to 15 cm
-  /// from the wall): flat prints on a corridor's side walls are seen 70 deg or more off their
-  /// normal from where all four tags of a node are in view, too oblique to read.
+  /// from the wall; why: docs/simulator.md, world files).
   double marker_facing_rad = std::numeric_limits<double>::quiet_NaN();
 };
 
