@@ -42,8 +42,8 @@ base:                        # how the true wheels differ from the driver's nomi
   accel_slip_per_mps2: 0.02  # extra slip per m/s^2 of wheel acceleration [-]
 encoder_noise_counts: 1.0    # jitter of each encoder read [counts], not accumulated
 
-# The reads come from issue 2's truth model (include/rfid_stereo_nav/core/sim/rfid_truth_model.h),
-# not from the filter's sensor model; every key optional.
+# The reads come from the RFID truth model (include/rfid_stereo_nav/core/sim/rfid_truth_model.h,
+# docs/simulator.md), not from the filter's sensor model; every key optional.
 rfid_truth:
   range_m: 4.3
   lobe_exponent: 7.0

@@ -37,7 +37,7 @@ posterior:
   growth_relative_probability: 0.01  # cells above this fraction of the peak hold mass
   growth_max_region_fraction: 0.5  # no growth while such cells cover more of the grid
   likelihood_weight: 1.0        # exponent of each cycle's likelihood, (0, 1]; < 1 widens
-                                # the posterior for correlated cycles (see README)
+                                # the posterior for correlated cycles (docs/tag_localization.md)
   credible_mass: 0.9            # mass of the credible region reported as area90_m2
   outside_free_space_prior: 1.0e-3  # prior density beyond the corridors of ~map_file, relative
                                 # to inside them, (0, 1]; 1: uniform (no map: uniform)

@@ -375,8 +375,8 @@ TEST(PerceptionPipeline, HalfResolutionStereoStillFindsChairsFromTheRobotsCamera
         std::hypot(r.obstacles[0].pose.x_m - s.true_x_m, r.obstacles[0].pose.y_m - s.true_y_m), 0.2)
         << seed;
   }
-  // Coarser than full resolution (the default): the evaluation measures 19 of 20 chairs,
-  // median 0.049 m; these six seeds are harder than its median.
+  // Coarser than full resolution (the default): most, not all, of these six scenes give a
+  // chair within 0.2 m.
   EXPECT_GE(found, 4);
 }
 
@@ -401,9 +401,9 @@ TEST(PerceptionPipeline, AnObjectFarFromItsTagsPosteriorIsSomethingElse)
 
 TEST(PerceptionPipeline, AChairCutByTheImagesSideIsNotPlaced)
 {
-  // Navigation seed 3: the blue chair at the right side of the view, half of it out of view,
-  // was placed 0.9 m from where it stood. Turned 22 deg left, the red chair reaches past the
-  // image's right side (its centre 16 deg right of the axis, the view 21.5 deg); turned
+  // A chair half out of view is not placed from its visible part (a fit to that part puts it
+  // far from where it stands): kCutByImageSide. Turned 22 deg left, the red chair reaches past
+  // the image's right side (its centre 16 deg right of the axis, the view 21.5 deg); turned
   // 15 deg, all of it is in view and it is found. (Turned 26 deg or more, what is left in view
   // is too small for a chair: no blob.)
   const TagDescription& d = viewRedChair(0.4).chair.description;
