@@ -26,7 +26,7 @@ min_depth_fraction: 0.02     # fewer region pixels with a disparity than this: "
 min_texture_grey: 1.5        # a region varying less (std dev) has no depth (black, saturated) [grey levels]
 
 obstacle_gate_m: 0.5         # an obstacle found farther from its tag's posterior mean (beyond 2 sigma) is something else [m]
-obstacle_downscale: 1        # obstacles' stereo at 1/this resolution (1, 2, 4); 1: 0.039 m, 1.7 deg, 62 ms; 2: 0.047 m, 3.9 deg, 17 ms, less robust
+obstacle_downscale: 1        # obstacles' stereo at 1/this resolution (1, 2, 4); above 1: faster, coarser, less robust (docs/perception.md)
 
 stereo:                      # the matcher (scripts/eval stereo measured these)
   algorithm: sgbm            # sgbm | bm

@@ -48,9 +48,8 @@ struct PassScenario
   bool use_detection_trajectory = true;
   DetectionTrajectoryParams trajectory;
   /// Antenna mounting poses in base_link (x, y [m], yaw [rad]); default two antennas looking
-  /// 45 deg to the left and to the right of the heading (launch/config: rfid_antenna_left,
-  /// rfid_antenna_right). One antenna looking ahead cannot tell left from right on a
-  /// straight line, and sees a tag at the corridor side for only a few cycles.
+  /// 45 deg to the left and to the right of the heading (robot_frames.launch: rfid_antenna_left,
+  /// rfid_antenna_right; why two: docs/tag_localization.md, the detection trajectory).
   std::vector<mrpt::math::TPose2D> antenna_mounts{mrpt::math::TPose2D(0.25, 0.10, M_PI / 4),
                                                   mrpt::math::TPose2D(0.25, -0.10, -M_PI / 4)};
   /// Localisation error of the robot: a constant offset per run plus per-cycle jitter.
