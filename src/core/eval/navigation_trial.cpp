@@ -352,8 +352,7 @@ class Trial
   }
 
   /// A contact the robot did not drive into: a walking person reached a robot that was
-  /// standing or moving away from them (the forward camera cannot see who comes from behind,
-  /// and the simulated walkers never step aside).
+  /// standing or moving away from them (the forward camera cannot see who comes from behind).
   bool struckByPerson(const std::string& thing_id, double wall, double thing, double t) const
   {
     if (wall < thing) return false;

@@ -128,7 +128,7 @@ struct NavigationTrialResult
   /// Episodes in which the robot drove its true disc into a wall, an obstacle or a person.
   int collisions = 0;
   /// Episodes in which a walking person reached the robot while it stood or moved away from
-  /// them (from behind: the simulated walkers never step aside).
+  /// them: contacts the robot did not drive into (not counted in `collisions`).
   int struck_by_people = 0;
   /// Smallest distance from the robot's true centre to an obstacle's or person's surface [m].
   double min_clearance_m = 1e9;
