@@ -23,6 +23,7 @@
 #include <mutex>
 #include <set>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -60,11 +61,89 @@ const nav_msgs::Odometry* truthAt(const ros::Time& t)
   return best;
 }
 
-/// A subscription with a lambda (roscpp cannot pick the overload for one by itself).
-template <class M, class F>
-ros::Subscriber subscribe(ros::NodeHandle& nh, const std::string& topic, F callback)
+void onTruth(const nav_msgs::Odometry::ConstPtr& m)
 {
-  return nh.subscribe<M>(topic, 100, boost::function<void(const typename M::ConstPtr&)>(callback));
+  std::lock_guard<std::mutex> lock(g.mutex);
+  if (!g.have_truth) g.first_truth = *m;
+  g.have_truth = true;
+  g.truth.push_back(*m);
+  while (g.truth.size() > 3000) g.truth.pop_front();
+}
+
+void onOdom(const nav_msgs::Odometry::ConstPtr& m)
+{
+  std::lock_guard<std::mutex> lock(g.mutex);
+  g.odom = *m;
+  g.have_odom = true;
+}
+
+void onObjects(const rfid_stereo_nav::GroundTruthObjectArray::ConstPtr& m)
+{
+  std::lock_guard<std::mutex> lock(g.mutex);
+  for (const auto& o : m->objects) g.tags[o.tag_id] = o.pose.position;
+}
+
+/// Counts the cycle's reads, and those of unknown tags or from beyond the truth model's reach
+/// (the distance from the robot's true position at the cycle's stamp).
+void onInventory(const rfid_stereo_nav::RfidInventory::ConstPtr& m)
+{
+  std::lock_guard<std::mutex> lock(g.mutex);
+  const nav_msgs::Odometry* robot = truthAt(m->header.stamp);
+  if (!robot || g.tags.empty()) return;
+  ++g.cycles;
+  for (const auto& r : m->readings) {
+    ++g.reads;
+    g.read_tags.insert(r.tag_id);
+    const auto it = g.tags.find(r.tag_id);
+    if (it == g.tags.end()) {
+      ++g.reads_unknown;
+      continue;
+    }
+    const double d = std::hypot(it->second.x - robot->pose.pose.position.x,
+                                it->second.y - robot->pose.pose.position.y);
+    g.farthest_read_m = std::max(g.farthest_read_m, d);
+    g.reads_too_far += d > g.max_read_range_m;
+  }
+}
+
+void onImage(const sensor_msgs::Image::ConstPtr& m)
+{
+  std::lock_guard<std::mutex> lock(g.mutex);
+  if (g.frames++ == 0) g.first_frame = m->header.stamp;
+  g.last_frame = m->header.stamp;
+}
+
+void onDone(const std_msgs::Bool::ConstPtr& m)
+{
+  std::lock_guard<std::mutex> lock(g.mutex);
+  g.done = g.done || m->data;
+}
+
+std::vector<ros::Subscriber> subscribeAll(ros::NodeHandle& nh)
+{
+  return {nh.subscribe("ground_truth/odom", 100, onTruth),
+          nh.subscribe("odom", 100, onOdom),
+          nh.subscribe("ground_truth/objects", 100, onObjects),
+          nh.subscribe("rfid/inventory", 100, onInventory),
+          nh.subscribe("stereo/left/image_raw", 100, onImage),
+          nh.subscribe("waypoint_follower/done", 100, onDone)};
+}
+
+/// Waits for waypoint_follower/done, at most @p timeout_s simulated seconds from the first
+/// tick of the clock, and three times that in wall time (the simulated clock might not run).
+void waitUntilDone(double timeout_s)
+{
+  const ros::WallTime wall_deadline = ros::WallTime::now() + ros::WallDuration(3.0 * timeout_s);
+  ros::Time start;
+  for (;;) {
+    ros::WallDuration(0.1).sleep();
+    std::lock_guard<std::mutex> lock(g.mutex);
+    if (start.isZero() && !ros::Time::now().isZero()) start = ros::Time::now();
+    if (g.done) return;
+    ASSERT_LT(ros::WallTime::now(), wall_deadline) << "the simulated clock does not advance";
+    ASSERT_TRUE(start.isZero() || (ros::Time::now() - start).toSec() < timeout_s)
+        << "waypoint_follower/done never came";
+  }
 }
 
 }  // namespace
@@ -78,73 +157,10 @@ TEST(SimChecker, OdometryGroundTruthAndInventoryAgree)
   g.max_read_range_m = pnh.param("max_read_range_m", 6.5);
   const double min_camera_hz = pnh.param("min_camera_hz", 9.5);
 
-  auto truth_sub = subscribe<nav_msgs::Odometry>(nh, "ground_truth/odom",
-                                                 [](const nav_msgs::Odometry::ConstPtr& m) {
-                                                   std::lock_guard<std::mutex> lock(g.mutex);
-                                                   if (!g.have_truth) g.first_truth = *m;
-                                                   g.have_truth = true;
-                                                   g.truth.push_back(*m);
-                                                   while (g.truth.size() > 3000)
-                                                     g.truth.pop_front();
-                                                 });
-  auto odom_sub =
-      subscribe<nav_msgs::Odometry>(nh, "odom", [](const nav_msgs::Odometry::ConstPtr& m) {
-        std::lock_guard<std::mutex> lock(g.mutex);
-        g.odom = *m;
-        g.have_odom = true;
-      });
-  auto objects_sub = subscribe<rfid_stereo_nav::GroundTruthObjectArray>(
-      nh, "ground_truth/objects", [](const rfid_stereo_nav::GroundTruthObjectArray::ConstPtr& m) {
-        std::lock_guard<std::mutex> lock(g.mutex);
-        for (const auto& o : m->objects) g.tags[o.tag_id] = o.pose.position;
-      });
-  auto inventory_sub = subscribe<rfid_stereo_nav::RfidInventory>(
-      nh, "rfid/inventory", [](const rfid_stereo_nav::RfidInventory::ConstPtr& m) {
-        std::lock_guard<std::mutex> lock(g.mutex);
-        const nav_msgs::Odometry* robot = truthAt(m->header.stamp);
-        if (!robot || g.tags.empty()) return;
-        ++g.cycles;
-        for (const auto& r : m->readings) {
-          ++g.reads;
-          g.read_tags.insert(r.tag_id);
-          const auto it = g.tags.find(r.tag_id);
-          if (it == g.tags.end()) {
-            ++g.reads_unknown;
-            continue;
-          }
-          const double d = std::hypot(it->second.x - robot->pose.pose.position.x,
-                                      it->second.y - robot->pose.pose.position.y);
-          g.farthest_read_m = std::max(g.farthest_read_m, d);
-          g.reads_too_far += d > g.max_read_range_m;
-        }
-      });
-  auto image_sub = subscribe<sensor_msgs::Image>(nh, "stereo/left/image_raw",
-                                                 [](const sensor_msgs::Image::ConstPtr& m) {
-                                                   std::lock_guard<std::mutex> lock(g.mutex);
-                                                   if (g.frames++ == 0)
-                                                     g.first_frame = m->header.stamp;
-                                                   g.last_frame = m->header.stamp;
-                                                 });
-  auto done_sub = subscribe<std_msgs::Bool>(nh, "waypoint_follower/done",
-                                            [](const std_msgs::Bool::ConstPtr& m) {
-                                              std::lock_guard<std::mutex> lock(g.mutex);
-                                              g.done = g.done || m->data;
-                                            });
-
+  const std::vector<ros::Subscriber> subscribers = subscribeAll(nh);
   ros::AsyncSpinner spinner(2);
   spinner.start();
-  // Wall-clock guard too: the simulated clock might not run at all.
-  const ros::WallTime wall_deadline = ros::WallTime::now() + ros::WallDuration(3.0 * timeout_s);
-  ros::Time start;
-  for (;;) {
-    ros::WallDuration(0.1).sleep();
-    std::lock_guard<std::mutex> lock(g.mutex);
-    if (start.isZero() && !ros::Time::now().isZero()) start = ros::Time::now();
-    if (g.done) break;
-    ASSERT_LT(ros::WallTime::now(), wall_deadline) << "the simulated clock does not advance";
-    ASSERT_TRUE(start.isZero() || (ros::Time::now() - start).toSec() < timeout_s)
-        << "waypoint_follower/done never came";
-  }
+  ASSERT_NO_FATAL_FAILURE(waitUntilDone(timeout_s));
   ros::WallDuration(1.0).sleep();  // a last odometry and truth after the stop
   std::lock_guard<std::mutex> lock(g.mutex);
   ASSERT_TRUE(g.have_truth && g.have_odom);
