@@ -24,6 +24,7 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 using namespace rfid_stereo_nav;
 
@@ -56,31 +57,42 @@ geometry_msgs::TransformStamped transform(const std::string& parent, const std::
   return t;
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+struct Options
 {
   std::uint64_t seed = 7;
   double alpha_deg = 30.0;
-  std::string out, truth_json;
+  std::string out_path;
+  std::string truth_json_path;  ///< empty: no truth file
+};
+
+/// The options of the command line; a bad flag exits through usage(). A number that does not
+/// parse throws (std::stoull, std::stod).
+Options parseArgs(int argc, char** argv)
+{
+  Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) usage(a + " needs a value");
     const std::string v = argv[++i];
     if (a == "--seed") {
-      seed = std::stoull(v);
+      o.seed = std::stoull(v);
     } else if (a == "--alpha-deg") {
-      alpha_deg = std::stod(v);
+      o.alpha_deg = std::stod(v);
     } else if (a == "--out") {
-      out = v;
+      o.out_path = v;
     } else if (a == "--truth-json") {
-      truth_json = v;
+      o.truth_json_path = v;
     } else {
       usage("unknown argument " + a);
     }
   }
-  if (out.empty()) usage("--out is required");
+  if (o.out_path.empty()) usage("--out is required");
+  return o;
+}
 
+/// The tagged chair of the pass, as its tag memory describes it.
+core::TagDescription chairDescription()
+{
   core::TagDescription chair;
   chair.kind = core::TagKind::kObstacle;
   chair.object_class = core::ObjectClass::kChair;
@@ -92,32 +104,37 @@ int main(int argc, char** argv)
   chair.radius_m = 0.32;
   chair.height_m = 0.85;
   chair.label = "red chair";
-  const auto memory = core::encodeTagMemory(chair);
+  return chair;
+}
 
-  core::PassScenario scenario = core::passWithAlpha(alpha_deg);
+struct Result
+{
+  core::TagDescription chair;
+  double cycle_period_s = 0.0;
+  core::RfidRecording recording;
+};
+
+/// The simulated pass.
+Result run(const Options& o)
+{
+  Result r;
+  r.chair = chairDescription();
+  const auto memory = core::encodeTagMemory(r.chair);
+  core::PassScenario scenario = core::passWithAlpha(o.alpha_deg);
   scenario.tag_memory.assign(memory.begin(), memory.end());
   const core::RfidTruthModel truth{core::RfidTruthParams{}};
-  const core::RfidRecording rec = core::simulatePass(scenario, truth, seed);
+  r.recording = core::simulatePass(scenario, truth, o.seed);
+  r.cycle_period_s = 1.0 / scenario.cycle_rate_hz;
+  return r;
+}
 
-  // Stamps start at a round 100 s: a bag should not start at time zero (ros::Time(0) means
-  // "latest" to TF).
-  const double t0 = 100.0;
-  const std::vector<std::string> antenna_frames{"rfid_antenna_left", "rfid_antenna_right"};
-  if (rec.antenna_mounts.size() > antenna_frames.size()) usage("more antennas than frames");
-  rosbag::Bag bag(out, rosbag::bagmode::Write);
-  bag.setCompression(rosbag::compression::BZ2);
-  const ros::Time start(t0 + rec.cycles.front().cycle.stamp_s - 0.1);
-
-  tf2_msgs::TFMessage statics;
-  for (std::size_t a = 0; a < rec.antenna_mounts.size(); ++a) {
-    statics.transforms.push_back(
-        transform("base_link", antenna_frames[a], rec.antenna_mounts[a], start));
-  }
-  bag.write("/tf_static", start, statics);
-
+/// The true tag positions of @p rec, stamped @p stamp in the map frame.
+TagEstimateArray truthMessage(const core::RfidRecording& rec, const core::TagDescription& chair,
+                              const ros::Time& stamp)
+{
   TagEstimateArray truth_msg;
   truth_msg.header.frame_id = "map";
-  truth_msg.header.stamp = start;
+  truth_msg.header.stamp = stamp;
   for (const core::TruthTag& t : rec.tags) {
     TagEstimate e;
     e.header = truth_msg.header;
@@ -130,36 +147,79 @@ int main(int argc, char** argv)
     e.pose.pose.orientation.w = 1.0;
     truth_msg.estimates.push_back(e);
   }
-  bag.write("/ground_truth/tags", start, truth_msg);
+  return truth_msg;
+}
 
-  const double period = 1.0 / scenario.cycle_rate_hz;
-  for (const core::RecordedCycle& c : rec.cycles) {
-    const ros::Time stamp(t0 + c.cycle.stamp_s);
-    tf2_msgs::TFMessage tf;
-    tf.transforms.push_back(transform("map", "odom", mrpt::math::TPose2D(0, 0, 0), stamp));
-    tf.transforms.push_back(transform("odom", "base_link", c.reported_robot, stamp));
-    bag.write("/tf", stamp, tf);
-    geometry_msgs::PoseStamped gt;
-    gt.header.frame_id = "map";
-    gt.header.stamp = stamp;
-    const geometry_msgs::TransformStamped g = transform("map", "base_link", c.true_robot, stamp);
-    gt.pose.position.x = g.transform.translation.x;
-    gt.pose.position.y = g.transform.translation.y;
-    gt.pose.orientation = g.transform.rotation;
-    bag.write("/ground_truth/robot_pose", stamp, gt);
-    core::InventoryCycle shifted = c.cycle;
-    shifted.stamp_s += t0;
-    // The reader stamps a cycle a little after the pose it was read at; the TF is there first.
-    bag.write("/rfid/inventory", stamp + ros::Duration(0.001), toMsg(shifted, "base_link", period));
+/// One cycle of the pass: TF, ground-truth pose and inventory, with stamps shifted by @p t0_s.
+void writeCycle(rosbag::Bag& bag, const core::RecordedCycle& c, double t0_s, double period_s)
+{
+  const ros::Time stamp(t0_s + c.cycle.stamp_s);
+  tf2_msgs::TFMessage tf;
+  tf.transforms.push_back(transform("map", "odom", mrpt::math::TPose2D(0, 0, 0), stamp));
+  tf.transforms.push_back(transform("odom", "base_link", c.reported_robot, stamp));
+  bag.write("/tf", stamp, tf);
+  geometry_msgs::PoseStamped gt;
+  gt.header.frame_id = "map";
+  gt.header.stamp = stamp;
+  const geometry_msgs::TransformStamped g = transform("map", "base_link", c.true_robot, stamp);
+  gt.pose.position.x = g.transform.translation.x;
+  gt.pose.position.y = g.transform.translation.y;
+  gt.pose.orientation = g.transform.rotation;
+  bag.write("/ground_truth/robot_pose", stamp, gt);
+  core::InventoryCycle shifted = c.cycle;
+  shifted.stamp_s += t0_s;
+  // The reader stamps a cycle a little after the pose it was read at; the TF is there first.
+  bag.write("/rfid/inventory", stamp + ros::Duration(0.001), toMsg(shifted, "base_link", period_s));
+}
+
+/// Writes the bag of --out. More antennas than frame names exits through usage(); a bag that
+/// cannot be written throws.
+void writeBag(const Result& r, const std::string& path)
+{
+  const core::RfidRecording& rec = r.recording;
+  // Stamps start at a round 100 s: a bag should not start at time zero (ros::Time(0) means
+  // "latest" to TF).
+  const double t0 = 100.0;
+  const std::vector<std::string> antenna_frames{"rfid_antenna_left", "rfid_antenna_right"};
+  if (rec.antenna_mounts.size() > antenna_frames.size()) usage("more antennas than frames");
+  rosbag::Bag bag(path, rosbag::bagmode::Write);
+  bag.setCompression(rosbag::compression::BZ2);
+  const ros::Time start(t0 + rec.cycles.front().cycle.stamp_s - 0.1);
+
+  tf2_msgs::TFMessage statics;
+  for (std::size_t a = 0; a < rec.antenna_mounts.size(); ++a) {
+    statics.transforms.push_back(
+        transform("base_link", antenna_frames[a], rec.antenna_mounts[a], start));
   }
+  bag.write("/tf_static", start, statics);
+  const TagEstimateArray truth_msg = truthMessage(rec, r.chair, start);
+  bag.write("/ground_truth/tags", start, truth_msg);
+  for (const core::RecordedCycle& c : rec.cycles) writeCycle(bag, c, t0, r.cycle_period_s);
   bag.write("/ground_truth/tags", ros::Time(t0 + rec.cycles.back().cycle.stamp_s), truth_msg);
   bag.close();
-  if (!truth_json.empty()) {
-    std::ofstream t(truth_json);
-    if (!t) usage("cannot write " + truth_json);
+}
+
+/// Writes the bag and the truth file, then prints the summary line. A truth file that cannot
+/// be written exits through usage().
+void report(const Result& r, const Options& o)
+{
+  writeBag(r, o.out_path);
+  const core::RfidRecording& rec = r.recording;
+  if (!o.truth_json_path.empty()) {
+    std::ofstream t(o.truth_json_path);
+    if (!t) usage("cannot write " + o.truth_json_path);
     core::writeTruthJson(rec.tags, t);
   }
   std::printf("%zu cycles, tag %s at (%.3f, %.3f) -> %s\n", rec.cycles.size(),
-              rec.tags.front().id.c_str(), rec.tags.front().x_m, rec.tags.front().y_m, out.c_str());
+              rec.tags.front().id.c_str(), rec.tags.front().x_m, rec.tags.front().y_m,
+              o.out_path.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  const Options options = parseArgs(argc, argv);
+  report(run(options), options);
   return 0;
 }
