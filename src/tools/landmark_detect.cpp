@@ -23,7 +23,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -68,22 +70,30 @@ std::string num(double v)
   return buffer;
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+struct Options
 {
-  std::string image_path, right_path, ids_text;
-  PinholeIntrinsics k;
+  std::string image_path;
+  std::string right_path;  ///< empty: no stereo ranges
+  PinholeIntrinsics intrinsics;
   LandmarkDetectorParams params;
+  std::optional<std::vector<int>> ids;  ///< only these markers; none: all
+};
+
+/// The options of the command line; a bad argument exits through usage().
+Options parseArgs(int argc, char** argv)
+{
+  Options o;
+  PinholeIntrinsics& k = o.intrinsics;
+  std::string ids_text;
   bool have_fx = false, have_fy = false, have_cx = false, have_cy = false, have_b = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (i + 1 >= argc) usage(a + " needs a value");
     const std::string v = argv[++i];
     if (a == "--image")
-      image_path = v;
+      o.image_path = v;
     else if (a == "--right")
-      right_path = v;
+      o.right_path = v;
     else if (a == "--fx")
       k.fx = number(a, v), have_fx = true;
     else if (a == "--fy")
@@ -95,80 +105,119 @@ int main(int argc, char** argv)
     else if (a == "--baseline-m")
       k.baseline_m = number(a, v), have_b = true;
     else if (a == "--marker-size-m")
-      params.marker_size_m = number(a, v);
+      o.params.marker_size_m = number(a, v);
     else if (a == "--dictionary")
-      params.dictionary = v;
+      o.params.dictionary = v;
     else if (a == "--ids")
       ids_text = v;
     else
       usage("unknown argument " + a);
   }
-  if (image_path.empty() || !have_fx || !have_fy || !have_cx || !have_cy)
+  if (o.image_path.empty() || !have_fx || !have_fy || !have_cx || !have_cy)
     usage("--image, --fx, --fy, --cx and --cy are required");
   if (!(k.fx > 0.0) || !(k.fy > 0.0)) usage("--fx and --fy must be > 0");
-  if (right_path.empty() != !have_b) usage("--right and --baseline-m go together");
+  if (o.right_path.empty() != !have_b) usage("--right and --baseline-m go together");
   if (have_b && !(k.baseline_m > 0.0)) usage("--baseline-m must be > 0");
   try {
-    params.validate();
+    o.params.validate();
   } catch (const ConfigError& e) {
     usage(e.what());
   }
-  const std::vector<int> ids = ids_text.empty() ? std::vector<int>{} : idList(ids_text);
+  if (!ids_text.empty()) o.ids = idList(ids_text);
+  return o;
+}
 
-  const cv::Mat left = cv::imread(image_path, cv::IMREAD_COLOR);
-  if (left.empty()) {
-    std::cerr << "landmark_detect: cannot read image " << image_path << "\n";
-    return 1;
-  }
-  cv::Mat right;
-  if (!right_path.empty()) {
-    right = cv::imread(right_path, cv::IMREAD_COLOR);
-    if (right.empty()) {
-      std::cerr << "landmark_detect: cannot read image " << right_path << "\n";
-      return 1;
-    }
-  }
+struct Result
+{
+  cv::Size image_size;
+  bool stereo = false;  ///< a right image was given: the markers carry stereo ranges
   MarkerDetections found;
+};
+
+/// Reads the images and detects the markers. Throws when an image cannot be read or the
+/// detection fails.
+Result run(const Options& o)
+{
+  const cv::Mat left = cv::imread(o.image_path, cv::IMREAD_COLOR);
+  if (left.empty()) throw std::runtime_error("cannot read image " + o.image_path);
+  cv::Mat right;
+  if (!o.right_path.empty()) {
+    right = cv::imread(o.right_path, cv::IMREAD_COLOR);
+    if (right.empty()) throw std::runtime_error("cannot read image " + o.right_path);
+  }
+  Result r;
+  r.image_size = left.size();
+  r.stereo = !right.empty();
+  r.found = detectMarkers(left, r.stereo ? &right : nullptr, o.intrinsics, o.params,
+                          o.ids ? &*o.ids : nullptr);
+  return r;
+}
+
+/// The line of marker @p m.
+void printMarker(const MarkerDetection& m, bool stereo)
+{
+  const cv::Point2d c = markerCentre(m.corners_px);
+  std::printf(
+      "marker %d: centre (%.2f, %.2f) px, bearing %.4f rad, elevation %.4f rad, "
+      "position (%.3f, %.3f, %.3f) m",
+      m.id, c.x, c.y, m.bearing_rad, m.elevation_rad, m.position_m[0], m.position_m[1],
+      m.position_m[2]);
+  if (stereo) std::printf(", stereo range %s m", num(m.stereo_range_m).c_str());
+  std::printf("\n");
+}
+
+/// The JSON object of marker @p m.
+std::string markerJson(const MarkerDetection& m, bool stereo)
+{
+  std::ostringstream json;
+  json << "{\"id\": " << m.id << ", \"corners_px\": [";
+  for (std::size_t j = 0; j < 4; ++j) {
+    json << (j ? ", " : "") << "[" << num(m.corners_px[j].x) << ", " << num(m.corners_px[j].y)
+         << "]";
+  }
+  json << "], \"bearing_rad\": " << num(m.bearing_rad)
+       << ", \"elevation_rad\": " << num(m.elevation_rad) << ", \"position_m\": ["
+       << num(m.position_m[0]) << ", " << num(m.position_m[1]) << ", " << num(m.position_m[2])
+       << "], \"orientation_xyzw\": [" << num(m.orientation_xyzw[0]) << ", "
+       << num(m.orientation_xyzw[1]) << ", " << num(m.orientation_xyzw[2]) << ", "
+       << num(m.orientation_xyzw[3]) << "]";
+  if (stereo) json << ", \"stereo_range_m\": " << num(m.stereo_range_m);
+  json << "}";
+  return json.str();
+}
+
+/// Prints the summary line, a line per marker and, last, the JSON array of the markers.
+void report(const Result& r, const Options& o)
+{
+  const MarkerDetections& found = r.found;
+  std::printf("landmark_detect: %s (%d x %d), dictionary %s: %zu marker(s)", o.image_path.c_str(),
+              r.image_size.width, r.image_size.height, jsonEscape(o.params.dictionary).c_str(),
+              found.markers.size());
+  std::printf("; rejected: %d behind the camera, %d not expected", found.rejected_behind_camera,
+              found.rejected_not_expected);
+  if (r.stereo) std::printf(", %d without a stereo match", found.without_stereo_match);
+  std::printf("\n");
+  std::string json = "[";
+  for (std::size_t i = 0; i < found.markers.size(); ++i) {
+    printMarker(found.markers[i], r.stereo);
+    json += (i ? ", " : "") + markerJson(found.markers[i], r.stereo);
+  }
+  json += "]";
+  std::printf("%s\n", json.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  const Options options = parseArgs(argc, argv);
+  Result result;
   try {
-    found = detectMarkers(left, right.empty() ? nullptr : &right, k, params,
-                          ids_text.empty() ? nullptr : &ids);
+    result = run(options);
   } catch (const std::exception& e) {
     std::cerr << "landmark_detect: " << e.what() << "\n";
     return 1;
   }
-
-  std::printf("landmark_detect: %s (%d x %d), dictionary %s: %zu marker(s)", image_path.c_str(),
-              left.cols, left.rows, jsonEscape(params.dictionary).c_str(), found.markers.size());
-  std::printf("; rejected: %d behind the camera, %d not expected", found.rejected_behind_camera,
-              found.rejected_not_expected);
-  if (!right.empty()) std::printf(", %d without a stereo match", found.without_stereo_match);
-  std::printf("\n");
-  std::ostringstream json;
-  json << "[";
-  for (std::size_t i = 0; i < found.markers.size(); ++i) {
-    const MarkerDetection& m = found.markers[i];
-    const cv::Point2d c = markerCentre(m.corners_px);
-    std::printf("marker %d: centre (%.2f, %.2f) px, bearing %.4f rad, elevation %.4f rad, "
-                "position (%.3f, %.3f, %.3f) m",
-                m.id, c.x, c.y, m.bearing_rad, m.elevation_rad, m.position_m[0], m.position_m[1],
-                m.position_m[2]);
-    if (!right.empty()) std::printf(", stereo range %s m", num(m.stereo_range_m).c_str());
-    std::printf("\n");
-    json << (i ? ", " : "") << "{\"id\": " << m.id << ", \"corners_px\": [";
-    for (std::size_t j = 0; j < 4; ++j) {
-      json << (j ? ", " : "") << "[" << num(m.corners_px[j].x) << ", " << num(m.corners_px[j].y)
-           << "]";
-    }
-    json << "], \"bearing_rad\": " << num(m.bearing_rad)
-         << ", \"elevation_rad\": " << num(m.elevation_rad) << ", \"position_m\": ["
-         << num(m.position_m[0]) << ", " << num(m.position_m[1]) << ", " << num(m.position_m[2])
-         << "], \"orientation_xyzw\": [" << num(m.orientation_xyzw[0]) << ", "
-         << num(m.orientation_xyzw[1]) << ", " << num(m.orientation_xyzw[2]) << ", "
-         << num(m.orientation_xyzw[3]) << "]";
-    if (!right.empty()) json << ", \"stereo_range_m\": " << num(m.stereo_range_m);
-    json << "}";
-  }
-  json << "]";
-  std::printf("%s\n", json.str().c_str());
+  report(result, options);
   return 0;
 }
