@@ -144,14 +144,21 @@ void writeCsv(const std::string& dir, std::uint64_t seed, const NavigationTrialR
   }
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+struct Options
 {
-  std::string root, out_dir;
+  std::string root;     ///< the package's source folder
+  std::string out_dir;  ///< empty: no per-seed files
   int seeds = 20;
   std::uint64_t first_seed = 1;
+  /// The trial's parameters; its configuration files are those under root.
   NavigationTrialParams params;
+};
+
+/// The options of the command line; a bad argument exits through usage().
+Options parseArgs(int argc, char** argv)
+{
+  Options o;
+  NavigationTrialParams& params = o.params;
   params.planning_iterations = kEvaluationPlanningIterations;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -160,15 +167,15 @@ int main(int argc, char** argv)
       return argv[++i];
     };
     if (a == "--root") {
-      root = value();
+      o.root = value();
     } else if (a == "--seeds") {
-      seeds = std::atoi(value().c_str());
+      o.seeds = std::atoi(value().c_str());
     } else if (a == "--first-seed") {
-      first_seed = std::strtoull(value().c_str(), nullptr, 10);
+      o.first_seed = std::strtoull(value().c_str(), nullptr, 10);
     } else if (a == "--goal") {
       params.goal_node = value();
     } else if (a == "--out-dir") {
-      out_dir = value();
+      o.out_dir = value();
     } else if (a == "--no-landmarks") {
       params.use_landmarks = false;
     } else if (a == "--no-near-field") {
@@ -183,17 +190,9 @@ int main(int argc, char** argv)
       usage("unknown argument " + a);
     }
   }
-  if (root.empty()) usage("--root is required");
-  if (seeds < 1) usage("--seeds must be >= 1");
-  if (!out_dir.empty()) {
-    std::error_code error;
-    std::filesystem::create_directories(out_dir, error);
-    if (error) {
-      std::cerr << "eval_navigation: cannot create --out-dir " << out_dir << ": " << error.message()
-                << "\n";
-      return 1;
-    }
-  }
+  if (o.root.empty()) usage("--root is required");
+  if (o.seeds < 1) usage("--seeds must be >= 1");
+  const std::string& root = o.root;
   params.world_file = root + "/maps/corridor.world.yaml";
   params.topo_file = root + "/maps/corridor.topo.yaml";
   params.simulator_config_file = root + "/launch/config/simulator.yaml";
@@ -202,106 +201,154 @@ int main(int argc, char** argv)
   params.navigator_config_file = root + "/launch/config/navigator.yaml";
   params.landmark_config_file = root + "/launch/config/landmark_localizer.yaml";
   params.near_field_config_file = root + "/launch/config/near_field.yaml";
+  return o;
+}
 
+/// The figures of all seeds together.
+struct Totals
+{
   int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0, yields = 0;
   int tracks_dropped = 0, person_looks = 0, walker_stops = 0, walker_turnbacks = 0, back_offs = 0;
-  bool walkers_gave_way = false;
-  double min_clearance = 1e9, min_wall = 1e9, near_field_stop_s = 0.0, guard_cut_s = 0.0;
-  std::vector<double> times, clearances;
-  Errors ls, cf, ekf;
+  bool walkers_gave_way = false;  ///< as the last seed's trial ran them
+  double min_clearance_m = 1e9, min_wall_m = 1e9, near_field_stop_s = 0.0, guard_cut_s = 0.0;
+  std::vector<double> times_s, clearances_m;
+  Errors ls, cf, ekf;  ///< least-squares fixes, closed-form fixes, the tracked estimate
   int fixes = 0, cf_fixes = 0, cf_single_frame = 0, cf_attempts = 0, rejected = 0;
-  for (int k = 0; k < seeds; ++k) {
-    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
-    NavigationTrialResult r;
-    try {
-      r = runNavigationTrial(params, seed);
-    } catch (const ConfigError& e) {
-      std::cerr << "eval_navigation: " << e.what() << "\n";
-      return 1;
+};
+
+/// Adds trial @p r to @p t; returns the errors of its least-squares fixes alone.
+Errors add(const NavigationTrialResult& r, Totals& t)
+{
+  t.successes += r.success;
+  t.collisions += r.collisions;
+  t.struck += r.struck_by_people;
+  t.detours += r.detours;
+  t.replans += r.replans;
+  t.stops += r.stops;
+  t.yields += r.yields;
+  t.tracks_dropped += r.tracks_dropped_unseen;
+  t.person_looks += r.person_looks;
+  t.walkers_gave_way = r.walkers_gave_way;
+  t.walker_stops += r.walker_stops;
+  t.walker_turnbacks += r.walker_turnbacks;
+  t.near_field_stop_s += r.near_field_stop_s;
+  t.back_offs += r.near_field_back_offs;
+  t.guard_cut_s += r.command_guard_cut_s;
+  t.min_clearance_m = std::min(t.min_clearance_m, r.min_clearance_m);
+  t.min_wall_m = std::min(t.min_wall_m, r.min_wall_clearance_m);
+  t.clearances_m.push_back(r.min_clearance_m);
+  t.times_s.push_back(r.time_s);
+  Errors seed_ls;
+  for (const LocalizationFix& f : r.fixes) {
+    if (f.least_squares_ok) {
+      t.ls.add(f.least_squares, f.truth);
+      seed_ls.add(f.least_squares, f.truth);
+      ++t.fixes;
+      t.rejected += !f.accepted;
     }
-    successes += r.success;
-    collisions += r.collisions;
-    struck += r.struck_by_people;
-    detours += r.detours;
-    replans += r.replans;
-    stops += r.stops;
-    yields += r.yields;
-    tracks_dropped += r.tracks_dropped_unseen;
-    person_looks += r.person_looks;
-    walkers_gave_way = r.walkers_gave_way;
-    walker_stops += r.walker_stops;
-    walker_turnbacks += r.walker_turnbacks;
-    near_field_stop_s += r.near_field_stop_s;
-    back_offs += r.near_field_back_offs;
-    guard_cut_s += r.command_guard_cut_s;
-    min_clearance = std::min(min_clearance, r.min_clearance_m);
-    min_wall = std::min(min_wall, r.min_wall_clearance_m);
-    clearances.push_back(r.min_clearance_m);
-    times.push_back(r.time_s);
-    Errors seed_ls;
-    for (const LocalizationFix& f : r.fixes) {
-      if (f.least_squares_ok) {
-        ls.add(f.least_squares, f.truth);
-        seed_ls.add(f.least_squares, f.truth);
-        ++fixes;
-        rejected += !f.accepted;
-      }
-      cf_attempts += !f.closed_form_status.empty();
-      if (f.closed_form_ok) {
-        cf.add(f.closed_form, f.truth);
-        ++cf_fixes;
-        cf_single_frame += f.closed_form_carried == 0;
-      }
+    t.cf_attempts += !f.closed_form_status.empty();
+    if (f.closed_form_ok) {
+      t.cf.add(f.closed_form, f.truth);
+      ++t.cf_fixes;
+      t.cf_single_frame += f.closed_form_carried == 0;
     }
-    for (const TrackSample& t : r.track) ekf.add(t.estimate, t.truth);
-    std::printf(
-        "seed %3llu: %-8s %5.1f s  collisions %d (struck %d)  clearance %.2f m (%s)  walls %.2f m  "
-        "detours %d  replans %d  stops %d  yields %d  near-field stop %.1f s (%d back-offs)  "
-        "guard cut %.1f s  fixes %zu  "
-        "fix error %.3f m  goal error %.2f m%s%s\n",
-        static_cast<unsigned long long>(seed), r.success ? "arrived" : "FAILED", r.time_s,
-        r.collisions, r.struck_by_people, r.min_clearance_m, r.min_clearance_to.c_str(),
-        r.min_wall_clearance_m, r.detours, r.replans, r.stops, r.yields, r.near_field_stop_s,
-        r.near_field_back_offs, r.command_guard_cut_s, r.fixes.size(), mean(seed_ls.position_m),
-        r.final_error_m, r.success ? "" : "  ", r.success ? "" : r.outcome.c_str());
-    std::fflush(stdout);
-    if (!out_dir.empty()) writeCsv(out_dir, seed, r);
   }
+  for (const TrackSample& s : r.track) t.ekf.add(s.estimate, s.truth);
+  return seed_ls;
+}
+
+/// The line of one seed, printed (and flushed) as the seed ends.
+void printSeed(std::uint64_t seed, const NavigationTrialResult& r, const Errors& seed_ls)
+{
+  std::printf(
+      "seed %3llu: %-8s %5.1f s  collisions %d (struck %d)  clearance %.2f m (%s)  walls %.2f m  "
+      "detours %d  replans %d  stops %d  yields %d  near-field stop %.1f s (%d back-offs)  "
+      "guard cut %.1f s  fixes %zu  "
+      "fix error %.3f m  goal error %.2f m%s%s\n",
+      static_cast<unsigned long long>(seed), r.success ? "arrived" : "FAILED", r.time_s,
+      r.collisions, r.struck_by_people, r.min_clearance_m, r.min_clearance_to.c_str(),
+      r.min_wall_clearance_m, r.detours, r.replans, r.stops, r.yields, r.near_field_stop_s,
+      r.near_field_back_offs, r.command_guard_cut_s, r.fixes.size(), mean(seed_ls.position_m),
+      r.final_error_m, r.success ? "" : "  ", r.success ? "" : r.outcome.c_str());
+  std::fflush(stdout);
+}
+
+/// Runs the trial of every seed, printing its line and writing its files to --out-dir as it
+/// ends. Throws ConfigError for a bad configuration file; a folder or file of --out-dir that
+/// cannot be written ends the process with status 1.
+Totals run(const Options& o)
+{
+  if (!o.out_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(o.out_dir, error);
+    if (error) {
+      std::cerr << "eval_navigation: cannot create --out-dir " << o.out_dir << ": "
+                << error.message() << "\n";
+      std::exit(1);
+    }
+  }
+  Totals t;
+  for (int k = 0; k < o.seeds; ++k) {
+    const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(k);
+    const NavigationTrialResult r = runNavigationTrial(o.params, seed);
+    printSeed(seed, r, add(r, t));
+    if (!o.out_dir.empty()) writeCsv(o.out_dir, seed, r);
+  }
+  return t;
+}
+
+/// The last line: one JSON object of figures.
+void report(const Totals& t, const Options& o)
+{
+  const int seeds = o.seeds;
   JsonObject j;
   j.add("seeds", seeds);
-  j.add("walkers", std::string(walkers_gave_way ? "giving way" : "blind"));
-  j.add("success_rate", static_cast<double>(successes) / seeds);
-  j.add("collisions", collisions);
-  j.add("struck_by_people", struck);
-  j.add("min_clearance_m", min_clearance);
-  j.add("median_min_clearance_m", median(clearances));
-  j.add("min_wall_clearance_m", min_wall);
-  j.add("loc_mean_error_m", mean(ls.position_m));
-  j.add("loc_mean_heading_deg", mean(ls.heading_deg));
-  j.add("loc_median_error_m", median(ls.position_m));
-  j.add("loc_worst_error_m", worst(ls.position_m));
-  j.add("loc_fixes", fixes);
-  j.add("loc_fixes_rejected_by_gate", rejected);
-  j.add("closed_form_mean_error_m", mean(cf.position_m));
-  j.add("closed_form_mean_heading_deg", mean(cf.heading_deg));
-  j.add("closed_form_median_error_m", median(cf.position_m));
-  j.add("closed_form_fixes", cf_fixes);
-  j.add("closed_form_single_frame_fixes", cf_single_frame);
-  j.add("closed_form_attempts", cf_attempts);
-  j.add("track_mean_error_m", mean(ekf.position_m));
-  j.add("track_worst_error_m", worst(ekf.position_m));
-  j.add("median_time_s", median(times));
-  j.add("detours", detours);
-  j.add("replans", replans);
-  j.add("stops", stops);
-  j.add("yields", yields);
-  j.add("tracks_dropped_unseen", tracks_dropped);
-  j.add("person_looks", person_looks);
-  j.add("near_field_stop_s", near_field_stop_s);
-  j.add("near_field_back_offs", back_offs);
-  j.add("command_guard_cut_s", guard_cut_s);
-  j.add("walker_stops", walker_stops);
-  j.add("walker_turnbacks", walker_turnbacks);
+  j.add("walkers", std::string(t.walkers_gave_way ? "giving way" : "blind"));
+  j.add("success_rate", static_cast<double>(t.successes) / seeds);
+  j.add("collisions", t.collisions);
+  j.add("struck_by_people", t.struck);
+  j.add("min_clearance_m", t.min_clearance_m);
+  j.add("median_min_clearance_m", median(t.clearances_m));
+  j.add("min_wall_clearance_m", t.min_wall_m);
+  j.add("loc_mean_error_m", mean(t.ls.position_m));
+  j.add("loc_mean_heading_deg", mean(t.ls.heading_deg));
+  j.add("loc_median_error_m", median(t.ls.position_m));
+  j.add("loc_worst_error_m", worst(t.ls.position_m));
+  j.add("loc_fixes", t.fixes);
+  j.add("loc_fixes_rejected_by_gate", t.rejected);
+  j.add("closed_form_mean_error_m", mean(t.cf.position_m));
+  j.add("closed_form_mean_heading_deg", mean(t.cf.heading_deg));
+  j.add("closed_form_median_error_m", median(t.cf.position_m));
+  j.add("closed_form_fixes", t.cf_fixes);
+  j.add("closed_form_single_frame_fixes", t.cf_single_frame);
+  j.add("closed_form_attempts", t.cf_attempts);
+  j.add("track_mean_error_m", mean(t.ekf.position_m));
+  j.add("track_worst_error_m", worst(t.ekf.position_m));
+  j.add("median_time_s", median(t.times_s));
+  j.add("detours", t.detours);
+  j.add("replans", t.replans);
+  j.add("stops", t.stops);
+  j.add("yields", t.yields);
+  j.add("tracks_dropped_unseen", t.tracks_dropped);
+  j.add("person_looks", t.person_looks);
+  j.add("near_field_stop_s", t.near_field_stop_s);
+  j.add("near_field_back_offs", t.back_offs);
+  j.add("command_guard_cut_s", t.guard_cut_s);
+  j.add("walker_stops", t.walker_stops);
+  j.add("walker_turnbacks", t.walker_turnbacks);
   std::cout << j.str() << std::endl;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  const Options options = parseArgs(argc, argv);
+  try {
+    report(run(options), options);
+  } catch (const ConfigError& e) {
+    std::cerr << "eval_navigation: " << e.what() << "\n";
+    return 1;
+  }
   return 0;
 }
