@@ -54,14 +54,19 @@ void link(const std::string& target, const std::string& link)
   if (::symlink(target.c_str(), link.c_str()) != 0) usage("cannot create the link " + link);
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+struct Options
 {
-  std::string left, right, reader;
+  std::string left_path, right_path, reader_path;  ///< where the pseudo-terminals are linked
   std::vector<std::string> tags{"E2000001"};
-  double p_seen = 0.8;
+  double seen_probability = 0.8;  ///< per tag and cycle
   unsigned seed = 1;
+};
+
+/// The options of the command line; a bad flag exits through usage(). A number that does not
+/// parse throws (std::stod, std::stoul).
+Options parseArgs(int argc, char** argv)
+{
+  Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     // roslaunch appends __name:= and __log:= arguments; they are not ours.
@@ -69,48 +74,51 @@ int main(int argc, char** argv)
     if (i + 1 >= argc) usage(a + " needs a value");
     const std::string v = argv[++i];
     if (a == "--left") {
-      left = v;
+      o.left_path = v;
     } else if (a == "--right") {
-      right = v;
+      o.right_path = v;
     } else if (a == "--reader") {
-      reader = v;
+      o.reader_path = v;
     } else if (a == "--tags") {
-      tags.clear();
+      o.tags.clear();
       std::stringstream ss(v);
       std::string t;
-      while (std::getline(ss, t, ',')) tags.push_back(t);
+      while (std::getline(ss, t, ',')) o.tags.push_back(t);
     } else if (a == "--seen-probability") {
-      p_seen = std::stod(v);
+      o.seen_probability = std::stod(v);
     } else if (a == "--seed") {
-      seed = static_cast<unsigned>(std::stoul(v));
+      o.seed = static_cast<unsigned>(std::stoul(v));
     } else {
       usage("unknown argument " + a);
     }
   }
-  if (left.empty() || right.empty() || reader.empty())
+  if (o.left_path.empty() || o.right_path.empty() || o.reader_path.empty())
     usage("--left, --right and --reader are required");
-  if (!(p_seen >= 0.0 && p_seen <= 1.0)) usage("--seen-probability must be in [0, 1]");
+  if (!(o.seen_probability >= 0.0 && o.seen_probability <= 1.0))
+    usage("--seen-probability must be in [0, 1]");
+  return o;
+}
 
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
-
-  DesDeviceServer left_amp, right_amp;
-  RfidReaderDeviceServer reader_dev;
+/// The reader's stand-in world: every tag of @p o a simulated chair, each seen on every
+/// antenna with the seen probability per cycle, drawn from @p rng under @p rng_mutex (the
+/// scene is called from the reader's thread). @p o, @p rng and @p rng_mutex must outlive
+/// @p reader.
+void simulateTags(RfidReaderDeviceServer& reader, const Options& o, std::mt19937& rng,
+                  std::mutex& rng_mutex)
+{
   TagDescription chair;
   chair.kind = TagKind::kObstacle;
   chair.object_class = ObjectClass::kChair;
   chair.radius_m = 0.32;
   chair.height_m = 0.85;
   chair.label = "simulated chair";
-  std::mutex rng_mutex;
-  std::mt19937 rng(seed);
-  for (const std::string& t : tags) reader_dev.simulator().setTagMemory(t, encodeTagMemory(chair));
-  reader_dev.simulator().setScene([&](int) {
+  for (const std::string& t : o.tags) reader.simulator().setTagMemory(t, encodeTagMemory(chair));
+  reader.simulator().setScene([&o, &rng, &rng_mutex](int) {
     std::lock_guard<std::mutex> lock(rng_mutex);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<RfidSighting> seen;
-    for (const std::string& t : tags) {
-      if (u(rng) < p_seen) {
+    for (const std::string& t : o.tags) {
+      if (u(rng) < o.seen_probability) {
         RfidSighting s;
         s.tag_id = t;
         s.rssi_dbm = -55;
@@ -119,15 +127,44 @@ int main(int argc, char** argv)
     }
     return seen;
   });
+}
 
-  link(left_amp.path(), left);
-  link(right_amp.path(), right);
-  link(reader_dev.path(), reader);
+/// The line saying where each device's pseudo-terminal is linked, flushed so that it shows at
+/// once when stdout is a pipe or a file (the process then runs until a signal).
+void reportLinks(const Options& o, const DesDeviceServer& left_amp,
+                 const DesDeviceServer& right_amp, const RfidReaderDeviceServer& reader)
+{
   std::printf("sim_devices: left amplifier %s -> %s, right amplifier %s -> %s, reader %s -> %s\n",
-              left.c_str(), left_amp.path().c_str(), right.c_str(), right_amp.path().c_str(),
-              reader.c_str(), reader_dev.path().c_str());
+              o.left_path.c_str(), left_amp.path().c_str(), o.right_path.c_str(),
+              right_amp.path().c_str(), o.reader_path.c_str(), reader.path().c_str());
   std::fflush(stdout);
+}
+
+/// Serves the three devices at their links until SIGINT or SIGTERM, then removes the links.
+/// A link that cannot be made exits through usage().
+void run(const Options& o)
+{
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+
+  DesDeviceServer left_amp, right_amp;
+  RfidReaderDeviceServer reader_dev;
+  std::mutex rng_mutex;
+  std::mt19937 rng(o.seed);
+  simulateTags(reader_dev, o, rng, rng_mutex);
+
+  link(left_amp.path(), o.left_path);
+  link(right_amp.path(), o.right_path);
+  link(reader_dev.path(), o.reader_path);
+  reportLinks(o, left_amp, right_amp, reader_dev);
   while (!g_stop) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  for (const std::string& l : {left, right, reader}) ::unlink(l.c_str());
+  for (const std::string& l : {o.left_path, o.right_path, o.reader_path}) ::unlink(l.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  run(parseArgs(argc, argv));
   return 0;
 }
