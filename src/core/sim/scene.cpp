@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace rfid_stereo_nav::core
 {
@@ -141,10 +142,12 @@ std::uint16_t tagPattern(const std::string& tag_id)
   return crc == 0 || crc == 0xFFFF ? 0x5A5A : crc;
 }
 
-Scene buildScene(const World& world, double time_s)
+namespace
 {
-  Scene scene;
-  Builder b(scene);
+
+/// The walls, and the floor and ceiling 2 m beyond the walls' extent on every side.
+void addRoom(Builder& b, const World& world)
+{
   float x_min = 1e9f, x_max = -1e9f, y_min = 1e9f, y_max = -1e9f, top = 0.0f;
   for (const WorldWall& w : world.walls) {
     const V3 p0(static_cast<float>(w.from.x_m), static_cast<float>(w.from.y_m), 0.0f);
@@ -165,142 +168,180 @@ Scene buildScene(const World& world, double time_s)
   b.quad(V3(x_min - m, y_min - m, top), V3(x_min - m, y_max + m, top),
          V3(x_max + m, y_max + m, top), V3(x_max + m, y_min - m, top), Material::kCeiling,
          V3(0, 0, 0), -1);
+}
 
-  for (const WorldLandmarkTag& l : world.landmarks) {
-    // Flat on the wall (just in front of it), or a blade sign across the wall at the tag.
-    const bool blade = std::isfinite(l.marker_facing_rad);
-    const double facing = blade ? l.marker_facing_rad : l.facing_rad;
-    const V3 n(static_cast<float>(std::cos(facing)), static_cast<float>(std::sin(facing)), 0);
-    const V3 u =
-        V3(0, 0, 1).cross(n).normalized();  // left to right, seen from the front
-    const V3 centre =
-        V3(static_cast<float>(l.x_m), static_cast<float>(l.y_m), static_cast<float>(l.z_m)) +
-        (blade ? 0.0f : 0.003f) * n;
-    const float h = kTagSquareM / 2;
-    const V3 origin = centre - h * u - h * V3(0, 0, 1);
-    const std::size_t first = scene.triangles.size();
-    b.quad(origin, origin + kTagSquareM * u, origin + kTagSquareM * u + kTagSquareM * V3(0, 0, 1),
-           origin + kTagSquareM * V3(0, 0, 1), Material::kTag, V3(tagPattern(l.tag_id), 0, 0), -1);
-    for (std::size_t i = first; i < scene.triangles.size(); ++i) {
-      scene.triangles[i].origin = origin;
-      scene.triangles[i].u_axis = u;
-      scene.triangles[i].v_axis = V3(0, 0, 1);
-      scene.triangles[i].size_m = kTagSquareM;
-      scene.triangles[i].marker_id = l.marker_id;
-    }
+/// A landmark tag's printed square, with the texture frame the renderer draws its pattern in.
+void addLandmarkTag(Builder& b, Scene& scene, const WorldLandmarkTag& l)
+{
+  // Flat on the wall (just in front of it), or a blade sign across the wall at the tag.
+  const bool blade = std::isfinite(l.marker_facing_rad);
+  const double facing = blade ? l.marker_facing_rad : l.facing_rad;
+  const V3 n(static_cast<float>(std::cos(facing)), static_cast<float>(std::sin(facing)), 0);
+  const V3 u = V3(0, 0, 1).cross(n).normalized();  // left to right, seen from the front
+  const V3 centre =
+      V3(static_cast<float>(l.x_m), static_cast<float>(l.y_m), static_cast<float>(l.z_m)) +
+      (blade ? 0.0f : 0.003f) * n;
+  const float h = kTagSquareM / 2;
+  const V3 origin = centre - h * u - h * V3(0, 0, 1);
+  const std::size_t first = scene.triangles.size();
+  b.quad(origin, origin + kTagSquareM * u, origin + kTagSquareM * u + kTagSquareM * V3(0, 0, 1),
+         origin + kTagSquareM * V3(0, 0, 1), Material::kTag, V3(tagPattern(l.tag_id), 0, 0), -1);
+  for (std::size_t i = first; i < scene.triangles.size(); ++i) {
+    scene.triangles[i].origin = origin;
+    scene.triangles[i].u_axis = u;
+    scene.triangles[i].v_axis = V3(0, 0, 1);
+    scene.triangles[i].size_m = kTagSquareM;
+    scene.triangles[i].marker_id = l.marker_id;
   }
+}
 
+/// A chair (legs, seat, back) or a table (legs, top) as object @p id.
+void addObstacle(Builder& b, const WorldObstacle& o, int id)
+{
+  const TagDescription& d = o.description;
+  const V3 colour = colourOf(d);
+  const double len = std::max(0.2, d.footprint_length_m), wid = std::max(0.2, d.footprint_width_m);
+  const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
+  auto legs = [&](double z_top, double leg) {
+    for (const double sx : {-1.0, 1.0}) {
+      for (const double sy : {-1.0, 1.0}) {
+        const double lx = sx * (len / 2 - leg), ly = sy * (wid / 2 - leg);
+        b.box(o.x_m + c * lx - s * ly, o.y_m + s * lx + c * ly, o.yaw_rad, leg, leg, 0.0, z_top,
+              Material::kFabric, colour * 0.6f, id);
+      }
+    }
+  };
+  if (d.object_class == ObjectClass::kChair) {
+    const double seat = 0.45;
+    legs(seat - 0.04, 0.035);
+    b.box(o.x_m, o.y_m, o.yaw_rad, len, wid, seat - 0.04, seat, Material::kFabric, colour, id);
+    // The back along the chair's rear edge (its -x side), up to its height.
+    const double bx = -len / 2 + 0.02;
+    b.box(o.x_m + c * bx, o.y_m + s * bx, o.yaw_rad, 0.04, wid, seat,
+          std::max(seat + 0.2, d.height_m), Material::kFabric, colour, id);
+  } else {
+    const double h = d.height_m > 0.1 ? d.height_m : 0.75;
+    legs(h - 0.03, 0.05);
+    b.box(o.x_m, o.y_m, o.yaw_rad, len, wid, h - 0.03, h, Material::kFabric, colour, id);
+  }
+}
+
+/// A person (legs, body, arms, neck, head) where they are at @p time_s [s], as object @p id.
+void addPerson(Builder& b, const WorldPerson& p, double time_s, int id)
+{
+  const Point2 at = personPosition(p, time_s);
+  const double yaw = personHeading(p, time_s);
+  const double h = p.height_m;
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const V3 shirt = hsvToBgr(p.shirt_hue, 170, 190);
+  const V3 trousers(70, 55, 50), skin(125, 160, 205);
+  const double k = p.width_scale;
+  auto side = [&](double offset) { return Point2{at.x_m - s * offset, at.y_m + c * offset}; };
+  for (const double off : {-0.09 * k, 0.09 * k}) {
+    const Point2 q = side(off);
+    b.box(q.x_m, q.y_m, yaw, 0.14, 0.13 * k, 0.0, 0.47 * h, Material::kFabric, trousers, id);
+  }
+  b.box(at.x_m, at.y_m, yaw, 0.22, 0.38 * k, 0.47 * h, 0.81 * h, Material::kFabric, shirt, id);
+  for (const double off : {-0.24 * k, 0.24 * k}) {
+    const Point2 q = side(off);
+    b.box(q.x_m, q.y_m, yaw, 0.1, 0.09 * k, 0.45 * h, 0.80 * h, Material::kFabric, shirt * 0.9f,
+          id);
+  }
+  b.box(at.x_m, at.y_m, yaw, 0.1, 0.1, 0.81 * h, 0.85 * h, Material::kSkin, skin, id);
+  b.sphere(V3(static_cast<float>(at.x_m), static_cast<float>(at.y_m),
+              static_cast<float>(0.85 * h + 0.1)),
+           0.105f, Material::kSkin, skin, id);
+}
+
+/// A printed figure 2 mm in front of the wall: a sheet, a body and a face on it.
+void addPoster(Builder& b, const WorldDecoy& d, const V3& colour, int id)
+{
+  const double c = std::cos(d.yaw_rad), s = std::sin(d.yaw_rad);
+  const double h = d.height_m;
+  auto at = [&](double along, double z, double out) {
+    return V3(static_cast<float>(d.x_m + c * out - s * along),
+              static_cast<float>(d.y_m + s * out + c * along), static_cast<float>(z));
+  };
+  auto sheet = [&](double half_w, double z0, double z1, double out, Material m, const V3& col) {
+    b.quad(at(-half_w, z0, out), at(half_w, z0, out), at(half_w, z1, out), at(-half_w, z1, out), m,
+           col, id);
+  };
+  sheet(0.35, h - 1.0, h, 0.002, Material::kFabric, V3(225, 225, 225));
+  sheet(0.2, h - 0.95, h - 0.35, 0.003, Material::kFabric, colour);
+  sheet(0.08, h - 0.32, h - 0.1, 0.003, Material::kSkin, V3(125, 160, 205));
+}
+
+/// A pole on a foot, a hanger bar, a coat hanging from it (shoulders, sleeves, body).
+void addCoatRack(Builder& b, const WorldDecoy& d, const V3& colour, int id)
+{
+  const double c = std::cos(d.yaw_rad), s = std::sin(d.yaw_rad);
+  b.box(d.x_m, d.y_m, d.yaw_rad, 0.4, 0.4, 0.0, 0.03, Material::kWood, V3(60, 80, 110), id);
+  b.box(d.x_m, d.y_m, d.yaw_rad, 0.04, 0.04, 0.03, d.height_m, Material::kWood, V3(60, 80, 110),
+        id);
+  const double top = d.height_m - 0.12;
+  b.box(d.x_m, d.y_m, d.yaw_rad, 0.03, 0.42, top - 0.03, top, Material::kWood, V3(60, 80, 110),
+        id);
+  b.box(d.x_m, d.y_m, d.yaw_rad, 0.16, 0.44, top - 0.85, top - 0.03, Material::kFabric, colour,
+        id);
+  for (const double off : {-0.2, 0.2}) {
+    b.box(d.x_m - s * off, d.y_m + c * off, d.yaw_rad, 0.08, 0.07, top - 0.75, top - 0.06,
+          Material::kFabric, colour * 0.85f, id);
+  }
+}
+
+/// Two or three cardboard boxes stacked, each a little turned.
+void addBoxes(Builder& b, const WorldDecoy& d, int id)
+{
+  const double box_h = 0.5;
+  int n = static_cast<int>(std::round(d.height_m / box_h));
+  n = std::max(1, n);
+  for (int i = 0; i < n; ++i) {
+    const double z0 = i * d.height_m / n, z1 = (i + 1) * d.height_m / n;
+    b.box(d.x_m, d.y_m, d.yaw_rad + 0.08 * (i % 2 ? 1 : -1), 0.45 - 0.04 * i, 0.55 - 0.05 * i, z0,
+          z1, Material::kFabric, V3(90, 140, 175), id);
+  }
+}
+
+void addDecoy(Builder& b, const WorldDecoy& d, int id)
+{
+  const V3 colour = hsvToBgr(d.hue, 150, 170);
+  switch (d.kind) {
+    case DecoyKind::kPoster:
+      addPoster(b, d, colour, id);
+      break;
+    case DecoyKind::kCoatRack:
+      addCoatRack(b, d, colour, id);
+      break;
+    case DecoyKind::kBoxes:
+      addBoxes(b, d, id);
+      break;
+  }
+}
+
+/// Appends the scene object of the next solid's triangles; returns its index.
+int addObject(Scene& scene, SceneObject object)
+{
+  const int id = static_cast<int>(scene.objects.size());
+  scene.objects.push_back(std::move(object));
+  return id;
+}
+
+}  // namespace
+
+Scene buildScene(const World& world, double time_s)
+{
+  Scene scene;
+  Builder b(scene);
+  addRoom(b, world);
+  for (const WorldLandmarkTag& l : world.landmarks) addLandmarkTag(b, scene, l);
   for (const WorldObstacle& o : world.obstacles) {
-    const int id = static_cast<int>(scene.objects.size());
-    scene.objects.push_back(SceneObject{o.id, o.tag_id, o.description.object_class});
-    const TagDescription& d = o.description;
-    const V3 colour = colourOf(d);
-    const double len = std::max(0.2, d.footprint_length_m),
-                 wid = std::max(0.2, d.footprint_width_m);
-    const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
-    auto legs = [&](double z_top, double leg) {
-      for (const double sx : {-1.0, 1.0}) {
-        for (const double sy : {-1.0, 1.0}) {
-          const double lx = sx * (len / 2 - leg), ly = sy * (wid / 2 - leg);
-          b.box(o.x_m + c * lx - s * ly, o.y_m + s * lx + c * ly, o.yaw_rad, leg, leg, 0.0, z_top,
-                Material::kFabric, colour * 0.6f, id);
-        }
-      }
-    };
-    if (d.object_class == ObjectClass::kChair) {
-      const double seat = 0.45;
-      legs(seat - 0.04, 0.035);
-      b.box(o.x_m, o.y_m, o.yaw_rad, len, wid, seat - 0.04, seat, Material::kFabric, colour, id);
-      // The back along the chair's rear edge (its -x side), up to its height.
-      const double bx = -len / 2 + 0.02;
-      b.box(o.x_m + c * bx, o.y_m + s * bx, o.yaw_rad, 0.04, wid, seat,
-            std::max(seat + 0.2, d.height_m), Material::kFabric, colour, id);
-    } else {
-      const double h = d.height_m > 0.1 ? d.height_m : 0.75;
-      legs(h - 0.03, 0.05);
-      b.box(o.x_m, o.y_m, o.yaw_rad, len, wid, h - 0.03, h, Material::kFabric, colour, id);
-    }
+    addObstacle(b, o, addObject(scene, SceneObject{o.id, o.tag_id, o.description.object_class}));
   }
-
   for (const WorldPerson& p : world.people) {
-    const int id = static_cast<int>(scene.objects.size());
-    scene.objects.push_back(SceneObject{p.id, p.tag_id, ObjectClass::kPerson});
-    const Point2 at = personPosition(p, time_s);
-    const double yaw = personHeading(p, time_s);
-    const double h = p.height_m;
-    const double c = std::cos(yaw), s = std::sin(yaw);
-    const V3 shirt = hsvToBgr(p.shirt_hue, 170, 190);
-    const V3 trousers(70, 55, 50), skin(125, 160, 205);
-    const double k = p.width_scale;
-    auto side = [&](double offset) { return Point2{at.x_m - s * offset, at.y_m + c * offset}; };
-    for (const double off : {-0.09 * k, 0.09 * k}) {
-      const Point2 q = side(off);
-      b.box(q.x_m, q.y_m, yaw, 0.14, 0.13 * k, 0.0, 0.47 * h, Material::kFabric, trousers, id);
-    }
-    b.box(at.x_m, at.y_m, yaw, 0.22, 0.38 * k, 0.47 * h, 0.81 * h, Material::kFabric, shirt, id);
-    for (const double off : {-0.24 * k, 0.24 * k}) {
-      const Point2 q = side(off);
-      b.box(q.x_m, q.y_m, yaw, 0.1, 0.09 * k, 0.45 * h, 0.80 * h, Material::kFabric, shirt * 0.9f,
-            id);
-    }
-    b.box(at.x_m, at.y_m, yaw, 0.1, 0.1, 0.81 * h, 0.85 * h, Material::kSkin, skin, id);
-    b.sphere(V3(static_cast<float>(at.x_m), static_cast<float>(at.y_m),
-                static_cast<float>(0.85 * h + 0.1)),
-             0.105f, Material::kSkin, skin, id);
+    addPerson(b, p, time_s, addObject(scene, SceneObject{p.id, p.tag_id, ObjectClass::kPerson}));
   }
-
   for (const WorldDecoy& d : world.decoys) {
-    const int id = static_cast<int>(scene.objects.size());
-    scene.objects.push_back(SceneObject{d.id, "", ObjectClass::kUnknown});
-    const V3 colour = hsvToBgr(d.hue, 150, 170);
-    const double c = std::cos(d.yaw_rad), s = std::sin(d.yaw_rad);
-    switch (d.kind) {
-      case DecoyKind::kPoster: {
-        // A printed figure 2 mm in front of the wall: a sheet, a body and a face on it.
-        const double h = d.height_m;
-        auto at = [&](double along, double z, double out) {
-          return V3(static_cast<float>(d.x_m + c * out - s * along),
-                    static_cast<float>(d.y_m + s * out + c * along), static_cast<float>(z));
-        };
-        auto sheet = [&](double half_w, double z0, double z1, double out, Material m,
-                         const V3& col) {
-          b.quad(at(-half_w, z0, out), at(half_w, z0, out), at(half_w, z1, out),
-                 at(-half_w, z1, out), m, col, id);
-        };
-        sheet(0.35, h - 1.0, h, 0.002, Material::kFabric, V3(225, 225, 225));
-        sheet(0.2, h - 0.95, h - 0.35, 0.003, Material::kFabric, colour);
-        sheet(0.08, h - 0.32, h - 0.1, 0.003, Material::kSkin, V3(125, 160, 205));
-        break;
-      }
-      case DecoyKind::kCoatRack: {
-        // A pole on a foot, a hanger bar, a coat hanging from it (shoulders, sleeves, body).
-        b.box(d.x_m, d.y_m, d.yaw_rad, 0.4, 0.4, 0.0, 0.03, Material::kWood, V3(60, 80, 110), id);
-        b.box(d.x_m, d.y_m, d.yaw_rad, 0.04, 0.04, 0.03, d.height_m, Material::kWood,
-              V3(60, 80, 110), id);
-        const double top = d.height_m - 0.12;
-        b.box(d.x_m, d.y_m, d.yaw_rad, 0.03, 0.42, top - 0.03, top, Material::kWood,
-              V3(60, 80, 110), id);
-        b.box(d.x_m, d.y_m, d.yaw_rad, 0.16, 0.44, top - 0.85, top - 0.03, Material::kFabric,
-              colour, id);
-        for (const double off : {-0.2, 0.2}) {
-          b.box(d.x_m - s * off, d.y_m + c * off, d.yaw_rad, 0.08, 0.07, top - 0.75, top - 0.06,
-                Material::kFabric, colour * 0.85f, id);
-        }
-        break;
-      }
-      case DecoyKind::kBoxes: {
-        // Two or three cardboard boxes stacked, each a little turned.
-        const double box_h = 0.5;
-        int n = static_cast<int>(std::round(d.height_m / box_h));
-        n = std::max(1, n);
-        for (int i = 0; i < n; ++i) {
-          const double z0 = i * d.height_m / n, z1 = (i + 1) * d.height_m / n;
-          b.box(d.x_m, d.y_m, d.yaw_rad + 0.08 * (i % 2 ? 1 : -1), 0.45 - 0.04 * i, 0.55 - 0.05 * i,
-                z0, z1, Material::kFabric, V3(90, 140, 175), id);
-        }
-        break;
-      }
-    }
+    addDecoy(b, d, addObject(scene, SceneObject{d.id, "", ObjectClass::kUnknown}));
   }
   return scene;
 }
