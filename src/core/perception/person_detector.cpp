@@ -267,25 +267,32 @@ double huDistance(const std::array<double, 7>& hu, const PersonModel& model)
   return std::sqrt(sum / 7.0);
 }
 
-std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& roi_in,
-                                        const PinholeCamera& camera,
-                                        const Eigen::Isometry3d& optical_in_frame,
-                                        const PersonDetectorParams& params)
+namespace
 {
-  if (depth_m.type() != CV_32FC1)
-    throw std::invalid_argument("person detector: the depth image must be CV_32FC1");
-  const cv::Rect roi = roi_in & cv::Rect(0, 0, depth_m.cols, depth_m.rows);
-  if (roi.empty()) return {};
-  // Heights above the floor of the ROI's points, and the histogram of their depths.
+
+/// Heights above the floor of an ROI's points (NaN: no depth in range, or below the floor
+/// cut), and the histogram of their depths.
+struct RoiHeights
+{
+  cv::Mat height;  ///< CV_32FC1, the ROI's size [m]
+  std::vector<double> histogram;
+};
+
+RoiHeights roiHeights(const cv::Mat& depth_m, const cv::Rect& roi,
+                            const PinholeCamera& camera, const Eigen::Isometry3d& optical_in_frame,
+                            const PersonDetectorParams& params)
+{
   const int bins = static_cast<int>(
       std::ceil((params.max_range_m - params.min_range_m) / params.histogram_bin_m));
-  std::vector<double> histogram(static_cast<std::size_t>(bins), 0.0);
-  cv::Mat height(roi.size(), CV_32FC1, cv::Scalar(std::nanf("")));
+  RoiHeights out;
+  out.histogram.assign(static_cast<std::size_t>(bins), 0.0);
+  out.height = cv::Mat(roi.size(), CV_32FC1, cv::Scalar(std::nanf("")));
+  std::vector<double>& histogram = out.histogram;
   const Eigen::Matrix3d rot = optical_in_frame.linear();
   const Eigen::Vector3d origin = optical_in_frame.translation();
   for (int v = 0; v < roi.height; ++v) {
     const float* z_row = depth_m.ptr<float>(roi.y + v);
-    float* h_row = height.ptr<float>(v);
+    float* h_row = out.height.ptr<float>(v);
     const double ry = (roi.y + v - camera.cy) / camera.fy;
     for (int u = 0; u < roi.width; ++u) {
       const double z = z_row[roi.x + u];
@@ -297,8 +304,15 @@ std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& 
       histogram[static_cast<std::size_t>((z - params.min_range_m) / params.histogram_bin_m)] += 1;
     }
   }
-  // Peaks of the smoothed histogram, most populated first, none within a segment of a
-  // stronger one (a person is one segment, not two).
+  return out;
+}
+
+/// Peaks of the smoothed @p histogram, most populated first, none within a segment of a
+/// stronger one (a person is one segment, not two), at most max_peaks: their depths [m].
+std::vector<double> peakDepths(const std::vector<double>& histogram,
+                               const PersonDetectorParams& params)
+{
+  const int bins = static_cast<int>(histogram.size());
   std::vector<double> smooth(histogram.size(), 0.0);
   for (int i = 0; i < bins; ++i) {
     const double l = i > 0 ? histogram[static_cast<std::size_t>(i - 1)] : 0.0;
@@ -329,19 +343,108 @@ std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& 
     if (!near_stronger) peak_depths.push_back(z);
     if (static_cast<int>(peak_depths.size()) >= params.max_peaks) break;
   }
+  return peak_depths;
+}
 
+/// The ROI's pixels within segment_half_depth_m of @p z0 that have a height, opened and
+/// closed.
+cv::Mat slabMask(const cv::Mat& roi_depth, const cv::Mat& height, double z0,
+                 const PersonDetectorParams& params)
+{
+  cv::Mat mask = (cv::abs(roi_depth - z0) <= params.segment_half_depth_m) & (height == height);
+  cv::morphologyEx(
+      mask, mask, cv::MORPH_OPEN,
+      cv::getStructuringElement(cv::MORPH_RECT, cv::Size(params.open_px, params.open_px)));
+  cv::morphologyEx(
+      mask, mask, cv::MORPH_CLOSE,
+      cv::getStructuringElement(cv::MORPH_RECT, cv::Size(params.close_px, params.close_px)));
+  return mask;
+}
+
+/// Depth, top, visible height, width and depth slope of segment @p s (its mask and the ROI's
+/// @p local box of it set); false when fewer than min_pixels of its pixels have a height.
+bool measureSegment(DepthSegment& s, const cv::Rect& local, const cv::Mat& height,
+                    const cv::Mat& roi_depth, const PinholeCamera& camera,
+                    const PersonDetectorParams& params)
+{
+  std::vector<float> heights, depths, left_depths, right_depths;
+  for (int v = 0; v < local.height; ++v) {
+    const std::uint8_t* m_row = s.mask.ptr<std::uint8_t>(v);
+    const float* h_row = height.ptr<float>(local.y + v);
+    const float* z_row = roi_depth.ptr<float>(local.y + v);
+    for (int u = 0; u < local.width; ++u) {
+      if (!m_row[u] || !std::isfinite(h_row[local.x + u])) continue;
+      heights.push_back(h_row[local.x + u]);
+      depths.push_back(z_row[local.x + u]);
+      if (3 * u < local.width) left_depths.push_back(z_row[local.x + u]);
+      if (3 * u >= 2 * local.width) right_depths.push_back(z_row[local.x + u]);
+    }
+  }
+  if (heights.size() < static_cast<std::size_t>(params.min_pixels)) return false;
+  s.depth_m = percentile(depths, 0.5);
+  s.top_m = percentile(heights, 0.995);
+  s.visible_height_m = s.top_m - percentile(heights, 0.005);
+  // The width of its typical row: a bbox would take in what touches the segment low down
+  // (a chair, a box at the same depth).
+  s.width_m = medianSpan(s.mask, 0, s.mask.rows) * s.depth_m / camera.fx;
+  // At one depth: a wall seen at an angle also gives a slab's worth of columns, but its
+  // depth runs away across them.
+  const double third_m = local.width * s.depth_m / camera.fx / 1.5;
+  s.depth_slope = left_depths.empty() || right_depths.empty()
+                      ? 0.0
+                      : std::abs(percentile(right_depths, 0.5) - percentile(left_depths, 0.5)) /
+                            std::max(third_m, 1e-3);
+  return true;
+}
+
+/// Whether segment @p s (at @p local in @p roi) is cut by the image's top or a side, and why
+/// it is not a person (empty: it may be one).
+void judgeSegment(DepthSegment& s, const cv::Rect& local, const cv::Rect& roi,
+                  const cv::Mat& depth_m, const PersonDetectorParams& params)
+{
+  // The matcher's window leaves the image's top rows without depth: a segment that starts
+  // there reaches the top.
+  s.head_cut = s.bbox.y <= params.stereo.block_size / 2;
+  if (local.x == 0 || noDepthIn(depth_m, s.bbox.x - 1, s.bbox)) {
+    s.side_cut = -1;
+  } else if (local.x + local.width == roi.width || noDepthIn(depth_m, s.bbox.br().x, s.bbox)) {
+    s.side_cut = 1;
+  }
+  if (!s.head_cut && local.y == 0) {
+    s.reject_reason = "cut by the region's top";
+  } else if (s.head_cut && !(s.depth_m <= params.head_cut_max_range_m)) {
+    s.reject_reason = "cut by the image's top";
+  } else if (!s.head_cut && (s.top_m < params.min_height_m || s.top_m > params.max_height_m)) {
+    s.reject_reason = "height " + std::to_string(s.top_m) + " m";
+  } else if (s.width_m < params.min_width_m || s.width_m > params.max_width_m) {
+    s.reject_reason = "width " + std::to_string(s.width_m) + " m";
+  } else if (s.head_cut && s.visible_height_m < params.min_cut_visible_height_m) {
+    s.reject_reason = "cut, visible height " + std::to_string(s.visible_height_m) + " m";
+  } else if (!s.head_cut && s.visible_height_m < params.min_aspect * s.width_m) {
+    s.reject_reason = "aspect " + std::to_string(s.visible_height_m / s.width_m);
+  } else if (s.depth_slope > params.max_depth_slope) {
+    s.reject_reason = "slanted (depth runs " + std::to_string(s.depth_slope) + " m per m)";
+  }
+}
+
+}  // namespace
+
+std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& roi_in,
+                                        const PinholeCamera& camera,
+                                        const Eigen::Isometry3d& optical_in_frame,
+                                        const PersonDetectorParams& params)
+{
+  if (depth_m.type() != CV_32FC1)
+    throw std::invalid_argument("person detector: the depth image must be CV_32FC1");
+  const cv::Rect roi = roi_in & cv::Rect(0, 0, depth_m.cols, depth_m.rows);
+  if (roi.empty()) return {};
+  const RoiHeights heights = roiHeights(depth_m, roi, camera, optical_in_frame, params);
   std::vector<DepthSegment> segments;
   const cv::Mat roi_depth = depth_m(roi);
-  for (const double z0 : peak_depths) {
-    cv::Mat mask = (cv::abs(roi_depth - z0) <= params.segment_half_depth_m) & (height == height);
-    cv::morphologyEx(
-        mask, mask, cv::MORPH_OPEN,
-        cv::getStructuringElement(cv::MORPH_RECT, cv::Size(params.open_px, params.open_px)));
-    cv::morphologyEx(
-        mask, mask, cv::MORPH_CLOSE,
-        cv::getStructuringElement(cv::MORPH_RECT, cv::Size(params.close_px, params.close_px)));
+  for (const double z0 : peakDepths(heights.histogram, params)) {
     cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+    const int n = cv::connectedComponentsWithStats(slabMask(roi_depth, heights.height, z0, params),
+                                                   labels, stats, centroids, 8, CV_32S);
     for (int c = 1; c < n; ++c) {
       if (stats.at<int>(c, cv::CC_STAT_AREA) < params.min_pixels) continue;
       DepthSegment s;
@@ -350,56 +453,8 @@ std::vector<DepthSegment> depthSegments(const cv::Mat& depth_m, const cv::Rect& 
                            stats.at<int>(c, cv::CC_STAT_HEIGHT));
       s.bbox = local + roi.tl();
       s.mask = (labels(local) == c);
-      std::vector<float> heights, depths, left_depths, right_depths;
-      for (int v = 0; v < local.height; ++v) {
-        const std::uint8_t* m_row = s.mask.ptr<std::uint8_t>(v);
-        const float* h_row = height.ptr<float>(local.y + v);
-        const float* z_row = roi_depth.ptr<float>(local.y + v);
-        for (int u = 0; u < local.width; ++u) {
-          if (!m_row[u] || !std::isfinite(h_row[local.x + u])) continue;
-          heights.push_back(h_row[local.x + u]);
-          depths.push_back(z_row[local.x + u]);
-          if (3 * u < local.width) left_depths.push_back(z_row[local.x + u]);
-          if (3 * u >= 2 * local.width) right_depths.push_back(z_row[local.x + u]);
-        }
-      }
-      if (heights.size() < static_cast<std::size_t>(params.min_pixels)) continue;
-      s.depth_m = percentile(depths, 0.5);
-      s.top_m = percentile(heights, 0.995);
-      s.visible_height_m = s.top_m - percentile(heights, 0.005);
-      // The width of its typical row: a bbox would take in what touches the segment low down
-      // (a chair, a box at the same depth).
-      s.width_m = medianSpan(s.mask, 0, s.mask.rows) * s.depth_m / camera.fx;
-      // At one depth: a wall seen at an angle also gives a slab's worth of columns, but its
-      // depth runs away across them.
-      const double third_m = local.width * s.depth_m / camera.fx / 1.5;
-      s.depth_slope = left_depths.empty() || right_depths.empty()
-                          ? 0.0
-                          : std::abs(percentile(right_depths, 0.5) - percentile(left_depths, 0.5)) /
-                                std::max(third_m, 1e-3);
-      // The matcher's window leaves the image's top rows without depth: a segment that starts
-      // there reaches the top.
-      s.head_cut = s.bbox.y <= params.stereo.block_size / 2;
-      if (local.x == 0 || noDepthIn(depth_m, s.bbox.x - 1, s.bbox)) {
-        s.side_cut = -1;
-      } else if (local.x + local.width == roi.width || noDepthIn(depth_m, s.bbox.br().x, s.bbox)) {
-        s.side_cut = 1;
-      }
-      if (!s.head_cut && local.y == 0) {
-        s.reject_reason = "cut by the region's top";
-      } else if (s.head_cut && !(s.depth_m <= params.head_cut_max_range_m)) {
-        s.reject_reason = "cut by the image's top";
-      } else if (!s.head_cut && (s.top_m < params.min_height_m || s.top_m > params.max_height_m)) {
-        s.reject_reason = "height " + std::to_string(s.top_m) + " m";
-      } else if (s.width_m < params.min_width_m || s.width_m > params.max_width_m) {
-        s.reject_reason = "width " + std::to_string(s.width_m) + " m";
-      } else if (s.head_cut && s.visible_height_m < params.min_cut_visible_height_m) {
-        s.reject_reason = "cut, visible height " + std::to_string(s.visible_height_m) + " m";
-      } else if (!s.head_cut && s.visible_height_m < params.min_aspect * s.width_m) {
-        s.reject_reason = "aspect " + std::to_string(s.visible_height_m / s.width_m);
-      } else if (s.depth_slope > params.max_depth_slope) {
-        s.reject_reason = "slanted (depth runs " + std::to_string(s.depth_slope) + " m per m)";
-      }
+      if (!measureSegment(s, local, heights.height, roi_depth, camera, params)) continue;
+      judgeSegment(s, local, roi, depth_m, params);
       segments.push_back(std::move(s));
     }
   }
