@@ -153,50 +153,57 @@ struct PersonCandidate
   std::vector<Eigen::Vector2d> region;
 };
 
-}  // namespace
-
-PerceptionResult PerceptionPipeline::process(const StereoInput& input,
-                                             const std::vector<TrackedTag>& tags) const
+/// Checks @p tag and sets its region of interest in @p report; @p region (map frame) and
+/// @p height_m are those of the object's search. False, with the report's outcome, when the
+/// tag needs no stereo.
+bool tagRegion(const StereoInput& input, const TrackedTag& tag, const PerceptionParams& params,
+               TagReport& report, std::vector<Eigen::Vector2d>& region, double& height_m)
 {
-  checkInput(input);
-  const cv::Size size = input.left_bgr.size();
-  PerceptionResult result;
-  result.tags.resize(tags.size());
-  std::vector<Candidate> candidates;
-  std::vector<PersonCandidate> person_candidates;
+  const TagDescription& d = tag.description;
+  if (!isPerson(d) && !isObstacle(d)) {
+    report.outcome = TagOutcome::kNotAnObstacle;
+    return false;
+  }
+  if (!tag.posterior.mean_m.allFinite() || !tag.posterior.cov_m2.allFinite()) {
+    report.outcome = TagOutcome::kBadPosterior;
+    return false;
+  }
+  const double area = tag.region_area_m2 > 0.0
+                          ? tag.region_area_m2
+                          : credibleEllipseArea(tag.posterior, params.credible_mass);
+  if (!tag.search_region && area > params.max_region_area_m2) {
+    report.outcome = TagOutcome::kRegionTooLarge;
+    return false;
+  }
+  region = tag.region_map;
+  if (region.empty()) region = credibleEllipse(tag.posterior, params.credible_mass);
+  height_m = d.height_m + params.height_margin_m;
+  report.roi = regionOfInterest(region, d.radius_m, height_m, input.optical_in_map, input.camera,
+                                input.left_bgr.size(), params.roi_margin_px);
+  if (report.roi.area() <= 0) {
+    report.outcome = TagOutcome::kRoiOffImage;
+    return false;
+  }
+  return true;
+}
+
+/// The stereo work of every tag, in the order of @p tags: obstacles to @p candidates, people
+/// to @p person_candidates (with @p person_model; without, they are skipped and counted).
+/// The other tags get their outcome in @p result.
+void planStereo(const StereoInput& input, const std::vector<TrackedTag>& tags,
+                const PerceptionParams& params, bool person_model, PerceptionResult& result,
+                std::vector<Candidate>& candidates, std::vector<PersonCandidate>& person_candidates)
+{
   for (std::size_t i = 0; i < tags.size(); ++i) {
     const TrackedTag& tag = tags[i];
     TagReport& report = result.tags[i];
     report.tag_id = tag.tag_id;
-    const TagDescription& d = tag.description;
-    const bool person = isPerson(d);
-    if (!person && !isObstacle(d)) {
-      report.outcome = TagOutcome::kNotAnObstacle;
-      continue;
-    }
-    if (!tag.posterior.mean_m.allFinite() || !tag.posterior.cov_m2.allFinite()) {
-      report.outcome = TagOutcome::kBadPosterior;
-      continue;
-    }
-    const double area = tag.region_area_m2 > 0.0
-                            ? tag.region_area_m2
-                            : credibleEllipseArea(tag.posterior, params_.credible_mass);
-    if (!tag.search_region && area > params_.max_region_area_m2) {
-      report.outcome = TagOutcome::kRegionTooLarge;
-      continue;
-    }
-    std::vector<Eigen::Vector2d> region = tag.region_map;
-    if (region.empty()) region = credibleEllipse(tag.posterior, params_.credible_mass);
-    const double height = d.height_m + params_.height_margin_m;
-    report.roi = regionOfInterest(region, d.radius_m, height, input.optical_in_map, input.camera,
-                                  size, params_.roi_margin_px);
-    if (report.roi.area() <= 0) {
-      report.outcome = TagOutcome::kRoiOffImage;
-      continue;
-    }
-    if (person) {
+    std::vector<Eigen::Vector2d> region;
+    double height = 0.0;
+    if (!tagRegion(input, tag, params, report, region, height)) continue;
+    if (isPerson(tag.description)) {
       // People have their own stereo step, at the detector's resolution and settings.
-      if (person_model_) {
+      if (person_model) {
         person_candidates.push_back(PersonCandidate{i, report.roi, region});
       } else {
         report.outcome = TagOutcome::kNoPersonModel;
@@ -205,10 +212,97 @@ PerceptionResult PerceptionPipeline::process(const StereoInput& input,
       continue;
     }
     const DisparityRange r = disparityRangeFor(
-        region, d.radius_m, height, input.optical_in_map, input.camera.fx, input.baseline_m,
-        params_.disparity_margin_px, params_.max_num_disparities);
+        region, tag.description.radius_m, height, input.optical_in_map, input.camera.fx,
+        input.baseline_m, params.disparity_margin_px, params.max_num_disparities);
     candidates.push_back(Candidate{i, report.roi, r});
   }
+}
+
+/// Whether @p person is within @p gate_m of one of @p people: two person tags read at once
+/// search the same stretch ahead and find the same person.
+bool foundBefore(const std::vector<ObstacleDetection>& people, const ObstacleDetection& person,
+                 double gate_m)
+{
+  return std::any_of(people.begin(), people.end(), [&](const ObstacleDetection& o) {
+    return (o.stereo.mean_m - person.stereo.mean_m).norm() < gate_m;
+  });
+}
+
+/// The candidates whose region has texture enough for stereo; the others are "no depth".
+std::vector<Candidate> textured(std::vector<Candidate>& candidates, const cv::Mat& grey,
+                                double min_texture_grey, PerceptionResult& result)
+{
+  std::vector<Candidate> kept;
+  for (Candidate& c : candidates) {
+    if (greyStdDev(grey, c.roi) < min_texture_grey) {
+      result.tags[c.index].outcome = TagOutcome::kNoDepth;
+    } else {
+      kept.push_back(std::move(c));
+    }
+  }
+  return kept;
+}
+
+/// One stereo run for all tags: the union of their regions, the union of their disparity
+/// ranges (the matcher's setup and the rows above the regions cost more than extra columns).
+void setStereoRegion(const std::vector<Candidate>& candidates, int max_num_disparities,
+                     PerceptionResult& result)
+{
+  int d_lo = std::numeric_limits<int>::max(), d_hi = 0;
+  for (const Candidate& c : candidates) {
+    d_lo = std::min(d_lo, c.range.min_disparity);
+    d_hi = std::max(d_hi, c.range.min_disparity + c.range.num_disparities);
+    result.stereo_roi = result.stereo_roi.area() > 0 ? (result.stereo_roi | c.roi) : c.roi;
+  }
+  result.disparity_range.min_disparity = d_lo;
+  result.disparity_range.num_disparities =
+      std::clamp((d_hi - d_lo + 15) / 16 * 16, 16, max_num_disparities);
+}
+
+/// Stereo in result.stereo_roi over result.disparity_range: result.disparity_px and
+/// result.depth_m. False (nothing computed) when the image is too narrow for 16 disparities.
+bool obstacleDepth(const StereoInput& input, const PerceptionParams& params,
+                   PerceptionResult& result)
+{
+  const cv::Size size = input.left_bgr.size();
+  if (params.obstacle_downscale == 1) {
+    StereoMatcherParams sp = params.stereo;
+    sp.min_disparity = result.disparity_range.min_disparity;
+    // A region reaching very near the camera: search what the image's width allows (as
+    // depthInRoi() does); nearer points get no depth.
+    const int room = size.width - sp.block_size - 1 - sp.min_disparity;
+    if (room < 16) return false;
+    sp.num_disparities = std::min(result.disparity_range.num_disparities, room / 16 * 16);
+    result.disparity_px =
+        StereoMatcher(sp).computeInRoi(input.left_bgr, input.right_bgr, result.stereo_roi);
+    result.depth_m = depthFromDisparity(result.disparity_px, input.camera.fx, input.baseline_m);
+  } else {
+    // Stereo on the shrunk pair, its depth brought back to the full image (each pixel the
+    // depth of the shrunk pixel it lies in); the blobs stay at full resolution.
+    const RoiDepth small = depthInRoi(input.left_bgr, input.right_bgr, result.stereo_roi,
+                                      input.camera, input.baseline_m, result.disparity_range,
+                                      params.stereo, params.obstacle_downscale);
+    cv::resize(small.depth_m, result.depth_m, size, 0, 0, cv::INTER_NEAREST);
+    cv::Mat outside(size, CV_8UC1, cv::Scalar(255));
+    outside(result.stereo_roi).setTo(0);
+    result.depth_m.setTo(cv::Scalar(std::nanf("")), outside);
+    result.disparity_px = input.camera.fx * input.baseline_m / result.depth_m;
+  }
+  return true;
+}
+
+}  // namespace
+
+PerceptionResult PerceptionPipeline::process(const StereoInput& input,
+                                             const std::vector<TrackedTag>& tags) const
+{
+  checkInput(input);
+  PerceptionResult result;
+  result.tags.resize(tags.size());
+  std::vector<Candidate> candidates;
+  std::vector<PersonCandidate> person_candidates;
+  planStereo(input, tags, params_, person_model_.has_value(), result, candidates,
+             person_candidates);
   if (candidates.empty() && person_candidates.empty()) return result;
   cv::Mat grey;
   cv::cvtColor(input.left_bgr, grey, cv::COLOR_BGR2GRAY);
@@ -220,68 +314,21 @@ PerceptionResult PerceptionPipeline::process(const StereoInput& input,
     }
     auto person = detectPerson(input, tags[c.index], c.region, c.roi, report);
     if (!person) continue;
-    // Two person tags read at once search the same stretch ahead and find the same person:
-    // they are reported once, for the first tag.
-    const bool again =
-        std::any_of(result.people.begin(), result.people.end(), [&](const ObstacleDetection& o) {
-          return (o.stereo.mean_m - person->stereo.mean_m).norm() < params_.person_gate_m;
-        });
-    if (again) {
+    // The same person found for two tags is reported once, for the first tag.
+    if (foundBefore(result.people, *person, params_.person_gate_m)) {
       report.outcome = TagOutcome::kNoPerson;
       continue;
     }
     result.people.push_back(std::move(*person));
   }
-  std::vector<Candidate> textured;
-  for (Candidate& c : candidates) {
-    if (greyStdDev(grey, c.roi) < params_.min_texture_grey) {
-      result.tags[c.index].outcome = TagOutcome::kNoDepth;
-    } else {
-      textured.push_back(std::move(c));
-    }
-  }
-  candidates = std::move(textured);
+  candidates = textured(candidates, grey, params_.min_texture_grey, result);
   if (candidates.empty()) return result;
-  int d_lo = std::numeric_limits<int>::max(), d_hi = 0;
-  for (const Candidate& c : candidates) {
-    d_lo = std::min(d_lo, c.range.min_disparity);
-    d_hi = std::max(d_hi, c.range.min_disparity + c.range.num_disparities);
-    result.stereo_roi = result.stereo_roi.area() > 0 ? (result.stereo_roi | c.roi) : c.roi;
-  }
-
-  // One stereo run for all tags: the union of their regions, the union of their disparity
-  // ranges (the matcher's setup and the rows above the regions cost more than extra columns).
-  result.disparity_range.min_disparity = d_lo;
-  result.disparity_range.num_disparities =
-      std::clamp((d_hi - d_lo + 15) / 16 * 16, 16, params_.max_num_disparities);
-  if (params_.obstacle_downscale == 1) {
-    StereoMatcherParams sp = params_.stereo;
-    sp.min_disparity = result.disparity_range.min_disparity;
-    // A region reaching very near the camera: search what the image's width allows (as
-    // depthInRoi() does); nearer points get no depth.
-    const int room = size.width - sp.block_size - 1 - sp.min_disparity;
-    if (room < 16) {
-      for (const Candidate& c : candidates) result.tags[c.index].outcome = TagOutcome::kNoDepth;
-      return result;
-    }
-    sp.num_disparities = std::min(result.disparity_range.num_disparities, room / 16 * 16);
-    result.disparity_px =
-        StereoMatcher(sp).computeInRoi(input.left_bgr, input.right_bgr, result.stereo_roi);
-    result.depth_m = depthFromDisparity(result.disparity_px, input.camera.fx, input.baseline_m);
-  } else {
-    // Stereo on the shrunk pair, its depth brought back to the full image (each pixel the
-    // depth of the shrunk pixel it lies in); the blobs stay at full resolution.
-    const RoiDepth small = depthInRoi(input.left_bgr, input.right_bgr, result.stereo_roi,
-                                      input.camera, input.baseline_m, result.disparity_range,
-                                      params_.stereo, params_.obstacle_downscale);
-    cv::resize(small.depth_m, result.depth_m, size, 0, 0, cv::INTER_NEAREST);
-    cv::Mat outside(size, CV_8UC1, cv::Scalar(255));
-    outside(result.stereo_roi).setTo(0);
-    result.depth_m.setTo(cv::Scalar(std::nanf("")), outside);
-    result.disparity_px = input.camera.fx * input.baseline_m / result.depth_m;
+  setStereoRegion(candidates, params_.max_num_disparities, result);
+  if (!obstacleDepth(input, params_, result)) {
+    for (const Candidate& c : candidates) result.tags[c.index].outcome = TagOutcome::kNoDepth;
+    return result;
   }
   result.depth_fraction = finiteFraction(result.disparity_px, result.stereo_roi);
-
   for (const Candidate& c : candidates) {
     TagReport& report = result.tags[c.index];
     if (finiteFraction(result.disparity_px, c.roi) < params_.min_depth_fraction) {
