@@ -100,126 +100,182 @@ void GivingWayWalkers::step(World& world, double dt_s, const mrpt::math::TPose2D
   }
 }
 
-void GivingWayWalkers::stepWalker(Walker& w, double dt_s, const mrpt::math::TPose2D& robot,
-                                  double robot_radius_m)
+/// One walker's step: the robot in the frame of their way (ahead along it, and to its left),
+/// the moves open to them, and what they do in each situation.
+struct GivingWayWalkers::Encounter
 {
-  const WorldPerson& s = w.script;
-  const double contact = robot_radius_m + p_.person_radius_m * s.width_scale;
-  const double radius = p_.person_radius_m * s.width_scale;
-  const Point2 line = personPosition(s, w.script_s);
-  const double h = personHeading(s, w.script_s);
-  const double ux = std::cos(h), uy = std::sin(h);
-  // The robot in the frame of the walker's way: ahead along it, and to its left.
-  const double ahead = (robot.x - line.x_m) * ux + (robot.y - line.y_m) * uy;
-  const double left = -(robot.x - line.x_m) * uy + (robot.y - line.y_m) * ux;
-  const bool heeds = ahead > -contact && ahead < p_.heed_ahead_m + contact;
-  const double band = contact + p_.pass_gap_m;
-  const bool on_way = heeds && std::abs(left - w.offset_m) < band;
-  auto gap = [&](const Point2& q) {
-    return std::hypot(q.x_m - robot.x, q.y_m - robot.y) - contact;
-  };
-  const double gap_now = gap(onWay(s, w.script_s, w.offset_m));
+  Encounter(GivingWayWalkers& walkers, Walker& walker, double dt, const mrpt::math::TPose2D& r,
+            double robot_radius_m)
+      : self(walkers), p(walkers.p_), w(walker), s(walker.script), robot(r), dt_s(dt)
+  {
+    contact = robot_radius_m + p.person_radius_m * s.width_scale;
+    radius = p.person_radius_m * s.width_scale;
+    line = personPosition(s, w.script_s);
+    const double h = personHeading(s, w.script_s);
+    ux = std::cos(h);
+    uy = std::sin(h);
+    ahead = (robot.x - line.x_m) * ux + (robot.y - line.y_m) * uy;
+    left = -(robot.x - line.x_m) * uy + (robot.y - line.y_m) * ux;
+    heeds = ahead > -contact && ahead < p.heed_ahead_m + contact;
+    band = contact + p.pass_gap_m;
+    on_way = heeds && std::abs(left - w.offset_m) < band;
+    gap_now = gap(onWay(s, w.script_s, w.offset_m));
+    side_step = p.side_speed_mps * dt_s;
+    room_now = self.room(onWay(s, w.script_s, w.offset_m), radius);
+    period = periodS(s);
+    forward = std::fmod(w.script_s + dt_s, period);
+  }
 
-  // The offset that passes the robot with @p gap_m on the side that needs the shorter step,
-  // clear of walls and furniture here and (with @p beside_robot) beside the robot.
-  auto passing = [&](double gap_m, bool beside_robot) -> std::optional<double> {
+  /// Gap between the robot and a walker at @p q, surface to surface [m].
+  double gap(const Point2& q) const
+  {
+    return std::hypot(q.x_m - robot.x, q.y_m - robot.y) - contact;
+  }
+
+  /// The offset that passes the robot with @p gap_m on the side that needs the shorter step,
+  /// clear of walls and furniture here and (with @p beside_robot) beside the robot.
+  std::optional<double> passing(double gap_m, bool beside_robot) const
+  {
     std::optional<double> best;
     for (const double c : {left + contact + gap_m, left - contact - gap_m}) {
-      if (!clear(onWay(s, w.script_s, c), radius)) continue;
+      if (!self.clear(onWay(s, w.script_s, c), radius)) continue;
       const Point2 there{line.x_m + std::max(ahead, 0.0) * ux - uy * c,
                          line.y_m + std::max(ahead, 0.0) * uy + ux * c};
-      if (beside_robot && !clear(there, radius)) continue;
+      if (beside_robot && !self.clear(there, radius)) continue;
       if (!best || std::abs(c - w.offset_m) < std::abs(*best - w.offset_m)) best = c;
     }
     return best;
-  };
-  auto way_past = [&](bool beside_robot, double* gap_kept) -> std::optional<double> {
-    for (const double g : {p_.pass_gap_m, p_.squeeze_gap_m}) {
+  }
+
+  /// passing() with pass_gap_m, else with squeeze_gap_m; @p gap_kept is the gap it keeps.
+  std::optional<double> wayPast(bool beside_robot, double* gap_kept) const
+  {
+    for (const double g : {p.pass_gap_m, p.squeeze_gap_m}) {
       if (const std::optional<double> c = passing(g, beside_robot)) {
         *gap_kept = g;
         return c;
       }
     }
     return std::nullopt;
-  };
-  const double side_step = p_.side_speed_mps * dt_s;
-  const double room_now = room(onWay(s, w.script_s, w.offset_m), radius);
-  // A move is taken when it keeps clear of walls and furniture (a path that runs closer to
-  // them than wall_gap_m is walked, but not made closer), and keeps @p least_gap_m to the robot
-  // or goes no nearer to it.
-  auto moves = [&](double script_s, double offset_m, double least_gap_m) {
+  }
+
+  /// A move is taken when it keeps clear of walls and furniture (a path that runs closer to
+  /// them than wall_gap_m is walked, but not made closer), and keeps @p least_gap_m to the robot
+  /// or goes no nearer to it.
+  bool moves(double script_s, double offset_m, double least_gap_m) const
+  {
     const Point2 q = onWay(s, script_s, offset_m);
-    const double g = gap(q), r = room(q, radius);
-    return (r >= p_.wall_gap_m || r >= room_now) && (g >= least_gap_m || g >= gap_now);
-  };
-  // Walks to @p to_s along the way if moves() allows it there; true when they did.
-  auto walkOn = [&](double to_s, double least_gap_m) {
+    const double g = gap(q), r = self.room(q, radius);
+    return (r >= p.wall_gap_m || r >= room_now) && (g >= least_gap_m || g >= gap_now);
+  }
+
+  /// Walks to @p to_s along the way if moves() allows it there; true when they did.
+  bool walkOn(double to_s, double least_gap_m)
+  {
     const double offset = carriedOffset(s, w.script_s, w.offset_m, to_s);
     if (!moves(to_s, offset, least_gap_m)) return false;
     w.script_s = to_s;
     w.offset_m = offset;
     return true;
-  };
-  const double period = periodS(s);
-  const double forward = std::fmod(w.script_s + dt_s, period);
+  }
 
-  if (!on_way) {
+  /// The robot is not on their way: they walk on, and back to their line unless that puts
+  /// the robot on their way again.
+  void walkFree()
+  {
     w.backing = false;
     w.waiting_aside = false;
     w.waited_s = 0.0;
-    // Back to their line, unless that puts the robot on their way again.
     const double back_to_line = stepTowards(w.offset_m, 0.0, side_step);
     if ((!heeds || std::abs(left - back_to_line) >= band) &&
-        moves(w.script_s, back_to_line, p_.pass_gap_m))
+        moves(w.script_s, back_to_line, p.pass_gap_m))
       w.offset_m = back_to_line;
-    walkOn(forward, p_.squeeze_gap_m);
+    walkOn(forward, p.squeeze_gap_m);
     w.stopped = false;
-    return;
   }
 
-  double gap_kept = p_.pass_gap_m;
-  if (w.backing) {
-    // Back along their way until they can stand aside here and the robot pass them.
-    if (const std::optional<double> c = way_past(false, &gap_kept)) {
+  /// Going back: back along their way until they can stand aside here and the robot pass
+  /// them, then waiting aside. True when they walked back (their step is done).
+  bool walkBack(double* gap_kept)
+  {
+    if (const std::optional<double> c = wayPast(false, gap_kept)) {
       w.backing = false;
       w.waiting_aside = true;
       w.aside_m = *c;
       w.waited_s = 0.0;
-    } else {
-      walkOn(std::fmod(w.script_s - dt_s + period, period), p_.squeeze_gap_m);
-      return;
+      return false;
     }
+    walkOn(std::fmod(w.script_s - dt_s + period, period), p.squeeze_gap_m);
+    return true;
   }
-  if (w.waiting_aside) {
-    // A robot that does not come past in three times their patience: they try their way again.
+
+  /// Standing aside; a robot that does not come past in three times their patience: they
+  /// try their way again.
+  void waitAside()
+  {
     w.waited_s += dt_s;
-    if (w.waited_s > 3.0 * p_.patience_s) {
+    if (w.waited_s > 3.0 * p.patience_s) {
       w.waiting_aside = false;
       w.waited_s = 0.0;
     }
     const double to = stepTowards(w.offset_m, w.aside_m, side_step);
-    if (moves(w.script_s, to, p_.squeeze_gap_m)) w.offset_m = to;
-    return;
+    if (moves(w.script_s, to, p.squeeze_gap_m)) w.offset_m = to;
   }
 
-  const std::optional<double> target = way_past(true, &gap_kept);
-  if (target) {
-    const double to = stepTowards(w.offset_m, *target, side_step);
-    if (moves(w.script_s, to, p_.squeeze_gap_m)) w.offset_m = to;
+  /// Stepping aside to pass the robot as they walk on, or stopped short of it; kept
+  /// waiting past their patience, they turn back.
+  void passOrStop(double gap_kept)
+  {
+    const std::optional<double> target = wayPast(true, &gap_kept);
+    if (target) {
+      const double to = stepTowards(w.offset_m, *target, side_step);
+      if (moves(w.script_s, to, p.squeeze_gap_m)) w.offset_m = to;
+    }
+    if (walkOn(forward, target ? gap_kept : p.wait_gap_m)) {
+      w.waited_s = 0.0;
+      w.stopped = false;
+      return;
+    }
+    if (!w.stopped) ++self.stops_;
+    w.stopped = true;
+    w.waited_s += dt_s;
+    if (w.waited_s > p.patience_s) {
+      ++self.turnbacks_;
+      w.backing = true;
+      w.waited_s = 0.0;
+    }
   }
-  if (walkOn(forward, target ? gap_kept : p_.wait_gap_m)) {
-    w.waited_s = 0.0;
-    w.stopped = false;
+
+  GivingWayWalkers& self;
+  const GivingWayParams& p;
+  Walker& w;
+  const WorldPerson& s;
+  const mrpt::math::TPose2D& robot;
+  double dt_s;
+  double contact = 0.0, radius = 0.0;
+  Point2 line;
+  double ux = 0.0, uy = 0.0, ahead = 0.0, left = 0.0;
+  bool heeds = false;
+  double band = 0.0;
+  bool on_way = false;
+  double gap_now = 0.0, side_step = 0.0, room_now = 0.0, period = 0.0, forward = 0.0;
+};
+
+void GivingWayWalkers::stepWalker(Walker& w, double dt_s, const mrpt::math::TPose2D& robot,
+                                  double robot_radius_m)
+{
+  Encounter e(*this, w, dt_s, robot, robot_radius_m);
+  if (!e.on_way) {
+    e.walkFree();
     return;
   }
-  if (!w.stopped) ++stops_;
-  w.stopped = true;
-  w.waited_s += dt_s;
-  if (w.waited_s > p_.patience_s) {
-    ++turnbacks_;
-    w.backing = true;
-    w.waited_s = 0.0;
+  double gap_kept = p_.pass_gap_m;
+  if (w.backing && e.walkBack(&gap_kept)) return;
+  if (w.waiting_aside) {
+    e.waitAside();
+    return;
   }
+  e.passOrStop(gap_kept);
 }
 
 }  // namespace rfid_stereo_nav::core

@@ -66,6 +66,9 @@ class GivingWayWalkers
     bool stopped = false;
   };
 
+  /// One walker's step: the robot in their way's frame and their moves (giving_way_walkers.cpp).
+  struct Encounter;
+
   void stepWalker(Walker& w, double dt_s, const mrpt::math::TPose2D& robot, double robot_radius_m);
   /// Gap between a body of @p radius_m at @p q and the nearest wall or furniture [m].
   double room(const Point2& q, double radius_m) const;
