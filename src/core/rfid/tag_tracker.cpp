@@ -21,6 +21,102 @@ void note(std::vector<std::string>* problems, const std::string& what)
   if (problems) problems->push_back(what);
 }
 
+/// Counts and describes a cycle whose stamp is not finite or does not follow @p last_stamp_s
+/// [s]; otherwise takes the stamp as the last one. True when the cycle is accepted.
+bool acceptStamp(double stamp_s, double& last_stamp_s, InputCounters& counters,
+                 std::vector<std::string>* problems)
+{
+  if (!std::isfinite(stamp_s)) {
+    ++counters.cycles_bad_stamp;
+    note(problems, "cycle dropped: stamp is not finite");
+    return false;
+  }
+  if (!(stamp_s > last_stamp_s)) {
+    ++counters.cycles_stamp_backwards;
+    note(problems, "cycle dropped: stamp " + std::to_string(stamp_s) +
+                       " s does not follow the previous " + std::to_string(last_stamp_s) + " s");
+    return false;
+  }
+  last_stamp_s = stamp_s;
+  ++counters.cycles_accepted;
+  return true;
+}
+
+/// The antennas of a cycle that have a model in @p models and a finite pose, each once (its
+/// first entry); the others counted and described.
+std::vector<CycleAntenna> usableAntennas(const std::vector<CycleAntenna>& listed,
+                                         const std::map<int, SensorModelPtr>& models,
+                                         InputCounters& counters,
+                                         std::vector<std::string>* problems)
+{
+  std::vector<CycleAntenna> antennas;
+  for (const CycleAntenna& a : listed) {
+    if (!models.count(a.antenna)) {
+      ++counters.antennas_unknown;
+      note(problems, "antenna " + std::to_string(a.antenna) + " has no sensor model: ignored");
+      continue;
+    }
+    if (!finitePose(a.pose_in_map)) {
+      ++counters.antennas_bad_pose;
+      note(problems, "antenna " + std::to_string(a.antenna) + " pose is not finite: ignored");
+      continue;
+    }
+    const bool duplicate =
+        std::any_of(antennas.begin(), antennas.end(),
+                    [&](const CycleAntenna& b) { return b.antenna == a.antenna; });
+    if (!duplicate) antennas.push_back(a);
+  }
+  return antennas;
+}
+
+/// A cycle's reads by tag id: which usable antennas saw the tag, and its memory when read
+/// (decoded; status and description).
+struct CycleReads
+{
+  std::map<std::string, std::set<int>> seen_by;
+  std::map<std::string, std::pair<TagMemoryStatus, TagDescription>> memories;
+};
+
+/// Sorts @p reads by tag; reads without an id or by an antenna not in @p antennas are dropped,
+/// bad signal strengths and memories noted (counted and described).
+CycleReads sortReads(const std::vector<TagRead>& reads, const std::vector<CycleAntenna>& antennas,
+                     InputCounters& counters, std::vector<std::string>* problems)
+{
+  auto usable = [&](int antenna) {
+    return std::any_of(antennas.begin(), antennas.end(),
+                       [&](const CycleAntenna& a) { return a.antenna == antenna; });
+  };
+  CycleReads out;
+  for (const TagRead& r : reads) {
+    if (r.tag_id.empty()) {
+      ++counters.reads_empty_id;
+      note(problems, "read without a tag id dropped");
+      continue;
+    }
+    if (!usable(r.antenna)) {
+      ++counters.reads_unknown_antenna;
+      note(problems, "read of tag " + r.tag_id + " by antenna " + std::to_string(r.antenna) +
+                         ", not usable in this cycle: dropped");
+      continue;
+    }
+    if (r.rssi_valid && !std::isfinite(r.rssi_dbm)) {
+      ++counters.reads_bad_rssi;
+      note(problems, "tag " + r.tag_id + ": signal strength is not finite, ignored");
+    }
+    if (!r.memory.empty()) {
+      TagDescription d;
+      const TagMemoryStatus status = decodeTagMemory(r.memory, d);
+      if (status != TagMemoryStatus::kOk && status != TagMemoryStatus::kBlank) {
+        ++counters.reads_bad_memory;
+        note(problems, "tag " + r.tag_id + ": memory " + toString(status) + ", ignored");
+      }
+      out.memories[r.tag_id] = {status, d};
+    }
+    out.seen_by[r.tag_id].insert(r.antenna);
+  }
+  return out;
+}
+
 }  // namespace
 
 void TrackerParams::validate() const
@@ -97,73 +193,19 @@ bool TagTracker::applyPosition(const std::string& tag_id, const PositionMeasurem
 
 void TagTracker::process(const InventoryCycle& cycle, std::vector<std::string>* problems)
 {
-  if (!std::isfinite(cycle.stamp_s)) {
-    ++counters_.cycles_bad_stamp;
-    note(problems, "cycle dropped: stamp is not finite");
-    return;
-  }
-  if (!(cycle.stamp_s > last_stamp_s_)) {
-    ++counters_.cycles_stamp_backwards;
-    note(problems, "cycle dropped: stamp " + std::to_string(cycle.stamp_s) +
-                       " s does not follow the previous " + std::to_string(last_stamp_s_) + " s");
-    return;
-  }
-  last_stamp_s_ = cycle.stamp_s;
-  ++counters_.cycles_accepted;
+  if (!acceptStamp(cycle.stamp_s, last_stamp_s_, counters_, problems)) return;
+  const std::vector<CycleAntenna> antennas =
+      usableAntennas(cycle.antennas, models_, counters_, problems);
+  const CycleReads reads = sortReads(cycle.reads, antennas, counters_, problems);
+  updateTracks(reads.seen_by, antennas, cycle.stamp_s);
+  trackNewTags(reads.seen_by, antennas, cycle.stamp_s, problems);
+  applyMemories(reads.memories);
+  rememberCycle(antennas, cycle.stamp_s);
+}
 
-  std::vector<CycleAntenna> antennas;
-  for (const CycleAntenna& a : cycle.antennas) {
-    if (!models_.count(a.antenna)) {
-      ++counters_.antennas_unknown;
-      note(problems, "antenna " + std::to_string(a.antenna) + " has no sensor model: ignored");
-      continue;
-    }
-    if (!finitePose(a.pose_in_map)) {
-      ++counters_.antennas_bad_pose;
-      note(problems, "antenna " + std::to_string(a.antenna) + " pose is not finite: ignored");
-      continue;
-    }
-    const bool duplicate =
-        std::any_of(antennas.begin(), antennas.end(),
-                    [&](const CycleAntenna& b) { return b.antenna == a.antenna; });
-    if (!duplicate) antennas.push_back(a);
-  }
-  auto usable = [&](int antenna) {
-    return std::any_of(antennas.begin(), antennas.end(),
-                       [&](const CycleAntenna& a) { return a.antenna == antenna; });
-  };
-
-  // Which usable antennas saw which tag; memory decoded on the way.
-  std::map<std::string, std::set<int>> seen_by;
-  std::map<std::string, std::pair<TagMemoryStatus, TagDescription>> memories;
-  for (const TagRead& r : cycle.reads) {
-    if (r.tag_id.empty()) {
-      ++counters_.reads_empty_id;
-      note(problems, "read without a tag id dropped");
-      continue;
-    }
-    if (!usable(r.antenna)) {
-      ++counters_.reads_unknown_antenna;
-      note(problems, "read of tag " + r.tag_id + " by antenna " + std::to_string(r.antenna) +
-                         ", not usable in this cycle: dropped");
-      continue;
-    }
-    if (r.rssi_valid && !std::isfinite(r.rssi_dbm)) {
-      ++counters_.reads_bad_rssi;
-      note(problems, "tag " + r.tag_id + ": signal strength is not finite, ignored");
-    }
-    if (!r.memory.empty()) {
-      TagDescription d;
-      const TagMemoryStatus status = decodeTagMemory(r.memory, d);
-      if (status != TagMemoryStatus::kOk && status != TagMemoryStatus::kBlank) {
-        ++counters_.reads_bad_memory;
-        note(problems, "tag " + r.tag_id + ": memory " + toString(status) + ", ignored");
-      }
-      memories[r.tag_id] = {status, d};
-    }
-    seen_by[r.tag_id].insert(r.antenna);
-  }
-
+void TagTracker::updateTracks(const std::map<std::string, std::set<int>>& seen_by,
+                              const std::vector<CycleAntenna>& antennas, double stamp_s)
+{
   for (auto& [id, track] : tags_) {
     const auto it = seen_by.find(id);
     const bool seen_any = it != seen_by.end();
@@ -178,10 +220,15 @@ void TagTracker::process(const InventoryCycle& cycle, std::vector<std::string>* 
     track.buffer.push(seen_any);
     if (seen_any) {
       ++track.estimate.detections;
-      track.estimate.last_seen_s = cycle.stamp_s;
+      track.estimate.last_seen_s = stamp_s;
     }
   }
+}
 
+void TagTracker::trackNewTags(const std::map<std::string, std::set<int>>& seen_by,
+                              const std::vector<CycleAntenna>& antennas, double stamp_s,
+                              std::vector<std::string>* problems)
+{
   for (const auto& [id, antennas_seeing] : seen_by) {
     if (tags_.count(id)) continue;
     if (static_cast<int>(tags_.size()) >= params_.max_tracked_tags && !makeRoom(problems)) {
@@ -191,9 +238,13 @@ void TagTracker::process(const InventoryCycle& cycle, std::vector<std::string>* 
       continue;
     }
     createTrack(id, std::vector<int>(antennas_seeing.begin(), antennas_seeing.end()), antennas,
-                cycle.stamp_s);
+                stamp_s);
   }
+}
 
+void TagTracker::applyMemories(
+    const std::map<std::string, std::pair<TagMemoryStatus, TagDescription>>& memories)
+{
   for (const auto& [id, memory] : memories) {
     const auto it = tags_.find(id);
     if (it == tags_.end()) continue;
@@ -205,13 +256,14 @@ void TagTracker::process(const InventoryCycle& cycle, std::vector<std::string>* 
       e.description_from_registry = false;
     }
   }
+}
 
-  if (params_.use_negative_information && params_.pre_detection_history_s > 0.0) {
-    recent_.push_back(PastCycle{cycle.stamp_s, antennas});
-    while (!recent_.empty() &&
-           recent_.front().stamp_s < cycle.stamp_s - params_.pre_detection_history_s) {
-      recent_.pop_front();
-    }
+void TagTracker::rememberCycle(const std::vector<CycleAntenna>& antennas, double stamp_s)
+{
+  if (!params_.use_negative_information || !(params_.pre_detection_history_s > 0.0)) return;
+  recent_.push_back(PastCycle{stamp_s, antennas});
+  while (!recent_.empty() && recent_.front().stamp_s < stamp_s - params_.pre_detection_history_s) {
+    recent_.pop_front();
   }
 }
 

@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -182,6 +183,18 @@ class TagTracker
   void createTrack(const std::string& tag_id, const std::vector<int>& seen_by,
                    const std::vector<CycleAntenna>& antennas, double stamp_s);
   bool makeRoom(std::vector<std::string>* problems);
+  /// Applies a cycle's sightings (@p seen_by) and misses to every tracked tag, at @p stamp_s [s].
+  void updateTracks(const std::map<std::string, std::set<int>>& seen_by,
+                    const std::vector<CycleAntenna>& antennas, double stamp_s);
+  /// Tracks the tags of @p seen_by not tracked yet (room made or refused, counted).
+  void trackNewTags(const std::map<std::string, std::set<int>>& seen_by,
+                    const std::vector<CycleAntenna>& antennas, double stamp_s,
+                    std::vector<std::string>* problems);
+  /// Memory statuses of tracked tags; descriptions from memories that decoded.
+  void applyMemories(
+      const std::map<std::string, std::pair<TagMemoryStatus, TagDescription>>& memories);
+  /// Keeps the cycle in recent_ for pre_detection_history_s (with negative information).
+  void rememberCycle(const std::vector<CycleAntenna>& antennas, double stamp_s);
   AntennaObservation observation(const CycleAntenna& a, bool seen) const;
 
   TrackerParams params_;
