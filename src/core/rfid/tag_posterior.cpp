@@ -201,72 +201,92 @@ void TagPosterior::renormalise()
   max_bound_ = 0.0;
 }
 
-PosteriorSummary TagPosterior::summarize() const
+namespace
 {
-  PosteriorSummary s;
-  const float* data = grid_.cellByIndex(0, 0);
-  const int size_x = static_cast<int>(grid_.getSizeX());
-  const int size_y = static_cast<int>(grid_.getSizeY());
-  const std::size_t n = static_cast<std::size_t>(size_x) * static_cast<std::size_t>(size_y);
-  const std::size_t argmax = static_cast<std::size_t>(std::max_element(data, data + n) - data);
-  const float max_value = data[argmax];
-  const float bin_scale = static_cast<float>(kBins / kBinRange);
-  auto binOf = [&](float rel) { return std::min(kBins - 1, static_cast<int>(-rel * bin_scale)); };
 
-  // Pass 1: mass, moments and a histogram of the mass by relative log value.
+constexpr float kBinScale = static_cast<float>(kBins / kBinRange);
+
+/// The credible-region histogram's bin of relative log value @p rel (<= 0).
+int binOf(float rel) { return std::min(kBins - 1, static_cast<int>(-rel * kBinScale)); }
+
+/// Pass 1 over a grid: mass, moments and a histogram of the mass by relative log value, all
+/// of exp(value - max_value) per cell.
+struct GridMass
+{
   std::array<double, kBins> bin_mass{};
   std::array<std::size_t, kBins> bin_count{};
   double z = 0.0, sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0;
+};
+
+GridMass gridMass(const LogGrid& grid, float max_value)
+{
+  const float* data = grid.cellByIndex(0, 0);
+  const int size_x = static_cast<int>(grid.getSizeX());
+  const int size_y = static_cast<int>(grid.getSizeY());
+  GridMass m;
   for (int cy = 0; cy < size_y; ++cy) {
-    const double y = grid_.idx2y(cy);
+    const double y = grid.idx2y(cy);
     const float* row = data + static_cast<std::ptrdiff_t>(cy) * size_x;
     double rz = 0.0, rx = 0.0, rxx = 0.0;
     for (int cx = 0; cx < size_x; ++cx) {
       const float rel = row[cx] - max_value;
       const double p = std::exp(rel);
-      const double x = grid_.idx2x(cx);
+      const double x = grid.idx2x(cx);
       rz += p;
       rx += p * x;
       rxx += p * x * x;
       const int b = binOf(rel);
-      bin_mass[static_cast<std::size_t>(b)] += p;
-      ++bin_count[static_cast<std::size_t>(b)];
+      m.bin_mass[static_cast<std::size_t>(b)] += p;
+      ++m.bin_count[static_cast<std::size_t>(b)];
     }
-    z += rz;
-    sx += rx;
-    sxx += rxx;
-    sy += rz * y;
-    syy += rz * y * y;
-    sxy += rx * y;
+    m.z += rz;
+    m.sx += rx;
+    m.sxx += rxx;
+    m.sy += rz * y;
+    m.syy += rz * y * y;
+    m.sxy += rx * y;
   }
-  int acx = 0, acy = 0;
-  grid_.idx2cxcy(static_cast<int>(argmax), acx, acy);
-  s.argmax_x_m = grid_.idx2x(acx);
-  s.argmax_y_m = grid_.idx2y(acy);
-  s.max_probability = 1.0 / z;
-  s.cell_size_m = grid_.getResolution();
-  s.mean_x_m = sx / z;
-  s.mean_y_m = sy / z;
-  s.cov_xx_m2 = std::max(0.0, sxx / z - s.mean_x_m * s.mean_x_m);
-  s.cov_yy_m2 = std::max(0.0, syy / z - s.mean_y_m * s.mean_y_m);
-  s.cov_xy_m2 = sxy / z - s.mean_x_m * s.mean_y_m;
+  return m;
+}
 
-  // Whole bins above the one where the cumulated mass crosses the target are in the region;
-  // the crossing bin's own cells are sorted to take exactly as many as needed.
-  const double target = params_.credible_mass * z;
+/// Argmax cell @p argmax's centre, its probability, the mean and the covariance into @p s.
+void setMoments(const LogGrid& grid, std::size_t argmax, const GridMass& m, PosteriorSummary& s)
+{
+  int acx = 0, acy = 0;
+  grid.idx2cxcy(static_cast<int>(argmax), acx, acy);
+  s.argmax_x_m = grid.idx2x(acx);
+  s.argmax_y_m = grid.idx2y(acy);
+  s.max_probability = 1.0 / m.z;
+  s.cell_size_m = grid.getResolution();
+  s.mean_x_m = m.sx / m.z;
+  s.mean_y_m = m.sy / m.z;
+  s.cov_xx_m2 = std::max(0.0, m.sxx / m.z - s.mean_x_m * s.mean_x_m);
+  s.cov_yy_m2 = std::max(0.0, m.syy / m.z - s.mean_y_m * s.mean_y_m);
+  s.cov_xy_m2 = m.sxy / m.z - s.mean_x_m * s.mean_y_m;
+}
+
+/// The credible region reaching @p target mass: whole bins above the one where the cumulated
+/// mass crosses it are in the region; the crossing bin's own cells are sorted to take exactly
+/// as many as needed. Sets the region's cells, threshold and bounding box in @p s.
+void setCredibleRegion(const LogGrid& grid, float max_value, const GridMass& m, double target,
+                       PosteriorSummary& s)
+{
   double cumulated = 0.0;
   std::size_t cells = 0;
   int crossing = kBins - 1;
   for (int b = 0; b < kBins; ++b) {
-    if (cumulated + bin_mass[static_cast<std::size_t>(b)] >= target) {
+    if (cumulated + m.bin_mass[static_cast<std::size_t>(b)] >= target) {
       crossing = b;
       break;
     }
-    cumulated += bin_mass[static_cast<std::size_t>(b)];
-    cells += bin_count[static_cast<std::size_t>(b)];
+    cumulated += m.bin_mass[static_cast<std::size_t>(b)];
+    cells += m.bin_count[static_cast<std::size_t>(b)];
   }
 
   // Pass 2: the crossing bin's cells, and the bounding box of the bins above it.
+  const float* data = grid.cellByIndex(0, 0);
+  const int size_x = static_cast<int>(grid.getSizeX());
+  const int size_y = static_cast<int>(grid.getSizeY());
   s.region_cx_min = size_x;
   s.region_cy_min = size_y;
   s.region_cx_max = s.region_cy_max = -1;
@@ -277,7 +297,7 @@ PosteriorSummary TagPosterior::summarize() const
     s.region_cy_max = std::max(s.region_cy_max, cy);
   };
   std::vector<std::pair<float, std::size_t>> in_bin;
-  in_bin.reserve(bin_count[static_cast<std::size_t>(crossing)]);
+  in_bin.reserve(m.bin_count[static_cast<std::size_t>(crossing)]);
   for (int cy = 0; cy < size_y; ++cy) {
     const float* row = data + static_cast<std::ptrdiff_t>(cy) * size_x;
     for (int cx = 0; cx < size_x; ++cx) {
@@ -302,7 +322,23 @@ PosteriorSummary TagPosterior::summarize() const
   }
   s.credible_cells = cells;
   s.credible_log_threshold = threshold;
-  s.credible_area_m2 = static_cast<double>(cells) * grid_.getResolution() * grid_.getResolution();
+  s.credible_area_m2 = static_cast<double>(cells) * grid.getResolution() * grid.getResolution();
+}
+
+}  // namespace
+
+PosteriorSummary TagPosterior::summarize() const
+{
+  PosteriorSummary s;
+  const float* data = grid_.cellByIndex(0, 0);
+  const int size_x = static_cast<int>(grid_.getSizeX());
+  const int size_y = static_cast<int>(grid_.getSizeY());
+  const std::size_t n = static_cast<std::size_t>(size_x) * static_cast<std::size_t>(size_y);
+  const std::size_t argmax = static_cast<std::size_t>(std::max_element(data, data + n) - data);
+  const float max_value = data[argmax];
+  const GridMass mass = gridMass(grid_, max_value);
+  setMoments(grid_, argmax, mass, s);
+  setCredibleRegion(grid_, max_value, mass, params_.credible_mass * mass.z, s);
   return s;
 }
 
