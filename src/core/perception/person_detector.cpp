@@ -278,9 +278,8 @@ struct RoiHeights
   std::vector<double> histogram;
 };
 
-RoiHeights roiHeights(const cv::Mat& depth_m, const cv::Rect& roi,
-                            const PinholeCamera& camera, const Eigen::Isometry3d& optical_in_frame,
-                            const PersonDetectorParams& params)
+RoiHeights roiHeights(const cv::Mat& depth_m, const cv::Rect& roi, const PinholeCamera& camera,
+                      const Eigen::Isometry3d& optical_in_frame, const PersonDetectorParams& params)
 {
   const int bins = static_cast<int>(
       std::ceil((params.max_range_m - params.min_range_m) / params.histogram_bin_m));

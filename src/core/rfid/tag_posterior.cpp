@@ -207,7 +207,10 @@ namespace
 constexpr float kBinScale = static_cast<float>(kBins / kBinRange);
 
 /// The credible-region histogram's bin of relative log value @p rel (<= 0).
-int binOf(float rel) { return std::min(kBins - 1, static_cast<int>(-rel * kBinScale)); }
+int binOf(float rel)
+{
+  return std::min(kBins - 1, static_cast<int>(-rel * kBinScale));
+}
 
 /// Pass 1 over a grid: mass, moments and a histogram of the mass by relative log value, all
 /// of exp(value - max_value) per cell.

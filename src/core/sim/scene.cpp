@@ -279,10 +279,8 @@ void addCoatRack(Builder& b, const WorldDecoy& d, const V3& colour, int id)
   b.box(d.x_m, d.y_m, d.yaw_rad, 0.04, 0.04, 0.03, d.height_m, Material::kWood, V3(60, 80, 110),
         id);
   const double top = d.height_m - 0.12;
-  b.box(d.x_m, d.y_m, d.yaw_rad, 0.03, 0.42, top - 0.03, top, Material::kWood, V3(60, 80, 110),
-        id);
-  b.box(d.x_m, d.y_m, d.yaw_rad, 0.16, 0.44, top - 0.85, top - 0.03, Material::kFabric, colour,
-        id);
+  b.box(d.x_m, d.y_m, d.yaw_rad, 0.03, 0.42, top - 0.03, top, Material::kWood, V3(60, 80, 110), id);
+  b.box(d.x_m, d.y_m, d.yaw_rad, 0.16, 0.44, top - 0.85, top - 0.03, Material::kFabric, colour, id);
   for (const double off : {-0.2, 0.2}) {
     b.box(d.x_m - s * off, d.y_m + c * off, d.yaw_rad, 0.08, 0.07, top - 0.75, top - 0.06,
           Material::kFabric, colour * 0.85f, id);
