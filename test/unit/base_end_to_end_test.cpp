@@ -43,7 +43,10 @@ class BaseEndToEnd : public testing::Test
     const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
     auto next = std::chrono::steady_clock::now();
     while (std::chrono::steady_clock::now() < end) {
-      if (fresh) base_->command(cmd, now());
+      if (fresh) {
+        last_command_s_ = now();
+        base_->command(cmd, last_command_s_);
+      }
       base_->step(now());
       next += std::chrono::milliseconds(20);
       std::this_thread::sleep_until(next);
@@ -64,6 +67,7 @@ class BaseEndToEnd : public testing::Test
   BaseDriverConfig config_;
   std::unique_ptr<DesMotorAmplifier> left_, right_;
   std::unique_ptr<BaseController> base_;
+  double last_command_s_ = 0.0;  ///< stamp of the last command() run() gave [s, steady clock]
 };
 
 }  // namespace
@@ -103,21 +107,30 @@ TEST_F(BaseEndToEnd, WatchdogStopsTheMotorsWithinTheTimeoutPlusOnePeriod)
   connect();
   run(2.0, BodyTwist{0.3, 0.5});
   ASSERT_GT(std::abs(left_server_.simulator().setpointRpm()), 100.0);
-  const auto last_command = std::chrono::steady_clock::now();
-  double stopped_after_s = -1.0;
-  while (stopped_after_s < 0.0) {
-    run(0.02, BodyTwist{}, false);
-    const double waited =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - last_command).count();
-    if (left_server_.simulator().setpointRpm() == 0.0 &&
-        right_server_.simulator().setpointRpm() == 0.0) {
-      stopped_after_s = waited;
+  // The control periods after the last command, counted by the stamps the controller is
+  // given (not by how late the test thread wakes on a loaded machine): the motors run while
+  // the command is fresh and are stopped in the first period that finds it older than
+  // cmd_vel_timeout_s, the stop going out over both serial lines within that period.
+  const double timeout_s = config_.controller.cmd_vel_timeout_s;
+  auto next = std::chrono::steady_clock::now();
+  int periods_past_timeout = 0;
+  bool stopped = false;
+  for (int period = 0; period < 150 && !stopped; ++period) {
+    const double stamp_s = now();
+    base_->step(stamp_s);
+    stopped = left_server_.simulator().setpointRpm() == 0.0 &&
+              right_server_.simulator().setpointRpm() == 0.0;
+    if (stamp_s - last_command_s_ <= timeout_s) {
+      EXPECT_FALSE(stopped) << "stopped " << stamp_s - last_command_s_
+                            << " s after the last command, before the timeout";
+    } else {
+      ++periods_past_timeout;
     }
-    ASSERT_LT(waited, 3.0) << "the motors were never stopped";
+    next += std::chrono::milliseconds(20);
+    std::this_thread::sleep_until(next);
   }
-  // The loop's period is 20 ms; on a loaded machine one more period of slack.
-  EXPECT_LE(stopped_after_s, config_.controller.cmd_vel_timeout_s + 0.02 + 0.02);
-  EXPECT_GE(stopped_after_s, config_.controller.cmd_vel_timeout_s - 0.02);
+  ASSERT_TRUE(stopped) << "the motors were never stopped";
+  EXPECT_EQ(periods_past_timeout, 1);
 }
 
 TEST_F(BaseEndToEnd, CorruptedAndDroppedBytesAreSurvived)
