@@ -11,6 +11,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace rfid_stereo_nav::core
 {
@@ -229,7 +230,7 @@ bool foundBefore(const std::vector<ObstacleDetection>& people, const ObstacleDet
 }
 
 /// The candidates whose region has texture enough for stereo; the others are "no depth".
-std::vector<Candidate> textured(std::vector<Candidate>& candidates, const cv::Mat& grey,
+std::vector<Candidate> textured(std::vector<Candidate> candidates, const cv::Mat& grey,
                                 double min_texture_grey, PerceptionResult& result)
 {
   std::vector<Candidate> kept;
@@ -321,7 +322,7 @@ PerceptionResult PerceptionPipeline::process(const StereoInput& input,
     }
     result.people.push_back(std::move(*person));
   }
-  candidates = textured(candidates, grey, params_.min_texture_grey, result);
+  candidates = textured(std::move(candidates), grey, params_.min_texture_grey, result);
   if (candidates.empty()) return result;
   setStereoRegion(candidates, params_.max_num_disparities, result);
   if (!obstacleDepth(input, params_, result)) {
