@@ -132,6 +132,7 @@ rsn_strict(rfid_stereo_nav_core_render)
 
 # The evaluator's metrics: ground truth against the stack's estimates (metrics.json).
 add_library(rfid_stereo_nav_core_eval
+  src/core/eval/contact.cpp
   src/core/eval/run_metrics.cpp)
 target_link_libraries(rfid_stereo_nav_core_eval PUBLIC rfid_stereo_nav_core_sim)
 rsn_strict(rfid_stereo_nav_core_eval)

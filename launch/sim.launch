@@ -15,6 +15,7 @@
   <arg name="scenario" default="" doc="a scripted drive, launch/scenarios/NAME.yaml (empty: none, drive with cmd_vel)"/>
   <arg name="metrics" default="" doc="run the evaluator and write its metrics.json here (empty: no evaluator)"/>
   <arg name="duration" default="0" doc="evaluator: end the run after this many simulated seconds (0: never)"/>
+  <arg name="goal" default="" doc="evaluator: the goal node of maps/WORLD.topo.yaml the run drives to (empty: a scenario's goal, or none)"/>
   <arg name="bag" default="" doc="record the run (no images: they would be 9 MB/s) to this bag (empty: none)"/>
   <arg name="bag_topics" default="/tf /tf_static /odom /ground_truth/odom /ground_truth/objects /rfid/inventory /rfid/tag_estimates /waypoint_follower/path /diagnostics -e /rfid/posterior/.*"
        doc="what the bag records"/>
@@ -72,6 +73,9 @@
     <param name="duration_s" value="$(arg duration)"/>
     <param name="seed" value="$(arg seed)"/>
     <rosparam if="$(eval scenario != '')" command="load" file="$(arg scenario_file)"/>
+    <param if="$(eval goal != '')" name="goal_node" value="$(arg goal)"/>
+    <param if="$(eval goal != '')" name="topological_map_file"
+           value="$(find rfid_stereo_nav)/maps/$(arg world).topo.yaml"/>
     <!-- The goal counts as reached by the truth, which drifts from the odometry the scripted
          drive stops on: a wider tolerance than the drive's own. -->
     <param name="goal_tolerance_m" value="0.30"/>

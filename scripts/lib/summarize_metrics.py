@@ -26,9 +26,16 @@ def main():
     print("odometry: %.2f m driven, final drift %.3f m, heading drift %.1f deg"
           % (odo["distance_travelled_m"], odo["final_drift_m"], odo["final_heading_drift_deg"]))
     against = clr.get("min_against") or {}
-    print("clearance: minimum %s m (against %s %s), collisions %d"
+    print("clearance: minimum %s m (against %s %s); collisions %d (the robot drove into something),"
+          " struck by people %d (a walker reached a robot that stood or moved away)"
           % (fmt(clr["min_clearance_m"], ".3f"), against.get("type", "-"), against.get("id", "-"),
-             clr["collisions"]))
+             clr["collisions"], clr.get("struck_by_people", 0)))
+    for c in clr.get("contacts", []):
+        print("  contact at %.1f s with %s %s (%s): robot %.2f m/s (%.2f towards it), %s; navigator: %s"
+              % (c["t_s"], c["type"], c["id"], "struck" if c["struck"] else "collision",
+                 c["robot_linear_mps"], c["approach_mps"] or 0.0,
+                 "avoiding it as R = %.2f m" % c["known_radius_m"] if c["known"] else "not among what it avoided",
+                 c["navigator_state"] or "-"))
     if goal["set"]:
         print("goal (%.2f, %.2f): %s, final distance %s m"
               % (goal["x_m"], goal["y_m"], "reached" if goal["reached"] else "NOT reached",

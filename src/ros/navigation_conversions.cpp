@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
 #include <utility>
 
@@ -93,11 +94,50 @@ visualization_msgs::MarkerArray toAvoidanceMarkers(
   int id = 0;
   for (const core::CircularObstacle& o : obstacles) {
     Marker m =
-        makeMarker("avoidance", id++, Marker::CYLINDER, frame, stamp, 1.0f, 0.5f, 0.0f, 0.3f);
+        makeMarker(kAvoidanceNs, id++, Marker::CYLINDER, frame, stamp, 1.0f, 0.5f, 0.0f, 0.3f);
     m.pose = toPoseMsg(o.x_m, o.y_m, 0.0);
     m.scale.x = m.scale.y = 2.0 * o.avoidanceRadius();
     m.scale.z = 0.05;
     out.markers.push_back(m);
+    if (!o.moving()) continue;
+    Marker v =
+        makeMarker(kAvoidanceVelocityNs, m.id, Marker::ARROW, frame, stamp, 1.0f, 0.5f, 0.0f, 0.8f);
+    geometry_msgs::Point from, to;
+    from.x = o.x_m;
+    from.y = o.y_m;
+    to.x = o.x_m + o.vx_mps * kAvoidanceVelocityArrowS;
+    to.y = o.y_m + o.vy_mps * kAvoidanceVelocityArrowS;
+    from.z = to.z = 0.06;
+    v.points = {from, to};
+    v.scale.x = 0.04;  // shaft diameter
+    v.scale.y = 0.10;  // head diameter
+    out.markers.push_back(v);
+  }
+  return out;
+}
+
+std::vector<core::CircularObstacle> fromAvoidanceMarkers(
+    const visualization_msgs::MarkerArray& markers)
+{
+  using visualization_msgs::Marker;
+  std::vector<core::CircularObstacle> out;
+  std::map<int, std::size_t> by_id;
+  for (const Marker& m : markers.markers) {
+    if (m.action != Marker::ADD || m.ns != kAvoidanceNs || m.type != Marker::CYLINDER) continue;
+    core::CircularObstacle o;
+    o.id = std::to_string(m.id);
+    o.x_m = m.pose.position.x;
+    o.y_m = m.pose.position.y;
+    o.radius_m = 0.5 * m.scale.x;
+    by_id[m.id] = out.size();
+    out.push_back(o);
+  }
+  for (const Marker& m : markers.markers) {
+    if (m.action != Marker::ADD || m.ns != kAvoidanceVelocityNs || m.points.size() != 2) continue;
+    const auto it = by_id.find(m.id);
+    if (it == by_id.end()) continue;
+    out[it->second].vx_mps = (m.points[1].x - m.points[0].x) / kAvoidanceVelocityArrowS;
+    out[it->second].vy_mps = (m.points[1].y - m.points[0].y) / kAvoidanceVelocityArrowS;
   }
   return out;
 }

@@ -3,7 +3,9 @@
 // core::RunMetrics; this node only subscribes, converts and writes.
 //
 // Subscribes (node namespace): ground_truth/odom, ground_truth/objects, rfid/tag_estimates,
-// odom, localization/pose; for stage timing also rfid/inventory and stereo/left/image_raw.
+// odom, localization/pose; for stage timing also rfid/inventory and stereo/left/image_raw; for
+// what the navigator believed at a contact, go_to_node/feedback (its state) and
+// navigation/obstacles (the circles it avoided).
 //
 // Parameters (private):
 //   ~world_file        the run's maps/*.world.yaml: walls, obstacles, start pose (required)
@@ -12,6 +14,7 @@
 //                      written and the node exits with status 0. 0: until shutdown [s]
 //   ~robot_radius_m    robot footprint circle, for clearance [m], default 0.30
 //   ~goal_x_m, ~goal_y_m   goal in the map frame [m]; both or neither (then goal is null)
+//   ~goal_node, ~topological_map_file   the goal as a node of a maps/*.topo.yaml instead
 //   ~goal_tolerance_m  [m], default 0.30
 //   ~write_period_s    wall seconds between intermediate writes [s], default 5
 //   ~seed              the run's seed, copied into the file (int, optional)
@@ -20,13 +23,18 @@
 
 #include "rfid_stereo_nav/core/eval/run_metrics.h"
 
+#include "rfid_stereo_nav/core/nav/topological_map.h"
+#include "rfid_stereo_nav/ros/navigation_conversions.h"
+
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <rfid_stereo_nav/GoToNodeActionFeedback.h>
 #include <rfid_stereo_nav/GroundTruthObjectArray.h>
 #include <rfid_stereo_nav/RfidInventory.h>
 #include <rfid_stereo_nav/TagEstimateArray.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Image.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
 #include <csignal>
@@ -92,6 +100,22 @@ std::optional<EvaluatorParams> loadParams(const ros::NodeHandle& pnh)
                  "is not set: the goal needs both ~goal_x_m and ~goal_y_m (or neither)");
   }
   if (has_x) p.metrics.goal = core::Point2{gx, gy};
+  std::string goal_node, topo_file;
+  pnh.getParam("goal_node", goal_node);
+  pnh.getParam("topological_map_file", topo_file);
+  if (!goal_node.empty()) {
+    if (has_x) return fatal("goal_node", "and ~goal_x_m/~goal_y_m: give the goal one way");
+    if (topo_file.empty())
+      return fatal("topological_map_file", "is not set: the map ~goal_node is a node of");
+    try {
+      const core::TopologicalMap map = core::loadTopologicalMap(topo_file);
+      const core::TopoNode* node = map.node(goal_node);
+      if (!node) return fatal("goal_node", "'" + goal_node + "' is not a node of " + topo_file);
+      p.metrics.goal = core::Point2{node->x_m, node->y_m};
+    } catch (const std::exception& e) {
+      return fatal("topological_map_file", std::string("cannot be loaded: ") + e.what());
+    }
+  }
   int seed = 0;
   if (pnh.hasParam("seed")) {
     if (!pnh.getParam("seed", seed)) return fatal("seed", "must be an integer");
@@ -119,6 +143,10 @@ class Evaluator
     subs_.push_back(nh.subscribe("rfid/tag_estimates", 20, &Evaluator::onEstimates, this, hints));
     subs_.push_back(nh.subscribe("odom", 100, &Evaluator::onOdometry, this, hints));
     subs_.push_back(nh.subscribe("localization/pose", 20, &Evaluator::onFix, this, hints));
+    subs_.push_back(
+        nh.subscribe("go_to_node/feedback", 20, &Evaluator::onNavigatorFeedback, this, hints));
+    subs_.push_back(
+        nh.subscribe("navigation/obstacles", 20, &Evaluator::onNavigatorObstacles, this, hints));
     subscribeStage<RfidInventory>(nh, "rfid_inventory", "rfid/inventory");
     metrics_.declareStage("tag_estimates", nh.resolveName("rfid/tag_estimates"));
     metrics_.declareStage("odom", nh.resolveName("odom"));
@@ -166,7 +194,7 @@ class Evaluator
   {
     if (finished_) return;
     metrics_.addTruthPose(m->header.stamp.toSec(), ros::WallTime::now().toSec(),
-                          planar(m->pose.pose));
+                          planar(m->pose.pose), m->twist.twist.linear.x);
     if (params_.duration_s > 0.0 && metrics_.simDurationS() >= params_.duration_s) {
       finished_ = write("duration_reached");
       if (finished_)
@@ -214,6 +242,26 @@ class Evaluator
   void onFix(const geometry_msgs::PoseWithCovarianceStamped::ConstPtr& m)
   {
     metrics_.addLocalizationFix(m->header.stamp.toSec(), planar(m->pose.pose));
+  }
+
+  void onNavigatorFeedback(const GoToNodeActionFeedback::ConstPtr& m)
+  {
+    metrics_.addNavigatorState(m->header.stamp.toSec(), m->feedback.state);
+  }
+
+  void onNavigatorObstacles(const visualization_msgs::MarkerArray::ConstPtr& m)
+  {
+    // Every disc of one message carries the same stamp (toAvoidanceMarkers); the DELETEALL
+    // that opens it has none.
+    ros::Time stamp;
+    for (const visualization_msgs::Marker& marker : m->markers) {
+      if (marker.ns == kAvoidanceNs) stamp = marker.header.stamp;
+    }
+    std::vector<core::KnownObstacle> known;
+    for (const core::CircularObstacle& o : fromAvoidanceMarkers(*m))
+      known.push_back({o.x_m, o.y_m, o.avoidanceRadius(), o.vx_mps, o.vy_mps});
+    metrics_.addNavigatorObstacles(stamp.isZero() ? ros::Time::now().toSec() : stamp.toSec(),
+                                   known);
   }
 
   EvaluatorParams params_;

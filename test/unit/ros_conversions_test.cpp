@@ -289,6 +289,25 @@ TEST(NavigationConversions, TheNearFieldsRangeReadsAsRep117Says)
   EXPECT_NE(why.find("camera_link"), std::string::npos) << why;
 }
 
+TEST(NavigationConversions, AvoidanceMarkersGiveBackCentreRadiusAndVelocity)
+{
+  core::CircularObstacle table{"table", 3.0, -0.4, 0.67, 0.10, 0.0, 0.0};
+  core::CircularObstacle walker{"visitor", 5.0, 0.2, 0.25, 0.15, -0.6, 0.1};
+  const visualization_msgs::MarkerArray markers =
+      toAvoidanceMarkers({table, walker}, "map", ros::Time(1.0));
+  // A DELETEALL, two discs and one arrow: the table does not move.
+  ASSERT_EQ(markers.markers.size(), 4u);
+  const std::vector<core::CircularObstacle> back = fromAvoidanceMarkers(markers);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_NEAR(back[0].x_m, 3.0, 1e-9);
+  EXPECT_NEAR(back[0].y_m, -0.4, 1e-9);
+  EXPECT_NEAR(back[0].radius_m, 0.77, 1e-9) << "R = r + r_err";
+  EXPECT_FALSE(back[0].moving());
+  EXPECT_NEAR(back[1].radius_m, 0.40, 1e-9);
+  EXPECT_NEAR(back[1].vx_mps, -0.6, 1e-9);
+  EXPECT_NEAR(back[1].vy_mps, 0.1, 1e-9);
+}
+
 TEST(AvoidanceFeeds, ObstaclesNeedTheirMemoryForRAndPeopleGetRFromTheirWidth)
 {
   core::NavigatorConfig config;

@@ -3,6 +3,7 @@
 // (parsed back with yaml-cpp: JSON is YAML). Expected values are worked out by hand in the
 // comments.
 #include "rfid_stereo_nav/core/eval/run_metrics.h"
+#include "rfid_stereo_nav/core/eval/contact.h"
 #include "rfid_stereo_nav/core/sim/clearance.h"
 
 #include <gtest/gtest.h>
@@ -162,6 +163,91 @@ TEST(RunMetrics, PeopleAreTakenWhereTheyWereAtThePosesTime)
   EXPECT_NEAR(c["min_clearance_m"].as<double>(), 1.45, 1e-4);
   EXPECT_EQ(c["min_against"]["type"].as<std::string>(), "person");
   EXPECT_EQ(c["min_against"]["id"].as<std::string>(), "visitor");
+}
+
+TEST(Contact, TheRobotDroveIntoAPersonOnlyWhenItApproachedThem)
+{
+  const Point2 robot{0.0, 0.0}, ahead{1.0, 0.0}, aside{0.0, 1.0};
+  // Heading along x at 0.5 m/s: towards the person ahead at 0.5, the one aside at 0.
+  EXPECT_NEAR(approachSpeedMps(robot, 0.0, 0.5, ahead), 0.5, 1e-12);
+  EXPECT_NEAR(approachSpeedMps(robot, 0.0, 0.5, aside), 0.0, 1e-12);
+  EXPECT_TRUE(robotDroveIntoPerson(robot, 0.0, 0.5, ahead));
+  EXPECT_FALSE(robotDroveIntoPerson(robot, 0.0, 0.5, aside)) << "passing them, not into them";
+  EXPECT_FALSE(robotDroveIntoPerson(robot, 0.0, -0.2, ahead)) << "backing away";
+  EXPECT_FALSE(robotDroveIntoPerson(robot, 0.0, 0.0, ahead)) << "standing";
+  // 45 deg off at 0.1 m/s: 0.0707 m/s towards, above the 0.05 m/s of a near stop.
+  EXPECT_TRUE(robotDroveIntoPerson(robot, M_PI / 4, 0.1, ahead));
+  EXPECT_FALSE(robotDroveIntoPerson(robot, M_PI / 4, 0.06, ahead));
+}
+
+TEST(RunMetrics, APersonWalkingIntoAStandingRobotIsAStrikeNotACollision)
+{
+  RunMetrics m(emptyWorld(), RunMetricsParams{});
+  // The robot stands at the origin; a walker comes at it along x from x = 2 at 0.5 m/s and
+  // touches it when 0.55 m away (0.3 + 0.25): at t = 2.9.
+  for (int i = 0; i <= 40; ++i) {
+    const double t = 0.1 * i;
+    if (i == 25) {
+      m.addNavigatorState(t, "waiting: making way for visitor");
+      m.addNavigatorObstacles(t, {KnownObstacle{0.9, 0.0, 0.4, -0.5, 0.0}});
+    }
+    m.addObjects(t, {object("visitor", "p1", TagKind::kPerson, 2.0 - 0.5 * t, 0.0)});
+    m.addTruthPose(t, t, {0, 0, 0}, 0.0);
+  }
+  const YAML::Node c = parse(m)["clearance"];
+  EXPECT_EQ(c["collisions"].as<int>(), 0);
+  EXPECT_EQ(c["struck_by_people"].as<int>(), 1);
+  ASSERT_EQ(c["contacts"].size(), 1u);
+  const YAML::Node k = c["contacts"][0];
+  EXPECT_TRUE(k["struck"].as<bool>());
+  EXPECT_EQ(k["type"].as<std::string>(), "person");
+  EXPECT_EQ(k["id"].as<std::string>(), "visitor");
+  EXPECT_NEAR(k["t_s"].as<double>(), 2.9, 0.051);
+  EXPECT_NEAR(k["thing_vx_mps"].as<double>(), -0.5, 1e-3);
+  EXPECT_NEAR(k["thing_vy_mps"].as<double>(), 0.0, 1e-3);
+  EXPECT_EQ(k["navigator_state"].as<std::string>(), "waiting: making way for visitor");
+  // The circle known at 2.5, moved on to the contact's 2.9 with its velocity: x = 0.9 - 0.2.
+  EXPECT_TRUE(k["known"].as<bool>());
+  EXPECT_NEAR(k["known_x_m"].as<double>(), 0.7, 0.03);
+  EXPECT_NEAR(k["known_radius_m"].as<double>(), 0.4, 1e-4);
+}
+
+TEST(RunMetrics, DrivingIntoAStandingPersonIsACollisionWithWhatTheNavigatorKnew)
+{
+  RunMetrics m(emptyWorld(), RunMetricsParams{});
+  // The robot drives along x at 0.4 m/s at a person standing at x = 3 (contact at x = 2.45),
+  // whom the navigator never had among its circles (its only circle is a chair 2 m away).
+  m.addNavigatorObstacles(0.0, {KnownObstacle{3.0, 2.0, 0.5, 0.0, 0.0}});
+  for (int i = 0; i <= 80; ++i) {
+    const double t = 0.1 * i;
+    m.addObjects(t, {object("visitor", "p1", TagKind::kPerson, 3.0, 0.0)});
+    m.addTruthPose(t, t, {0.4 * t, 0, 0}, 0.4);
+  }
+  const YAML::Node c = parse(m)["clearance"];
+  EXPECT_EQ(c["collisions"].as<int>(), 1);
+  EXPECT_EQ(c["struck_by_people"].as<int>(), 0);
+  ASSERT_EQ(c["contacts"].size(), 1u);
+  const YAML::Node k = c["contacts"][0];
+  EXPECT_FALSE(k["struck"].as<bool>());
+  EXPECT_NEAR(k["approach_mps"].as<double>(), 0.4, 1e-3);
+  EXPECT_NEAR(k["robot_linear_mps"].as<double>(), 0.4, 1e-3);
+  EXPECT_FALSE(k["known"].as<bool>()) << "the chair is 2 m from the person";
+  EXPECT_TRUE(k["known_x_m"].IsNull());
+  EXPECT_EQ(k["navigator_state"].as<std::string>(), "");
+}
+
+TEST(RunMetrics, ContactsWithFurnitureAreTheRobotsEvenWhenItStands)
+{
+  World w = emptyWorld();
+  w.obstacles.push_back(obstacle("stool", 1.0, 0.0, 0.0, 0.2));
+  RunMetrics m(w, RunMetricsParams{});
+  // Standing inside the stool's reach from the first pose: a collision, never a strike.
+  m.addTruthPose(0.0, 0.0, {0.6, 0, 0}, 0.0);
+  m.addTruthPose(1.0, 1.0, {0.6, 0, 0}, 0.0);
+  const YAML::Node c = parse(m)["clearance"];
+  EXPECT_EQ(c["collisions"].as<int>(), 1);
+  EXPECT_EQ(c["struck_by_people"].as<int>(), 0);
+  EXPECT_NEAR(c["contacts"][0]["thing_x_m"].as<double>(), 1.0, 1e-4);
 }
 
 TEST(RunMetrics, FixErrorsAreAgainstTheInterpolatedTrack)
@@ -330,7 +416,7 @@ TEST(RunMetrics, JsonOfAnEmptyRunParsesWithNulls)
   const std::string text = m.toJson("running");
   const YAML::Node j = YAML::Load(text);
   ASSERT_TRUE(j.IsMap());
-  EXPECT_EQ(j["schema_version"].as<int>(), 1);
+  EXPECT_EQ(j["schema_version"].as<int>(), 2);
   EXPECT_EQ(j["status"].as<std::string>(), "running");
   EXPECT_EQ(j["world"].as<std::string>(), "test");
   EXPECT_EQ(j["seed"].as<int>(), 42);
@@ -347,6 +433,8 @@ TEST(RunMetrics, JsonOfAnEmptyRunParsesWithNulls)
   EXPECT_TRUE(j["odometry"]["final_drift_m"].IsNull());
   EXPECT_TRUE(j["clearance"]["min_clearance_m"].IsNull());
   EXPECT_TRUE(j["clearance"]["min_against"]["id"].IsNull());
+  EXPECT_TRUE(j["clearance"]["contacts"].IsSequence());
+  EXPECT_EQ(j["clearance"]["struck_by_people"].as<int>(), 0);
   // Strict JSON: no NaN/inf spelled out, no YAML-only syntax.
   EXPECT_EQ(text.find("nan"), std::string::npos);
   EXPECT_EQ(text.find("inf"), std::string::npos);

@@ -39,13 +39,26 @@ visualization_msgs::MarkerArray toGraphMarkers(const core::TopologicalMap& map,
                                                const std::vector<int>& route,
                                                const std::string& frame, const ros::Time& stamp);
 
+/// Namespaces of toAvoidanceMarkers: the discs, and the arrows of the moving ones.
+inline constexpr const char* kAvoidanceNs = "avoidance";
+inline constexpr const char* kAvoidanceVelocityNs = "avoidance_velocity";
+/// A moving obstacle's arrow ends where it is predicted this long after the stamp [s].
+inline constexpr double kAvoidanceVelocityArrowS = 1.0;
+
 /**
- * What the robot avoids, in @p frame, namespace "avoidance": a flat orange disc of radius
- * R = r + r_err per obstacle (walkers where predicted). Starts with a DELETEALL.
+ * What the robot avoids, in @p frame: namespace "avoidance", a flat orange disc of radius
+ * R = r + r_err per obstacle (walkers where predicted at @p stamp); namespace
+ * "avoidance_velocity", for each one that moves, an arrow (same marker id as its disc) from its
+ * centre to where it is predicted kAvoidanceVelocityArrowS later. Starts with a DELETEALL.
  */
 visualization_msgs::MarkerArray toAvoidanceMarkers(
     const std::vector<core::CircularObstacle>& obstacles, const std::string& frame,
     const ros::Time& stamp);
+
+/// The obstacles of toAvoidanceMarkers' output back: centre, radius_m = R (position_error_m
+/// 0), velocity from the arrow; id the marker id. Other markers are skipped.
+std::vector<core::CircularObstacle> fromAvoidanceMarkers(
+    const visualization_msgs::MarkerArray& markers);
 
 /// The planar position and its 2x2 covariance [m, m^2] of @p pose.
 core::PositionEstimate toPositionEstimate(const geometry_msgs::PoseWithCovariance& pose);

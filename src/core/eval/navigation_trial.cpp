@@ -3,6 +3,7 @@
 #include "rfid_stereo_nav/core/base/base_driver_config.h"
 #include "rfid_stereo_nav/core/base/odometry.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/eval/contact.h"
 #include "rfid_stereo_nav/core/localization/landmark_localizer_config.h"
 #include "rfid_stereo_nav/core/perception/near_field_config.h"
 #include "rfid_stereo_nav/core/perception/perception_config.h"
@@ -352,19 +353,15 @@ class Trial
   }
 
   /// A contact the robot did not drive into: a walking person reached a robot that was
-  /// standing or moving away from them (the forward camera cannot see who comes from behind).
+  /// standing or moving away from them (core/eval/contact.h).
   bool struckByPerson(const std::string& thing_id, double wall, double thing, double t) const
   {
     if (wall < thing) return false;
     for (const WorldPerson& person : world_.people) {
       if (person.id != thing_id) continue;
       const SimBaseState& b = base_.state();
-      const Point2 q = personPosition(person, t);
-      const double towards =
-          b.linear_mps *
-          (std::cos(b.pose.phi) * (q.x_m - b.pose.x) + std::sin(b.pose.phi) * (q.y_m - b.pose.y)) /
-          std::max(1e-6, std::hypot(q.x_m - b.pose.x, q.y_m - b.pose.y));
-      return towards <= 0.05;
+      return !robotDroveIntoPerson(Point2{b.pose.x, b.pose.y}, b.pose.phi, b.linear_mps,
+                                   personPosition(person, t));
     }
     return false;
   }

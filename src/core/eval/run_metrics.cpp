@@ -1,6 +1,7 @@
 #include "rfid_stereo_nav/core/eval/run_metrics.h"
 
 #include "rfid_stereo_nav/core/common/json.h"
+#include "rfid_stereo_nav/core/eval/contact.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -17,7 +18,12 @@ namespace rfid_stereo_nav::core
 namespace
 {
 
-constexpr int kSchemaVersion = 1;
+constexpr int kSchemaVersion = 2;
+// The navigator's states and circles are kept this long behind the newest [s]: contacts are
+// settled at most people_wait_s after they happen.
+constexpr double kNavigatorHistoryS = 10.0;
+// A person's velocity is the difference of their track over this interval before the time [s].
+constexpr double kVelocityWindowS = 0.2;
 constexpr double kRadToDeg = 180.0 / M_PI;
 // Decimals per unit: 0.1 mm, 1 ms, 0.001 deg are below anything the stack resolves.
 constexpr int kMetres = 4;
@@ -56,6 +62,26 @@ auto interpolate(const std::vector<Sample>& track, double t_s, Lerp lerp)
                                   [](double t, const Sample& s) { return t < s.t_s; });
   const auto a = b - 1;
   return lerp(*a, *b, (t_s - a->t_s) / (b->t_s - a->t_s));
+}
+
+/// Drops all but the last sample stamped at or before @p history_s behind the newest one.
+template <class Sample>
+void trimHistory(std::deque<Sample>& samples, double history_s)
+{
+  while (samples.size() >= 2 && samples[1].stamp_s <= samples.back().stamp_s - history_s)
+    samples.pop_front();
+}
+
+/// The last sample of @p samples stamped at or before @p t_s; nullptr when there is none.
+template <class Sample>
+const Sample* latestAt(const std::deque<Sample>& samples, double t_s)
+{
+  const Sample* found = nullptr;
+  for (const Sample& s : samples) {
+    if (s.stamp_s > t_s) break;
+    found = &s;
+  }
+  return found;
 }
 
 }  // namespace
@@ -178,6 +204,7 @@ void RunMetricsParams::validate() const
   nonNegative(collision_release_m, "collision_release_m");
   nonNegative(max_truth_gap_s, "max_truth_gap_s");
   nonNegative(people_wait_s, "people_wait_s");
+  nonNegative(known_match_m, "known_match_m");
   if (!std::isfinite(goal_tolerance_m) || goal_tolerance_m <= 0.0) {
     throw std::invalid_argument("goal_tolerance_m must be a finite number > 0");
   }
@@ -192,9 +219,11 @@ RunMetrics::RunMetrics(World world, const RunMetricsParams& params)
   params_.validate();
 }
 
-void RunMetrics::addTruthPose(double stamp_s, double wall_s, const PlanarPose& pose_in_map)
+void RunMetrics::addTruthPose(double stamp_s, double wall_s, const PlanarPose& pose_in_map,
+                              double linear_mps)
 {
   if (!std::isfinite(stamp_s) || !std::isfinite(wall_s) || !finite(pose_in_map)) return;
+  if (!std::isfinite(linear_mps)) linear_mps = 0.0;
   if (!truth_.empty() && stamp_s <= truth_.back().t_s) return;
   if (truth_.empty()) {
     first_wall_s_ = wall_s;
@@ -203,7 +232,7 @@ void RunMetrics::addTruthPose(double stamp_s, double wall_s, const PlanarPose& p
                                         pose_in_map.y_m - truth_.back().pose.y_m);
   }
   last_wall_s_ = wall_s;
-  truth_.push_back({stamp_s, pose_in_map});
+  truth_.push_back({stamp_s, pose_in_map, linear_mps});
   if (params_.goal) {
     const double d =
         std::hypot(pose_in_map.x_m - params_.goal->x_m, pose_in_map.y_m - params_.goal->y_m);
@@ -264,6 +293,22 @@ void RunMetrics::addLocalizationFix(double stamp_s, const PlanarPose& pose_in_ma
 {
   if (!std::isfinite(stamp_s) || !finite(pose_in_map)) return;
   fixes_.push_back({stamp_s, pose_in_map});
+}
+
+void RunMetrics::addNavigatorState(double stamp_s, const std::string& state)
+{
+  if (!std::isfinite(stamp_s)) return;
+  if (!navigator_states_.empty() && stamp_s < navigator_states_.back().stamp_s) return;
+  navigator_states_.push_back({stamp_s, state});
+  trimHistory(navigator_states_, kNavigatorHistoryS);
+}
+
+void RunMetrics::addNavigatorObstacles(double stamp_s, const std::vector<KnownObstacle>& obstacles)
+{
+  if (!std::isfinite(stamp_s)) return;
+  if (!navigator_obstacles_.empty() && stamp_s < navigator_obstacles_.back().stamp_s) return;
+  navigator_obstacles_.push_back({stamp_s, obstacles});
+  trimHistory(navigator_obstacles_, kNavigatorHistoryS);
 }
 
 void RunMetrics::declareStage(const std::string& stage, const std::string& topic)
@@ -337,6 +382,7 @@ void RunMetrics::applyClearance(const TimedPose& truth, ClearanceState& state) c
 {
   const Point2 centre{truth.pose.x_m, truth.pose.y_m};
   NearestThing nearest = nearestStatic(world_, centre);
+  std::string person_key;
   for (const auto& [key, track] : objects_) {
     if (track.object.kind != TagKind::kPerson) continue;
     Point2 person;
@@ -346,8 +392,10 @@ void RunMetrics::applyClearance(const TimedPose& truth, ClearanceState& state) c
       nearest.distance_m = d;
       nearest.target = ClearanceTarget::kPerson;
       nearest.id = track.object.id;
+      person_key = key;
     }
   }
+  if (nearest.target != ClearanceTarget::kPerson) person_key.clear();
   const double clearance_m = nearest.distance_m - params_.robot_radius_m;
   if (clearance_m < state.min_m) {
     state.min_m = clearance_m;
@@ -359,12 +407,64 @@ void RunMetrics::applyClearance(const TimedPose& truth, ClearanceState& state) c
   }
   if (!state.in_collision && clearance_m < 0.0) {
     state.in_collision = true;
-    ++state.collisions;
+    state.contacts.push_back(contactAt(truth, nearest, person_key));
+    if (state.contacts.back().struck) {
+      ++state.struck_by_people;
+    } else {
+      ++state.collisions;
+    }
   } else if (state.in_collision && clearance_m >= params_.collision_release_m) {
     state.in_collision = false;
   }
   state.last_t_s = truth.t_s;
   ++state.samples;
+}
+
+ContactRecord RunMetrics::contactAt(const TimedPose& truth, const NearestThing& nearest,
+                                    const std::string& person_key) const
+{
+  ContactRecord c;
+  c.t_s = truth.t_s;
+  c.against = nearest;
+  c.robot = truth.pose;
+  c.robot_linear_mps = truth.linear_mps;
+  c.thing = Point2{kNaN, kNaN};
+  const Point2 robot{truth.pose.x_m, truth.pose.y_m};
+  if (!person_key.empty()) {
+    Point2 before;
+    if (objectAt(person_key, truth.t_s, c.thing) &&
+        objectAt(person_key, truth.t_s - kVelocityWindowS, before)) {
+      c.thing_vx_mps = (c.thing.x_m - before.x_m) / kVelocityWindowS;
+      c.thing_vy_mps = (c.thing.y_m - before.y_m) / kVelocityWindowS;
+    }
+  } else if (nearest.target == ClearanceTarget::kObstacle) {
+    for (const WorldObstacle& o : world_.obstacles) {
+      if (o.id == nearest.id) c.thing = Point2{o.x_m, o.y_m};
+    }
+  }
+  if (std::isfinite(c.thing.x_m)) {
+    c.approach_mps = approachSpeedMps(robot, truth.pose.yaw_rad, truth.linear_mps, c.thing);
+  }
+  c.struck = !person_key.empty() &&
+             !robotDroveIntoPerson(robot, truth.pose.yaw_rad, truth.linear_mps, c.thing);
+  if (const NavigatorState* s = latestAt(navigator_states_, truth.t_s))
+    c.navigator_state = s->state;
+  const NavigatorObstacles* known = latestAt(navigator_obstacles_, truth.t_s);
+  if (known && std::isfinite(c.thing.x_m)) {
+    double best = params_.known_match_m;
+    for (const KnownObstacle& k : known->obstacles) {
+      const double dt = truth.t_s - known->stamp_s;
+      KnownObstacle moved = k;
+      moved.x_m += k.vx_mps * dt;
+      moved.y_m += k.vy_mps * dt;
+      const double d = std::hypot(moved.x_m - c.thing.x_m, moved.y_m - c.thing.y_m);
+      if (d <= best) {
+        best = d;
+        c.known = moved;
+      }
+    }
+  }
+  return c;
 }
 
 void RunMetrics::settleDrift()
@@ -564,7 +664,35 @@ void RunMetrics::writeClearance(JsonWriter& json, double start_s) const
   }
   json.endObject();
   json.integer("collisions", static_cast<std::int64_t>(clearance.collisions));
+  json.integer("struck_by_people", static_cast<std::int64_t>(clearance.struck_by_people));
   json.number("collision_time_s", clearance.collision_time_s, kSeconds);
+  json.beginArray("contacts");
+  for (const ContactRecord& c : clearance.contacts) {
+    json.beginObject("", true);
+    json.number("t_s", c.t_s - start_s, kSeconds);
+    json.string("type", toString(c.against.target));
+    json.string("id", c.against.id);
+    json.boolean("struck", c.struck);
+    json.number("robot_x_m", c.robot.x_m, kMetres);
+    json.number("robot_y_m", c.robot.y_m, kMetres);
+    json.number("robot_yaw_deg", c.robot.yaw_rad * kRadToDeg, kDegrees);
+    json.number("robot_linear_mps", c.robot_linear_mps, kMetres);
+    json.number("approach_mps", c.approach_mps, kMetres);
+    json.number("thing_x_m", c.thing.x_m, kMetres);
+    json.number("thing_y_m", c.thing.y_m, kMetres);
+    json.number("thing_vx_mps", c.thing_vx_mps, kMetres);
+    json.number("thing_vy_mps", c.thing_vy_mps, kMetres);
+    json.string("navigator_state", c.navigator_state);
+    json.boolean("known", c.known.has_value());
+    const KnownObstacle k = c.known.value_or(KnownObstacle{kNaN, kNaN, kNaN, kNaN, kNaN});
+    json.number("known_x_m", k.x_m, kMetres);
+    json.number("known_y_m", k.y_m, kMetres);
+    json.number("known_radius_m", k.radius_m, kMetres);
+    json.number("known_vx_mps", k.vx_mps, kMetres);
+    json.number("known_vy_mps", k.vy_mps, kMetres);
+    json.endObject();
+  }
+  json.endArray();
   json.endObject();
 }
 

@@ -49,6 +49,9 @@ struct RunMetricsParams
   /// Longest a ground-truth pose waits for people's positions at its stamp (they come at a
   /// lower rate) before its clearance is taken against their latest known positions [s].
   double people_wait_s = 1.0;
+  /// An avoided circle whose centre is this close to a touched thing's true centre is taken as
+  /// the navigator's knowledge of that thing [m].
+  double known_match_m = 1.0;
 
   /// Throws std::invalid_argument naming the field for negative or non-finite values.
   void validate() const;
@@ -75,6 +78,36 @@ struct TagEstimateSample
   TagState state = TagState::kTracking;
 };
 
+/// One circle the navigator kept the robot's disc out of (its navigation/obstacles): R = r +
+/// r_err around a centre predicted at the stamp it came with, moving at a constant velocity.
+struct KnownObstacle
+{
+  double x_m = 0.0, y_m = 0.0;        ///< centre at the stamp, map frame [m]
+  double radius_m = 0.0;              ///< R [m]
+  double vx_mps = 0.0, vy_mps = 0.0;  ///< predicted velocity (0 for furniture) [m/s, map]
+};
+
+/// The start of a contact of the robot's disc with a wall, an obstacle or a person: the truth
+/// and what the navigator believed at the time, to find out how it came about.
+struct ContactRecord
+{
+  double t_s = 0.0;      ///< simulated time since the run's start [s]
+  NearestThing against;  ///< what was touched (distance: of the robot's centre to its surface)
+  /// A person walked into a robot that stood or moved away (core/eval/contact.h): counted in
+  /// struck_by_people, not in collisions.
+  bool struck = false;
+  PlanarPose robot;               ///< true pose, map frame
+  double robot_linear_mps = 0.0;  ///< true forward speed [m/s]
+  double approach_mps = 0.0;      ///< the robot's speed towards the thing's centre [m/s]
+  /// True centre of the obstacle or person [m, map]; NaN for a wall.
+  Point2 thing{0.0, 0.0};
+  double thing_vx_mps = 0.0, thing_vy_mps = 0.0;  ///< true velocity of a person [m/s, map]
+  std::string navigator_state;  ///< the navigator's last feedback state ("" before any)
+  /// The navigator's avoided circle nearest to the thing's true centre, moved to the contact's
+  /// time with its velocity; none when no circle was within known_match_m of it.
+  std::optional<KnownObstacle> known;
+};
+
 /// Value at fraction @p p (0-1) of @p values, linear between order statistics (p = 0.5: the
 /// median); NaN when empty.
 double percentile(std::vector<double> values, double p);
@@ -93,9 +126,11 @@ class RunMetrics
   /**
    * The robot's true pose at @p stamp_s (map frame), received at wall-clock time @p wall_s [s].
    * The first one starts the run (all times t_s are counted from its stamp). Stamps that do not
-   * advance are ignored.
+   * advance are ignored. @p linear_mps is the robot's true forward speed [m/s] (who made a
+   * contact with a person).
    */
-  void addTruthPose(double stamp_s, double wall_s, const PlanarPose& pose_in_map);
+  void addTruthPose(double stamp_s, double wall_s, const PlanarPose& pose_in_map,
+                    double linear_mps = 0.0);
   /// Every tagged object's true position at @p stamp_s [s] (people move).
   void addObjects(double stamp_s, const std::vector<TruthObject>& objects);
   /// One estimate of one tag; the last one per tag is the tag's final estimate.
@@ -104,6 +139,10 @@ class RunMetrics
   void addOdometry(double stamp_s, const PlanarPose& pose_in_odom);
   /// A localization fix at @p stamp_s, map frame.
   void addLocalizationFix(double stamp_s, const PlanarPose& pose_in_map);
+  /// What the navigator said it was doing at @p stamp_s (its go_to_node feedback state).
+  void addNavigatorState(double stamp_s, const std::string& state);
+  /// The circles the navigator avoided at @p stamp_s (all of them: a later call replaces them).
+  void addNavigatorObstacles(double stamp_s, const std::vector<KnownObstacle>& obstacles);
 
   /// Makes @p stage (read from @p topic) appear in the output even without messages; stages
   /// are written in the order they were declared or first seen.
@@ -128,6 +167,7 @@ class RunMetrics
   {
     double t_s;
     PlanarPose pose;
+    double linear_mps = 0.0;
   };
   struct TimedPoint
   {
@@ -169,6 +209,8 @@ class RunMetrics
     double min_m = std::numeric_limits<double>::infinity(), min_t_s = kNaN;
     NearestThing min_against;
     std::size_t collisions = 0;
+    std::size_t struck_by_people = 0;
+    std::vector<ContactRecord> contacts;
     bool in_collision = false;
     double collision_time_s = 0.0;
     double last_t_s = kNaN;
@@ -179,6 +221,10 @@ class RunMetrics
   bool truthAt(double t_s, PlanarPose& pose) const;
   /// Where the object with @p tag_id was at @p t_s (interpolated, the nearest end outside).
   bool objectAt(const std::string& tag_id, double t_s, Point2& p) const;
+  /// The record of a contact beginning at @p truth against @p nearest (a person's tag id:
+  /// @p person_key, else empty).
+  ContactRecord contactAt(const TimedPose& truth, const NearestThing& nearest,
+                          const std::string& person_key) const;
   /// False when the truth does not cover the sample (then nothing changes).
   bool applyDrift(const TimedPose& odom_in_map, DriftState& state) const;
   void applyClearance(const TimedPose& truth, ClearanceState& state) const;
@@ -206,6 +252,19 @@ class RunMetrics
   std::map<std::string, ObjectTrack> objects_;  ///< by tag id
   std::map<std::string, TagRecord> tags_;       ///< by tag id
   std::vector<Fix> fixes_;
+  struct NavigatorState
+  {
+    double stamp_s;
+    std::string state;
+  };
+  struct NavigatorObstacles
+  {
+    double stamp_s;
+    std::vector<KnownObstacle> obstacles;
+  };
+  /// The navigator's last few seconds (contacts are settled up to people_wait_s late).
+  std::deque<NavigatorState> navigator_states_;
+  std::deque<NavigatorObstacles> navigator_obstacles_;
   std::vector<Stage> stages_;
   std::deque<TimedPose> pending_odometry_;   ///< map frame, stamped after the last truth pose
   std::deque<TimedPose> pending_clearance_;  ///< truth poses waiting for people's positions
