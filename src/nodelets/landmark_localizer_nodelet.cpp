@@ -37,6 +37,7 @@
 #include <nav_msgs/Odometry.h>
 #include <nodelet/nodelet.h>
 #include <rfid_stereo_nav/RfidInventory.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
@@ -46,6 +47,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <utility>
 
 namespace rfid_stereo_nav
 {
@@ -75,9 +77,14 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     tf_buffer_ = std::make_unique<tf2_ros::Buffer>(ros::Duration(10.0));
     tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_, nh);
     // Before anything whose callback may call updateSubscription(): they run on the
-    // manager's threads while onInit() still runs.
+    // manager's threads while onInit() still runs. The images have a queue and a thread of
+    // their own: waiting for TF at an image's stamp and detecting markers take up to a frame's
+    // time, and the odometry and the map -> odom broadcast must not wait behind them (the
+    // other nodes look up map -> odom at their images' stamps too).
+    ros::NodeHandle stereo_nh(nh);
+    stereo_nh.setCallbackQueue(&stereo_queue_);
     stereo_ = std::make_unique<StereoSubscription>(
-        nh, static_cast<std::uint32_t>(config_.sync_queue_size),
+        stereo_nh, static_cast<std::uint32_t>(config_.sync_queue_size),
         [this](const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
                const Info::ConstPtr& rc) { onStereo(li, lc, ri, rc); });
     pose_pub_ = nh.advertise<PoseCov>("localization/pose", 10);
@@ -96,8 +103,19 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     });
     diagnostics_.setHardwareID("landmark_localization");
     diagnostics_.add("landmark localization", this, &LandmarkLocalizerNodelet::diagnose);
+    stereo_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &stereo_queue_);
+    stereo_spinner_->start();
   }
 
+ public:
+  ~LandmarkLocalizerNodelet() override
+  {
+    // No image callback may run into members being destroyed.
+    if (stereo_spinner_) stereo_spinner_->stop();
+    stereo_.reset();
+  }
+
+ private:
   void onInventory(const RfidInventory::ConstPtr& msg)
   {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
@@ -159,10 +177,11 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     stereo_->setWanted(wanted);
   }
 
+  // On the image thread: only the estimate (localizer_, the counters, the publishers' data)
+  // is taken under the mutex, the rest (rectification, TF, detection) is this thread's own.
   void onStereo(const Image::ConstPtr& li, const Info::ConstPtr& lc, const Image::ConstPtr& ri,
                 const Info::ConstPtr& rc)
   {
-    std::lock_guard<std::recursive_mutex> lock(mutex_);
     const ros::Time stamp = li->header.stamp;
     if (aboveRateCap(stamp, last_processed_, config_.max_rate_hz)) return;
     StereoCalibration calib;
@@ -176,13 +195,31 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
     if (why.empty())
       why = lookupPlanarPose(*tf_buffer_, config_.odom_frame, config_.base_frame, stamp,
                              config_.tf_timeout_s, odom_at_image);
-    if (!why.empty()) return skip(why);
+    if (!why.empty()) {
+      std::lock_guard<std::recursive_mutex> lock(mutex_);
+      return skip(why);
+    }
     last_processed_ = stamp;
     const core::PinholeIntrinsics k{calib.camera.fx, calib.camera.fy, calib.camera.cx,
                                     calib.camera.cy, calib.baseline_m};
+    std::vector<int> expected;
+    {
+      std::lock_guard<std::recursive_mutex> lock(mutex_);
+      expected = localizer_->expectedMarkers(stamp.toSec());
+    }
+    core::MarkerDetections found;
+    try {
+      if (!expected.empty())
+        found = core::detectMarkers(left, &right, k, localizer_->markerParams(), &expected);
+    } catch (const std::exception& e) {
+      std::lock_guard<std::recursive_mutex> lock(mutex_);
+      return skip(std::string("landmark localization failed: ") + e.what());
+    }
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
     core::LandmarkFix fix;
     try {
-      fix = localizer_->onStereo(left, &right, k, mount, odom_at_image, stamp.toSec());
+      fix =
+          localizer_->onMarkers(std::move(found), expected, k, mount, odom_at_image, stamp.toSec());
     } catch (const std::exception& e) {
       return skip(std::string("landmark localization failed: ") + e.what());
     }
@@ -266,7 +303,9 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   ros::Publisher pose_pub_, fix_pub_, closed_form_pub_;
   ros::Subscriber inventory_sub_, odom_sub_, initial_sub_;
+  ros::CallbackQueue stereo_queue_;
   std::unique_ptr<StereoSubscription> stereo_;
+  std::unique_ptr<ros::AsyncSpinner> stereo_spinner_;
   StereoRectifier rectifier_;
   ros::Timer timer_, tf_timer_;
   diagnostic_updater::Updater diagnostics_;

@@ -105,16 +105,26 @@ LandmarkFix LandmarkLocalizer::onStereo(const cv::Mat& left, const cv::Mat* righ
                                         const CameraMount2D& mount,
                                         const mrpt::math::TPose2D& odom_at_image, double stamp_s)
 {
+  const std::vector<int> expected = expectedMarkers(stamp_s);
+  MarkerDetections found;
+  if (!expected.empty()) found = detectMarkers(left, right, intrinsics, params_.markers, &expected);
+  return onMarkers(std::move(found), expected, intrinsics, mount, odom_at_image, stamp_s);
+}
+
+LandmarkFix LandmarkLocalizer::onMarkers(MarkerDetections found, const std::vector<int>& expected,
+                                         const PinholeIntrinsics& intrinsics,
+                                         const CameraMount2D& mount,
+                                         const mrpt::math::TPose2D& odom_at_image, double stamp_s)
+{
   LandmarkFix fix;
   fix.stamp_s = stamp_s;
-  const std::vector<int> expected = expectedMarkers(stamp_s);
   if (expected.empty()) {
     fix.unused = FixUnused::kNoLandmarkRead;
     fix.why_unused = "no landmark with a marker read in the last " +
                      std::to_string(params_.landmark_timeout_s) + " s";
     return fix;
   }
-  fix.found = detectMarkers(left, right, intrinsics, params_.markers, &expected);
+  fix.found = std::move(found);
   std::vector<KnownLandmark> known;
   for (const auto& [id, r] : landmarks_) known.push_back(KnownLandmark{id, r.description});
   fix.measured = landmarkObservations(fix.found, known, params_.noise, intrinsics);

@@ -120,6 +120,18 @@ class LandmarkLocalizer
                        const PinholeIntrinsics& intrinsics, const CameraMount2D& mount,
                        const mrpt::math::TPose2D& odom_at_image, double stamp_s);
 
+  /**
+   * onStereo in two steps, so that a caller can run the costly detection without holding the
+   * estimate (the nodelet keeps fusing odometry and broadcasting map -> odom meanwhile):
+   * detectMarkers() on the pair with @p expected = expectedMarkers(stamp_s), then this with
+   * what it found. @p expected empty: no fix (kNoLandmarkRead), nothing looked at.
+   */
+  LandmarkFix onMarkers(MarkerDetections found, const std::vector<int>& expected,
+                        const PinholeIntrinsics& intrinsics, const CameraMount2D& mount,
+                        const mrpt::math::TPose2D& odom_at_image, double stamp_s);
+  /// The marker detection parameters (detectMarkers()).
+  const LandmarkDetectorParams& markerParams() const { return params_.markers; }
+
   /// base_link in the map at the latest odometry stamp, and its covariance.
   const mrpt::math::TPose2D& pose() const { return ekf_.pose(); }
   const Eigen::Matrix3d& covariance() const { return ekf_.covariance(); }
