@@ -18,8 +18,11 @@
            env-loader="$(arg env_loader)"/>
 
   <group>
+    <!-- More worker threads than nodelets: see sim.launch. -->
     <node machine="robot" pkg="nodelet" type="nodelet" name="robot_manager" args="manager"
-          required="true"/>
+          required="true">
+      <param name="num_worker_threads" value="12"/>
+    </node>
     <include file="$(find rfid_stereo_nav)/launch/include/drivers.launch">
       <arg name="manager" value="robot_manager"/>
     </include>
@@ -31,5 +34,7 @@
 
   <!-- The vision computer's manager, empty here: the nodelets that read the camera
        (perception, landmark_localizer, near_field) are loaded into it. -->
-  <node machine="vision" pkg="nodelet" type="nodelet" name="vision_manager" args="manager"/>
+  <node machine="vision" pkg="nodelet" type="nodelet" name="vision_manager" args="manager">
+    <param name="num_worker_threads" value="12"/>
+  </node>
 </launch>

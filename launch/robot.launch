@@ -14,8 +14,14 @@
   <arg name="map" default=""
        doc="the topological map maps/NAME.topo.yaml whose corridors are the tag posteriors' free space; empty: a uniform prior"/>
 
+  <!-- The nodelets' callbacks share the manager's worker threads: with as many threads as
+       cores, a frame's perception or a Bayes update holds back the map -> odom broadcast and
+       the odometry behind it, and the other nodes' lookups at their images' stamps fail.
+       More threads than nodelets let the short callbacks run between the long ones. -->
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
-        required="true"/>
+        required="true">
+    <param name="num_worker_threads" value="12"/>
+  </node>
   <include file="$(find rfid_stereo_nav)/launch/include/drivers.launch">
     <arg name="manager" value="$(arg manager)"/>
     <arg name="left_port" value="$(arg left_port)"/>

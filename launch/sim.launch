@@ -29,8 +29,14 @@
   <arg name="scenario_file" value="$(find rfid_stereo_nav)/launch/scenarios/$(arg scenario).yaml"/>
 
   <param name="/use_sim_time" value="true"/>
+  <!-- The nodelets' callbacks share the manager's worker threads: with as many threads as
+       cores, a frame's perception or a Bayes update holds back the map -> odom broadcast and
+       the odometry behind it, and the other nodes' lookups at their images' stamps fail.
+       More threads than nodelets let the short callbacks run between the long ones. -->
   <node pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"
-        required="true"/>
+        required="true">
+    <param name="num_worker_threads" value="12"/>
+  </node>
   <node pkg="nodelet" type="nodelet" name="simulator"
         args="load rfid_stereo_nav/simulator $(arg manager)" required="true">
     <param name="config_file" value="$(find rfid_stereo_nav)/launch/config/simulator.yaml"/>
