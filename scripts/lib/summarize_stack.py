@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """The figures of `scripts/eval stack`: one run of sim.launch per seed, each in DIR/seedN/
-(metrics.json of the evaluator, go_to_node.log of the action client, rtf_rejected of a run
-that fell behind and was run again).
+(DIR/seedN_runK/ when a seed runs several times): metrics.json of the evaluator,
+go_to_node.log of the action client, rtf_rejected of a run that fell behind every time.
 
-Usage: summarize_stack.py DIR WORLD GOAL RATE SEED...
+Usage: summarize_stack.py DIR WORLD GOAL RATE RUN...   (RUN: N, or N.K for run K of seed N)
 Prints one line per seed, then, as its last line, one JSON object of figures.
        summarize_stack.py --kept-up METRICS_JSON RATE BASE_DRIVER_YAML
 Exits 0 when the run kept up with real time x RATE, else prints why and exits 1.
@@ -61,14 +61,16 @@ def main():
             print(why)
         sys.exit(1 if why else 0)
     out_dir, world, goal, rate = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
-    seeds = [int(s) for s in sys.argv[5:]]
+    labels = sys.argv[5:]
     runs, rejected = [], []
-    for seed in seeds:
-        d = os.path.join(out_dir, "seed%d" % seed)
+    for label in labels:
+        seed = int(label.split(".")[0])
+        name = "seed%d" % seed if "." not in label else "seed%d_run%s" % (seed, label.split(".")[1])
+        d = os.path.join(out_dir, name)
         if os.path.exists(os.path.join(d, "rtf_rejected")):
-            rejected.append(seed)
-            print("seed %3d: rejected, the run fell behind real time x %.2f: %s"
-                  % (seed, rate, open(os.path.join(d, "rtf_rejected")).read().strip()))
+            rejected.append(label)
+            print("seed %5s: rejected, the run fell behind real time x %.2f: %s"
+                  % (label, rate, open(os.path.join(d, "rtf_rejected")).read().strip()))
             continue
         try:
             m = json.load(open(os.path.join(d, "metrics.json")))
@@ -77,7 +79,7 @@ def main():
                          "time_s": None, "collisions": 0, "struck_by_people": 0,
                          "min_gap_m": None, "loc_mean_error_m": None, "real_time_factor": None,
                          "contacts": []})
-            print("seed %3d: FAILED  the run left no metrics (%s); see %s.log" % (seed, e, d))
+            print("seed %5s: FAILED  the run left no metrics (%s); see %s.log" % (label, e, d))
             continue
         action = result_of(os.path.join(d, "go_to_node.log"))
         clr, goal_m = m["clearance"], m["goal"]
@@ -92,9 +94,9 @@ def main():
                "real_time_factor": m["run"]["real_time_factor"],
                "contacts": clr.get("contacts", [])}
         runs.append(run)
-        print("seed %3d: %-7s %s; collisions %d, struck %d, least gap %s m (%s), loc error %s m, "
+        print("seed %5s: %-7s %s; collisions %d, struck %d, least gap %s m (%s), loc error %s m, "
               "time %s s, real-time factor %.2f"
-              % (seed, "arrived" if arrived else "FAILED", action, run["collisions"],
+              % (label, "arrived" if arrived else "FAILED", action, run["collisions"],
                  run["struck_by_people"], run["min_gap_m"], run["min_gap_to"],
                  run["loc_mean_error_m"], run["time_s"], run["real_time_factor"] or 0.0))
         for c in run["contacts"]:
@@ -108,8 +110,8 @@ def main():
     gaps = [r["min_gap_m"] for r in runs if r["min_gap_m"] is not None]
     n = len(runs)
     print(json.dumps({
-        "suite": "stack", "world": world, "goal": goal, "rate": rate, "seeds": len(seeds),
-        "runs": n, "rejected_seeds": rejected,
+        "suite": "stack", "world": world, "goal": goal, "rate": rate,
+        "seeds": len(set(l.split(".")[0] for l in labels)), "runs": n, "rejected_runs": rejected,
         "success_rate": round(sum(r["arrived"] for r in runs) / n, 4) if n else None,
         "collisions": sum(r["collisions"] for r in runs),
         "struck_by_people": sum(r["struck_by_people"] for r in runs),

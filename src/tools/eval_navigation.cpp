@@ -4,7 +4,7 @@
 //
 //   eval_navigation --root DIR [--seeds 20] [--first-seed 1] [--goal F] [--out-dir DIR]
 //                   [--no-landmarks] [--no-near-field] [--planning-iterations 2000]
-//                   [--blind-walkers]
+//                   [--blind-walkers] [--frame-latency-s S] [--command-latency-s S]
 // The walkers give way to the robot as simulator.yaml's walkers say
 // (core/sim/giving_way_walkers.h); --blind-walkers makes them walk their path whatever stands
 // on it, into a robot that waits (the stress test).
@@ -12,12 +12,15 @@
 // --planning-iterations bounds each OMPL search by work rather than by navigator.yaml's
 // wall-clock budget, so that a run repeats exactly on a busy machine; 0: the wall clock, as on
 // the robot. The default is kEvaluationPlanningIterations (core/eval/navigation_trial.h, which
-// says how it was chosen). --out-dir (created if missing)
+// says how it was chosen). --frame-latency-s and --command-latency-s delay what a camera frame
+// yields and each command (NavigationTrialParams); the defaults are the shipped stack's
+// (kStackFrameLatencyS, kStackCommandLatencyS). --out-dir (created if missing)
 // writes per seed track_<seed>.csv (time, truth, estimate, odometry), fixes_<seed>.csv and
 // plans_<seed>.csv (every local route planned) for scripts/lib/plot_navigation.py, and
 // contacts_<seed>.csv (each collision or strike as it began, with what the robot believed) and
 // decisions_<seed>.csv (every planning tick: the truth, the decision, the circles avoided).
 
+#include "cli_number.h"
 #include "rfid_stereo_nav/core/common/angles.h"
 #include "rfid_stereo_nav/core/common/json.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
@@ -182,6 +185,10 @@ Options parseArgs(int argc, char** argv)
       params.use_near_field = false;
     } else if (a == "--blind-walkers") {
       params.blind_walkers = true;
+    } else if (a == "--frame-latency-s" || a == "--command-latency-s") {
+      const double v = rfid_stereo_nav::tools::cliNumber(a, value(), usage);
+      if (v < 0.0) usage(a + " must be >= 0");
+      (a == "--frame-latency-s" ? params.frame_latency_s : params.command_latency_s) = v;
     } else if (a == "--planning-iterations") {
       const long n = std::atol(value().c_str());
       if (n < 0) usage("--planning-iterations must be >= 0");
@@ -210,6 +217,7 @@ struct Totals
   int successes = 0, collisions = 0, struck = 0, detours = 0, replans = 0, stops = 0, yields = 0;
   int tracks_dropped = 0, person_looks = 0, walker_stops = 0, walker_turnbacks = 0, back_offs = 0;
   bool walkers_gave_way = false;  ///< as the last seed's trial ran them
+  double robot_radius_m = 0.0;    ///< as the last seed's trial had it
   double min_clearance_m = 1e9, min_wall_m = 1e9, near_field_stop_s = 0.0, guard_cut_s = 0.0;
   std::vector<double> times_s, clearances_m;
   Errors ls, cf, ekf;  ///< least-squares fixes, closed-form fixes, the tracked estimate
@@ -229,6 +237,7 @@ Errors add(const NavigationTrialResult& r, Totals& t)
   t.tracks_dropped += r.tracks_dropped_unseen;
   t.person_looks += r.person_looks;
   t.walkers_gave_way = r.walkers_gave_way;
+  t.robot_radius_m = r.robot_radius_m;
   t.walker_stops += r.walker_stops;
   t.walker_turnbacks += r.walker_turnbacks;
   t.near_field_stop_s += r.near_field_stop_s;
@@ -310,6 +319,16 @@ void report(const Totals& t, const Options& o)
   j.add("min_clearance_m", t.min_clearance_m);
   j.add("median_min_clearance_m", median(t.clearances_m));
   j.add("min_wall_clearance_m", t.min_wall_m);
+  // The same as the stack's figures (scripts/eval stack): the gap between the robot's disc and
+  // a surface.
+  std::vector<double> gaps_m;
+  for (const double c : t.clearances_m) gaps_m.push_back(c - t.robot_radius_m);
+  j.add("min_gap_m", t.min_clearance_m - t.robot_radius_m);
+  j.add("median_min_gap_m", median(gaps_m));
+  j.add("runs_below_0_05_m", static_cast<int>(std::count_if(gaps_m.begin(), gaps_m.end(),
+                                                            [](double g) { return g < 0.05; })));
+  j.add("frame_latency_s", o.params.frame_latency_s);
+  j.add("command_latency_s", o.params.command_latency_s);
   j.add("loc_mean_error_m", mean(t.ls.position_m));
   j.add("loc_mean_heading_deg", mean(t.ls.heading_deg));
   j.add("loc_median_error_m", median(t.ls.position_m));

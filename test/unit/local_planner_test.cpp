@@ -197,6 +197,36 @@ TEST(LocalPlanner, AWorkBudgetBoundsTheSearchWhateverTheClockAllows)
   }
 }
 
+TEST(LocalPlanner, ARobotTurnedAwayTurnsOnTheSpotRatherThanLoopingRound)
+{
+  // The robot stands on the route turned away from the way on (as after looking at something
+  // beside it, or backing away), a chair on the route ahead. A detour from that heading drives
+  // a loop round as often as not; the base can turn on the spot instead, and then its path
+  // drives no loop: at most a tenth of the plans turn more than a turn and a quarter in all
+  // (without the turn on the spot, 60 of these 120 did).
+  LocalPlannerParams params = testParams();
+  params.planning_iterations = kEvaluationPlanningIterations;
+  const std::vector<CircularObstacle> obstacles{chair(3.0, -0.1, 0.15)};
+  int plans = 0, loops = 0;
+  for (const double heading : {-2.2, -1.6, -1.0, 1.0, 1.6, 2.2}) {
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+      params.seed = seed;
+      const LocalPlanResult r =
+          planAroundObstacles(TPose2D(1.0, 0.0, heading), kRoute, kCorridor, obstacles, params);
+      ASSERT_EQ(r.status, LocalPlanResult::kPlanned) << heading << " " << seed << ": " << r.detail;
+      ++plans;
+      double turn = 0.0;
+      for (std::size_t i = 2; i < r.path.size(); ++i)
+        turn += std::abs(wrap(r.path[i].phi - r.path[i - 1].phi));
+      loops += turn > 1.25 * M_PI;
+      EXPECT_GE(sampledClearance(r.path, obstacles, params.nominal_speed_mps),
+                params.robot_radius_m + params.clearance_margin_m - 1e-6)
+          << heading << " " << seed;
+    }
+  }
+  EXPECT_LE(loops, plans / 10) << loops << " of " << plans << " plans loop round";
+}
+
 TEST(LocalPlanner, ASeedsPlanRepeatsWhateverPlansRanBefore)
 {
   // Under a work budget a plan is a function of its input and seed alone: the evaluation's

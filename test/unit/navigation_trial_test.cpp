@@ -2,6 +2,7 @@
 // (shorter than the evaluation's A to F): the robot arrives, goes round the table without
 // touching it and keeps its clearance, on three seeds. The figures over 20 seeds of the whole
 // corridor are scripts/eval navigation's.
+#include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/eval/navigation_trial.h"
 #include "rfid_stereo_nav/core/planning/navigator_config.h"
 
@@ -80,4 +81,14 @@ TEST(NavigationTrial, AnUnknownGoalFailsWithTheReason)
   const NavigationTrialResult r = runNavigationTrial(corridorTrial("Z"), 1);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.outcome.find("'Z'"), std::string::npos) << r.outcome;
+}
+
+TEST(NavigationTrial, NegativeLatenciesAreRefused)
+{
+  NavigationTrialParams p = corridorTrial("B");
+  p.frame_latency_s = -0.01;
+  EXPECT_THROW(runNavigationTrial(p, 1), ConfigError);
+  p.frame_latency_s = kStackFrameLatencyS;
+  p.command_latency_s = -0.01;
+  EXPECT_THROW(runNavigationTrial(p, 1), ConfigError);
 }

@@ -27,6 +27,7 @@
 #include <algorithm>
 
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <map>
 #include <memory>
@@ -83,6 +84,8 @@ class Trial
   {
     if (!(p.reader_rate_hz > 0 && p.camera_rate_hz > 0 && p.max_time_s > 0))
       throw ConfigError("navigation trial: rates and times must be > 0");
+    if (!(p.frame_latency_s >= 0 && p.command_latency_s >= 0))
+      throw ConfigError("navigation trial: latencies must be >= 0");
     nav_config_.planner.seed = static_cast<unsigned>(seed);
     nav_config_.planner.planning_iterations = p.planning_iterations;
     if (p.planning_time_s > 0.0) {
@@ -129,6 +132,7 @@ class Trial
         cameraFrame(t);
         next_camera += 1.0 / p_.camera_rate_hz;
       }
+      deliverFrames(t);
       if (t >= next_plan) {
         next_plan += 1.0 / nav_config_.planning_rate_hz;
         if (!plan(t)) {
@@ -145,7 +149,9 @@ class Trial
         break;
       }
       current = drive_.rampTowards(current, drive_.clampVelocity(c.twist), dt);
-      step(current, t, dt);
+      commands_.push_back({t + p_.command_latency_s, current});
+      while (commands_.size() > 1 && commands_[1].due_s <= t + 1e-9) commands_.pop_front();
+      step(commands_.front().due_s <= t + 1e-9 ? commands_.front().twist : BodyTwist{}, t, dt);
       if (walkers_) walkers_->step(world_, dt, base_.state().pose, sim_.robot.robot_radius_m);
       in_collision = measure(t + dt, in_collision);
       if (t >= next_track) {
@@ -155,6 +161,7 @@ class Trial
       }
     }
     result_.time_s = t;
+    result_.robot_radius_m = sim_.robot.robot_radius_m;
     result_.tracks_dropped_unseen = supervisor_->tracksDroppedUnseen();
     result_.person_looks = supervisor_->personLooks();
     result_.near_field_back_offs = safety_.backOffs();
@@ -238,8 +245,24 @@ class Trial
     }
   }
 
+  /// What one frame yields, waiting for frame_latency_s before it is delivered.
+  struct PendingFrame
+  {
+    double stamp_s = 0.0;
+    mrpt::math::TPose2D truth;
+    std::optional<double> near_field_ahead_m;
+    bool landmarks = false;
+    std::vector<int> expected_markers;
+    MarkerDetections markers;
+    mrpt::math::TPose2D odom_at_image;
+    std::vector<TrackedTag> tags;
+    PerceptionResult perception;
+    std::vector<PathPoint> searched;
+  };
+
   /// A rendered frame at the true camera pose: the landmark markers the reader said are near,
-  /// and the perception of the tracked obstacles and people.
+  /// and the perception of the tracked obstacles and people. What it yields is delivered by
+  /// deliverFrames() once frame_latency_s has passed.
   void cameraFrame(double t)
   {
     const bool landmarks = p_.use_landmarks && !localizer_.expectedMarkers(t).empty();
@@ -253,56 +276,79 @@ class Trial
       known.push_back(std::move(k));
     }
     const mrpt::math::TPose2D me = localizer_.pose();
-    const std::vector<TrackedTag> tags =
-        tagsToLookFor(known, BaseInMap{me.x, me.y, me.phi}, perception_.person_search);
-    if (!landmarks && tags.empty() && !p_.use_near_field) return;
-    const mrpt::math::TPose2D truth = base_.state().pose;
+    PendingFrame f;
+    f.stamp_s = t;
+    f.tags = tagsToLookFor(known, BaseInMap{me.x, me.y, me.phi}, perception_.person_search);
+    if (!landmarks && f.tags.empty() && !p_.use_near_field) return;
+    f.truth = base_.state().pose;
     const Scene scene = buildScene(world_, t);
     StereoFrame frame;
-    renderer_.render(scene, leftOpticalInMap(truth.x, truth.y, truth.phi), frame);
+    renderer_.render(scene, leftOpticalInMap(f.truth.x, f.truth.y, f.truth.phi), frame);
     const StereoCameraModel& cam = sim_.camera.model;
     if (p_.use_near_field) {
       const auto wall = mapWalls(strips_, localizer_.pose(), near_config_.wall_margin_m);
-      safety_.onNearField(near_field_
-                              .measure(frame.left, frame.right,
-                                       PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()},
-                                       cam.baseline_m, leftOpticalInMap(0.0, 0.0, 0.0), wall)
-                              .ahead_m,
-                          t);
+      f.near_field_ahead_m = near_field_
+                                 .measure(frame.left, frame.right,
+                                          PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()},
+                                          cam.baseline_m, leftOpticalInMap(0.0, 0.0, 0.0), wall)
+                                 .ahead_m;
     }
-    if (landmarks) localize(t, frame, truth);
-    if (!tags.empty()) {
+    if (landmarks) {
+      f.landmarks = true;
+      f.expected_markers = localizer_.expectedMarkers(t);
+      f.markers = detectMarkers(frame.left, &frame.right, intrinsics(), localizer_.markerParams(),
+                                &f.expected_markers);
+      f.odom_at_image = toTPose(odometry_.pose());
+    }
+    if (!f.tags.empty()) {
       // The robot knows its camera only where it believes itself to be.
       const mrpt::math::TPose2D believed = localizer_.pose();
       StereoInput input{frame.left, frame.right,
                         PinholeCamera{cam.fx(), cam.fy(), cam.cx(), cam.cy()}, cam.baseline_m,
                         leftOpticalInMap(believed.x, believed.y, believed.phi)};
-      const PerceptionResult r = pipeline_.process(input, tags);
-      for (const ObstacleDetection& d : r.obstacles) {
-        if (agreesWithPosterior(d, tags))
-          supervisor_->onObstacleSeen(d.tag_id, positionOf(d.fused), d.radius_m, t);
+      f.perception = pipeline_.process(input, f.tags);
+      for (const Eigen::Vector2d& q :
+           peopleSearched(f.tags, BaseInMap{believed.x, believed.y, believed.phi}, cam.fx(),
+                          cam.cx(), frame.left.cols, perception_.person_search))
+        f.searched.push_back(PathPoint{q.x(), q.y()});
+    }
+    frames_.push_back(std::move(f));
+  }
+
+  /// Hands what the frames taken at least frame_latency_s before @p t yielded to the near
+  /// field, the localizer and the avoidance, at the frames' stamps.
+  void deliverFrames(double t)
+  {
+    while (!frames_.empty() && frames_.front().stamp_s + p_.frame_latency_s <= t + 1e-9) {
+      const PendingFrame& f = frames_.front();
+      if (f.near_field_ahead_m) safety_.onNearField(*f.near_field_ahead_m, f.stamp_s);
+      if (f.landmarks) localize(f);
+      for (const ObstacleDetection& d : f.perception.obstacles) {
+        if (agreesWithPosterior(d, f.tags))
+          supervisor_->onObstacleSeen(d.tag_id, positionOf(d.fused), d.radius_m, f.stamp_s);
       }
       // People by stereo alone: the search region's "posterior" is no information to fuse.
-      for (const ObstacleDetection& d : r.people)
-        supervisor_->onPersonSeen(d.tag_id, positionOf(d.stereo), personRadiusM(d.width_m), t);
-      const std::vector<Eigen::Vector2d> region =
-          peopleSearched(tags, BaseInMap{believed.x, believed.y, believed.phi}, cam.fx(), cam.cx(),
-                         frame.left.cols, perception_.person_search);
-      if (!region.empty()) {
-        std::vector<PathPoint> searched;
-        for (const Eigen::Vector2d& q : region) searched.push_back(PathPoint{q.x(), q.y()});
-        supervisor_->onPeopleSearched(searched, t);
-      }
+      for (const ObstacleDetection& d : f.perception.people)
+        supervisor_->onPersonSeen(d.tag_id, positionOf(d.stereo), personRadiusM(d.width_m),
+                                  f.stamp_s);
+      if (!f.searched.empty()) supervisor_->onPeopleSearched(f.searched, f.stamp_s);
+      frames_.pop_front();
     }
   }
 
-  void localize(double t, const StereoFrame& frame, const mrpt::math::TPose2D& truth)
+  PinholeIntrinsics intrinsics() const
   {
     const StereoCameraModel& cam = sim_.camera.model;
-    const PinholeIntrinsics k{cam.fx(), cam.fy(), cam.cx(), cam.cy(), cam.baseline_m};
+    return PinholeIntrinsics{cam.fx(), cam.fy(), cam.cx(), cam.cy(), cam.baseline_m};
+  }
+
+  void localize(const PendingFrame& frame)
+  {
     const CameraMount2D mount{CameraMount{}.x_m, CameraMount{}.half_baseline_m, 0.0};
-    const LandmarkFix f =
-        localizer_.onStereo(frame.left, &frame.right, k, mount, toTPose(odometry_.pose()), t);
+    const double t = frame.stamp_s;
+    const mrpt::math::TPose2D truth = frame.truth;
+    const LandmarkFix f = localizer_.onMarkers(frame.markers, frame.expected_markers, intrinsics(),
+                                               mount, frame.odom_at_image, t);
     if (f.measured.observations.size() < 2 && !f.closed_form) return;
     LocalizationFix fix;
     fix.time_s = t;
@@ -488,6 +534,13 @@ class Trial
   std::map<std::string, std::vector<std::uint8_t>> memories_;
   std::map<std::string, TagDescription> descriptions_;
   std::vector<TagEstimate> estimates_;
+  std::deque<PendingFrame> frames_;
+  struct PendingCommand
+  {
+    double due_s;
+    BodyTwist twist;
+  };
+  std::deque<PendingCommand> commands_;
   // The last planning tick's decision, for the contact records.
   AvoidanceDecision::Action last_action_ = AvoidanceDecision::kKeep;
   bool last_yielding_ = false;

@@ -1,5 +1,6 @@
 #include "rfid_stereo_nav/core/planning/local_planner.h"
 
+#include "rfid_stereo_nav/core/common/angles.h"
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/planning/dubins_segment.h"
 
@@ -77,6 +78,19 @@ std::vector<PathPoint> toPathPoints(const std::vector<mrpt::math::TPose2D>& pose
 
 namespace
 {
+
+/// A first detour segment that turns more than this in all [rad] loops round: the base could
+/// have turned on the spot instead.
+constexpr double kLoopTurnRad = 0.75 * M_PI;
+
+/// The heading change summed along @p poses [rad].
+double totalTurnRad(const std::vector<mrpt::math::TPose2D>& poses)
+{
+  double turn = 0.0;
+  for (std::size_t i = 1; i < poses.size(); ++i)
+    turn += std::abs(wrapAngle(poses[i].phi - poses[i - 1].phi));
+  return turn;
+}
 
 /// A polyline with the arc length at each vertex.
 class Polyline
@@ -293,8 +307,8 @@ struct Rejoin
  */
 Rejoin rejoinPast(const Polyline& line, const PathCheck& check, double here_time_s,
                   const std::vector<CorridorStrip>& strips,
-                  const std::vector<CircularObstacle>& obstacles,
-                  const LocalPlannerParams& params, double required)
+                  const std::vector<CircularObstacle>& obstacles, const LocalPlannerParams& params,
+                  double required)
 {
   const std::vector<PathPoint>& ahead = line.points();
   double past_s = check.first_violation_arc_m;
@@ -371,9 +385,25 @@ LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
       return finish(LocalPlanResult::kNoRoute,
                     "planning_time_s used up before passing " + rejoin.what);
     }
-    const DubinsSegment segment =
-        planDubinsSegment(here, rejoin_pose, here_time_s, budget_s,
-                          searchBox(line, rejoin.arc_m, strips), strips, obstacles, params);
+    const PlanningBox box = searchBox(line, rejoin.arc_m, strips);
+    DubinsSegment segment =
+        planDubinsSegment(here, rejoin_pose, here_time_s, budget_s, box, strips, obstacles, params);
+    if (round == 0 && (!segment.found || totalTurnRad(segment.poses) > kLoopTurnRad)) {
+      // The base turns on the spot (a disc sweeps nothing new doing so): from a heading the
+      // detour would loop round from (the robot turned to look at something, or backed away),
+      // it first turns to the way it rejoins the route. The path's first point stays the
+      // robot's; the tracker turns in place when the path leaves it far off the heading.
+      const mrpt::math::TPose2D turned{here.x, here.y, rejoin_pose.phi};
+      const double left_s = params.planning_time_s - elapsed_s();
+      if (left_s > 0.0) {
+        DubinsSegment straight = planDubinsSegment(turned, rejoin_pose, here_time_s, left_s, box,
+                                                   strips, obstacles, params);
+        // Turning on the spot sweeps nothing: only the driven turns are compared.
+        if (straight.found &&
+            (!segment.found || totalTurnRad(straight.poses) < totalTurnRad(segment.poses)))
+          segment = std::move(straight);
+      }
+    }
     if (!segment.found) {
       return finish(LocalPlanResult::kNoRoute,
                     "no route around " + rejoin.what + ": " + segment.detail);
@@ -390,9 +420,9 @@ LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
   // Never hand out a path that collides: every returned pose and the chords between them.
   const PathCheck verified = checkPath(toPathPoints(path), strips, obstacles, sweep);
   if (!verified.passes) {
-    return finish(LocalPlanResult::kNoRoute,
-                  "the planned path failed verification at arc length " +
-                      std::to_string(verified.first_violation_arc_m) + " m");
+    return finish(LocalPlanResult::kNoRoute, "the planned path failed verification at arc length " +
+                                                 std::to_string(verified.first_violation_arc_m) +
+                                                 " m");
   }
   result.status = planned ? LocalPlanResult::kPlanned : LocalPlanResult::kDirect;
   result.path = std::move(path);

@@ -36,6 +36,12 @@ constexpr double kWorkBudgetClockS = 1.0;
 /// search (docs/navigation.md, repeatable trials).
 constexpr unsigned kEvaluationPlanningIterations = 2000;
 
+/// What a camera frame yields reaches the navigator this long after the frame in the shipped
+/// stack, and a command the motors (medians measured in `scripts/eval stack` runs,
+/// docs/evaluation.md): the trial's defaults [s].
+constexpr double kStackFrameLatencyS = 0.08;
+constexpr double kStackCommandLatencyS = 0.02;
+
 struct NavigationTrialParams
 {
   std::string world_file;              ///< maps/*.world.yaml
@@ -57,6 +63,14 @@ struct NavigationTrialParams
   /// (LocalPlannerParams::planning_iterations), and the wall clock only at planning_time_s,
   /// so that a run repeats exactly however busy the machine is. 0: the robot's wall clock.
   unsigned planning_iterations = 0;
+  /// What a camera frame yields (its landmark fix, the obstacles and people found, the near
+  /// field) reaches the localizer and the navigator this long after the frame was taken, as in
+  /// the shipped stack, where the image's transport and the perception's processing delay them
+  /// (docs/evaluation.md measures it) [s]; they keep the frame's stamp. 0: at once.
+  double frame_latency_s = kStackFrameLatencyS;
+  /// A command reaches the motors this long after the navigator computed it (the base driver's
+  /// control period and the serial exchange) [s]. 0: at once.
+  double command_latency_s = kStackCommandLatencyS;
   /// Use the landmark fixes (false: odometry only, for comparison).
   bool use_landmarks = true;
   /// Limit the forward speed by the near field of every frame (core/perception/near_field.h;
@@ -130,6 +144,8 @@ struct NavigationTrialResult
   /// Episodes in which a walking person reached the robot while it stood or moved away from
   /// them: contacts the robot did not drive into (not counted in `collisions`).
   int struck_by_people = 0;
+  /// The robot's disc, as simulator.yaml has it [m].
+  double robot_radius_m = 0.0;
   /// Smallest distance from the robot's true centre to an obstacle's or person's surface [m].
   double min_clearance_m = 1e9;
   std::string min_clearance_to;
