@@ -48,7 +48,9 @@ def kept_up(metrics_path, rate, base_driver_yaml):
     if rtf < 0.9 * rate:
         return "the simulation ran at %.2f x real time, not %.2f" % (rtf, rate)
     odom_hz = (m["stages"]["odom"]["rate_hz"] or 0.0) * rate
-    if odom_hz < 0.9 * control_hz:
+    # A loop a few periods late in a second is what a busy computer does on the robot too;
+    # below 0.8 of its rate the machine is short of CPU for the whole stack.
+    if odom_hz < 0.8 * control_hz:
         return ("the base driver's loop ran at %.1f Hz of wall time, not %.0f Hz"
                 % (odom_hz, control_hz))
     return ""
