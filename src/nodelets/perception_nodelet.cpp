@@ -41,6 +41,8 @@
 #include <tf2_ros/transform_listener.h>
 #include <pluginlib/class_list_macros.hpp>
 
+#include <algorithm>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -184,6 +186,7 @@ class PerceptionNodelet : public nodelet::Nodelet
     last_processed_ = stamp;
     ++processed_;
     report(result);
+    dropDisagreeing(result, tags);
     publish(result, in.left_bgr, li->header);
     if (!base) return;
     const std::vector<Eigen::Vector2d> searched =
@@ -216,6 +219,20 @@ class PerceptionNodelet : public nodelet::Nodelet
       }
     }
     people_skipped_ += static_cast<std::uint64_t>(result.people_skipped);
+  }
+
+  /// Only an obstacle found where its tag's posterior allows (core::agreesWithPosterior, both
+  /// covariances) is published: a blob of the tag's colour elsewhere in its region (a red brick
+  /// wall for a red chair) is something else, and the tag localizer and the navigator would
+  /// both take it for the tag's object. The ROS-free trial feeds its avoidance the same way.
+  void dropDisagreeing(core::PerceptionResult& result, const std::vector<core::TrackedTag>& tags)
+  {
+    const auto kept = std::stable_partition(
+        result.obstacles.begin(), result.obstacles.end(),
+        [&tags](const core::ObstacleDetection& d) { return core::agreesWithPosterior(d, tags); });
+    outcomes_["outside the posterior (Mahalanobis)"] +=
+        static_cast<std::uint64_t>(std::distance(kept, result.obstacles.end()));
+    result.obstacles.erase(kept, result.obstacles.end());
   }
 
   void publish(const core::PerceptionResult& result, const cv::Mat& left, const std_msgs::Header& h)
