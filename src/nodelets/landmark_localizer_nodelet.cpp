@@ -145,11 +145,8 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
       return;
     }
     odom_stamp_ = msg->header.stamp;
-    PoseCov out;
-    out.header.stamp = msg->header.stamp;
-    out.header.frame_id = config_.map_frame;
-    out.pose = toPoseWithCovariance(localizer_->pose(), localizer_->covariance());
-    pose_pub_.publish(out);
+    pose_pub_.publish(toPoseWithCovarianceStamped(localizer_->pose(), localizer_->covariance(),
+                                                  config_.map_frame, msg->header.stamp));
   }
 
   void onInitialPose(const PoseCov::ConstPtr& msg)
@@ -207,49 +204,30 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
       std::lock_guard<std::recursive_mutex> lock(mutex_);
       expected = localizer_->expectedMarkers(stamp.toSec());
     }
-    core::MarkerDetections found;
-    try {
-      if (!expected.empty())
-        found = core::detectMarkers(left, &right, k, localizer_->markerParams(), &expected);
-    } catch (const std::exception& e) {
-      std::lock_guard<std::recursive_mutex> lock(mutex_);
-      return skip(std::string("landmark localization failed: ") + e.what());
-    }
-    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    std::unique_lock<std::recursive_mutex> lock(mutex_, std::defer_lock);
     core::LandmarkFix fix;
     try {
+      core::MarkerDetections found;
+      if (!expected.empty())
+        found = core::detectMarkers(left, &right, k, localizer_->markerParams(), &expected);
+      lock.lock();
       fix =
           localizer_->onMarkers(std::move(found), expected, k, mount, odom_at_image, stamp.toSec());
     } catch (const std::exception& e) {
+      if (!lock.owns_lock()) lock.lock();
       return skip(std::string("landmark localization failed: ") + e.what());
     }
-    ++frames_;
     publishFix(fix, stamp);
   }
 
   void publishFix(const core::LandmarkFix& fix, const ros::Time& stamp)
   {
-    if (fix.least_squares.status == core::PoseStatus::kOk) {
-      PoseCov out;
-      out.header.stamp = stamp;
-      out.header.frame_id = config_.map_frame;
-      out.pose = toPoseWithCovariance(fix.least_squares.pose, fix.least_squares.covariance);
-      fix_pub_.publish(out);
-    }
-    if (fix.closed_form && fix.closed_form->status == core::PoseStatus::kOk) {
-      geometry_msgs::PoseStamped out;
-      out.header.stamp = stamp;
-      out.header.frame_id = config_.map_frame;
-      const mrpt::math::TPose2D& p = fix.closed_form->pose;
-      out.pose = toPoseMsg(p.x, p.y, p.phi);
-      closed_form_pub_.publish(out);
-    }
-    if (fix.used) {
-      ++fixes_used_;
-      last_fix_ = stamp;
-    } else if (!fix.measured.observations.empty()) {
-      ++unused_[core::toString(fix.unused)];
-    }
+    if (fix.least_squares.status == core::PoseStatus::kOk)
+      fix_pub_.publish(toPoseWithCovarianceStamped(
+          fix.least_squares.pose, fix.least_squares.covariance, config_.map_frame, stamp));
+    if (fix.closed_form && fix.closed_form->status == core::PoseStatus::kOk)
+      closed_form_pub_.publish(toPoseStamped(fix.closed_form->pose, config_.map_frame, stamp));
+    if (counts_.onFix(fix)) last_fix_ = stamp;
   }
 
   void broadcastMapToOdom()
@@ -267,7 +245,7 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
 
   void skip(const std::string& why)
   {
-    ++skipped_[why.substr(0, why.find(':'))];
+    counts_.onSkipped(why);
     warn("stereo frame skipped: " + why);
   }
 
@@ -287,12 +265,12 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
                                                                 ? "looking for landmarks"
                                                                 : "idle (no landmark read lately)");
     }
-    status.add("frames processed", frames_);
-    status.add("fixes used", fixes_used_);
+    status.add("frames processed", counts_.frames);
+    status.add("fixes used", counts_.fixes_used);
     status.add("seconds since the last fix", since_fix);
     status.add("odometry out of order", odometry_out_of_order_);
-    for (const auto& [why, n] : unused_) status.add("fix not used: " + why, n);
-    for (const auto& [why, n] : skipped_) status.add("frame skipped: " + why, n);
+    for (const auto& [why, n] : counts_.unused) status.add("fix not used: " + why, n);
+    for (const auto& [why, n] : counts_.skipped) status.add("frame skipped: " + why, n);
   }
 
   core::LandmarkLocalizerConfig config_;
@@ -311,8 +289,8 @@ class LandmarkLocalizerNodelet : public nodelet::Nodelet
   diagnostic_updater::Updater diagnostics_;
   bool odom_frame_checked_ = false;
   ros::Time odom_stamp_, broadcast_stamp_, last_processed_, last_fix_;
-  std::uint64_t frames_ = 0, fixes_used_ = 0, odometry_out_of_order_ = 0;
-  std::map<std::string, std::uint64_t> unused_, skipped_;
+  std::uint64_t odometry_out_of_order_ = 0;
+  core::LandmarkFrameCounts counts_;
   WarningThrottle warnings_{kWarnPeriodS};
 };
 

@@ -216,6 +216,27 @@ geometry_msgs::PoseWithCovariance toPoseWithCovariance(const mrpt::math::TPose2D
   return out;
 }
 
+geometry_msgs::PoseWithCovarianceStamped toPoseWithCovarianceStamped(
+    const mrpt::math::TPose2D& pose, const Eigen::Matrix3d& xy_yaw_cov, const std::string& frame,
+    const ros::Time& stamp)
+{
+  geometry_msgs::PoseWithCovarianceStamped out;
+  out.header.stamp = stamp;
+  out.header.frame_id = frame;
+  out.pose = toPoseWithCovariance(pose, xy_yaw_cov);
+  return out;
+}
+
+geometry_msgs::PoseStamped toPoseStamped(const mrpt::math::TPose2D& pose, const std::string& frame,
+                                         const ros::Time& stamp)
+{
+  geometry_msgs::PoseStamped out;
+  out.header.stamp = stamp;
+  out.header.frame_id = frame;
+  out.pose = toPoseMsg(pose.x, pose.y, pose.phi);
+  return out;
+}
+
 visualization_msgs::Marker makeMarker(const std::string& ns, int id, int type,
                                       const std::string& frame, const ros::Time& stamp, float r,
                                       float g, float b, float a)

@@ -313,3 +313,25 @@ TEST(LandmarkLocalizer, RejectsBadParameters)
   p.closed_form_memory_s = -1.0;
   EXPECT_THROW(LandmarkLocalizer(p, {0, 0, 0}, covariance(0.1, 0.1)), ConfigError);
 }
+
+TEST(LandmarkFrameCounts, CountUsedUnusedAndSkippedFrames)
+{
+  LandmarkFrameCounts counts;
+  LandmarkFix used;
+  used.used = true;
+  LandmarkFix gated;
+  gated.unused = FixUnused::kGated;
+  gated.measured.observations.resize(2);
+  LandmarkFix empty;  // no marker found: no reason to count
+  EXPECT_TRUE(counts.onFix(used));
+  EXPECT_FALSE(counts.onFix(gated));
+  EXPECT_FALSE(counts.onFix(empty));
+  counts.onSkipped("no transform odom -> base_link: extrapolation");
+  counts.onSkipped("no transform map -> odom: timeout");
+  EXPECT_EQ(counts.frames, 3u);
+  EXPECT_EQ(counts.fixes_used, 1u);
+  EXPECT_EQ(counts.unused.size(), 1u);
+  EXPECT_EQ(counts.unused.at(toString(FixUnused::kGated)), 1u);
+  EXPECT_EQ(counts.skipped.at("no transform odom -> base_link"), 1u);
+  EXPECT_EQ(counts.skipped.at("no transform map -> odom"), 1u);
+}

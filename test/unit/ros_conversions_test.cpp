@@ -480,3 +480,19 @@ TEST(AvoidanceFeeds, APersonTagsReadIsLookedForOnTheReadingAntennasSide)
   feeds.onInventory(inventory);
   EXPECT_EQ(feeds.unplacedReads(), 1);
 }
+
+TEST(RosConversions, StampedPlanarPosesCarryFrameStampAndPose)
+{
+  const mrpt::math::TPose2D pose(1.5, -2.0, 0.5);
+  const Eigen::Matrix3d cov = Eigen::Vector3d(0.04, 0.09, 0.01).asDiagonal();
+  const geometry_msgs::PoseWithCovarianceStamped a =
+      toPoseWithCovarianceStamped(pose, cov, "map", ros::Time(3.0));
+  EXPECT_EQ(a.header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(a.header.stamp.toSec(), 3.0);
+  EXPECT_DOUBLE_EQ(a.pose.pose.position.x, 1.5);
+  EXPECT_DOUBLE_EQ(a.pose.covariance[7], 0.09);
+  const geometry_msgs::PoseStamped b = toPoseStamped(pose, "map", ros::Time(4.0));
+  EXPECT_DOUBLE_EQ(b.pose.position.y, -2.0);
+  EXPECT_NEAR(2.0 * std::atan2(b.pose.orientation.z, b.pose.orientation.w), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(b.header.stamp.toSec(), 4.0);
+}

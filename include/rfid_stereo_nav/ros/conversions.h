@@ -4,7 +4,9 @@
 #include "rfid_stereo_nav/core/rfid/tag_tracker.h"
 
 #include <geometry_msgs/Pose.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovariance.h>
+#include <geometry_msgs/PoseWithCovarianceStamped.h>
 #include <geometry_msgs/Transform.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <rfid_stereo_nav/TagEstimate.h>
@@ -65,6 +67,15 @@ geometry_msgs::PoseWithCovariance::_covariance_type planarCovariance(
 /// A planar pose [m, rad] with its 3x3 covariance over (x, y, yaw) as a 3-D one.
 geometry_msgs::PoseWithCovariance toPoseWithCovariance(const mrpt::math::TPose2D& pose,
                                                        const Eigen::Matrix3d& xy_yaw_cov);
+
+/// toPoseWithCovariance stamped @p stamp in @p frame.
+geometry_msgs::PoseWithCovarianceStamped toPoseWithCovarianceStamped(
+    const mrpt::math::TPose2D& pose, const Eigen::Matrix3d& xy_yaw_cov, const std::string& frame,
+    const ros::Time& stamp);
+
+/// A planar pose [m, rad] stamped @p stamp in @p frame.
+geometry_msgs::PoseStamped toPoseStamped(const mrpt::math::TPose2D& pose, const std::string& frame,
+                                         const ros::Time& stamp);
 
 /// A marker to ADD in namespace @p ns with colour (r, g, b, a) in 0-1 and identity pose.
 visualization_msgs::Marker makeMarker(const std::string& ns, int id, int type,

@@ -100,6 +100,17 @@ mrpt::math::TPose2D LandmarkLocalizer::mapToOdom() const
   return core::mapToOdom(ekf_.pose(), odom_.value_or(mrpt::math::TPose2D(0, 0, 0)));
 }
 
+bool LandmarkFrameCounts::onFix(const LandmarkFix& fix)
+{
+  ++frames;
+  if (fix.used) {
+    ++fixes_used;
+  } else if (!fix.measured.observations.empty()) {
+    ++unused[toString(fix.unused)];
+  }
+  return fix.used;
+}
+
 LandmarkFix LandmarkLocalizer::onStereo(const cv::Mat& left, const cv::Mat* right,
                                         const PinholeIntrinsics& intrinsics,
                                         const CameraMount2D& mount,

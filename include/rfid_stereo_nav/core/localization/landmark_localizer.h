@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -79,6 +80,19 @@ struct LandmarkFix
   EkfUpdateResult ekf;  ///< the gate's verdict when it was offered to the EKF
   FixUnused unused = FixUnused::kNone;
   std::string why_unused;  ///< the reason with its figures; empty when used
+};
+
+/// What became of the frames offered to a localizer, for its diagnostics.
+struct LandmarkFrameCounts
+{
+  std::uint64_t frames = 0, fixes_used = 0;
+  /// Fixes with markers that were not used, by FixUnused; frames skipped, by the text of the
+  /// reason before its first ':'.
+  std::map<std::string, std::uint64_t> unused, skipped;
+
+  /// Counts one processed frame's @p fix; returns whether it was used.
+  bool onFix(const LandmarkFix& fix);
+  void onSkipped(const std::string& why) { ++skipped[why.substr(0, why.find(':'))]; }
 };
 
 class LandmarkLocalizer
