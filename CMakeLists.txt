@@ -182,6 +182,7 @@ add_library(rfid_stereo_nav_core_planning
   src/core/planning/command_safety.cpp
   src/core/planning/dubins_curve.cpp
   src/core/planning/dubins_segment.cpp
+  src/core/planning/footprint_box.cpp
   src/core/planning/local_planner.cpp
   src/core/planning/navigator_config.cpp
   src/core/planning/near_field_limit.cpp
@@ -391,11 +392,13 @@ if(CATKIN_ENABLE_TESTING)
     RSN_MIDDLEBURY_DIR="${CMAKE_BINARY_DIR}/data/middlebury")
 
   # Local avoidance and the navigator's pieces.
-  foreach(t avoidance_geometry command_guard command_safety dubins_curve local_planner yield_planner
+  foreach(t avoidance_geometry command_guard command_safety dubins_curve footprint_box local_planner
+      yield_planner
       near_field_limit navigator_config obstacle_memory person_looks person_tracks
       avoidance_supervisor)
     rsn_gtest(${t} LIBS rfid_stereo_nav_core_planning)
   endforeach()
+  rsn_gtest(shipped_maps LIBS rfid_stereo_nav_core_planning rfid_stereo_nav_core_sim)
   # Landmark localization and the closed-loop trial.
   rsn_gtest(landmark_localizer LIBS rfid_stereo_nav_core_localization rfid_stereo_nav_core_render)
   rsn_gtest(navigation_trial LIBS rfid_stereo_nav_core_eval_navigation)

@@ -6,7 +6,7 @@
        roslaunch rfid_stereo_nav sim.launch scenario:=corridor_pass metrics:=/tmp/m.json duration:=60
 -->
 <launch>
-  <arg name="world" default="corridor" doc="a world of maps/: corridor | office"/>
+  <arg name="world" default="corridor" doc="a world of maps/: corridor | turn | junction | passage | office"/>
   <arg name="seed" default="1" doc="seed of every random process of the simulator"/>
   <arg name="rate" default="1.0" doc="real-time factor: simulated seconds per wall second (0: as fast as possible)"/>
   <arg name="headless" default="false" doc="no windows at all (rviz is not started)"/>
@@ -23,7 +23,7 @@
   <arg name="device_dir" default="/tmp/rsn_sim" doc="where the simulated devices' links are made"/>
   <arg name="perception" default="true" doc="run the stereo perception nodelet (refines the tag posteriors)"/>
   <arg name="navigation" default="true" doc="run the navigator (the go_to_node action) and the near field"/>
-  <arg name="localization" default="$(eval world == 'corridor')" doc="run the landmark localizer (map -> odom from the landmark markers; its start pose is the corridor's, launch/config/landmark_localizer.yaml); false: map -> odom fixed at the start"/>
+  <arg name="localization" default="$(eval world != 'office')" doc="run the landmark localizer (map -> odom from the landmark markers, started at the world's start pose, which the simulator publishes on initialpose); false: map -> odom fixed at the start (the office's landmarks carry no markers)"/>
   <arg name="manager" default="sim_manager" doc="name of the nodelet manager started here"/>
   <arg name="world_file" value="$(find rfid_stereo_nav)/maps/$(arg world).world.yaml"/>
   <arg name="scenario_file" value="$(find rfid_stereo_nav)/launch/scenarios/$(arg scenario).yaml"/>

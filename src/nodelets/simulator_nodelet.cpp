@@ -8,12 +8,14 @@
 //             ground_truth/objects (GroundTruthObjectArray)
 //             ground_truth/world_markers (MarkerArray: walls, furniture, people, tags, robot)
 //             TF: map -> ground_truth/base_link, map -> ground_truth/<tag>, and map -> odom at
-//             the start pose (publish_map_to_odom)
+//             the start pose (publish_map_to_odom); else initialpose (PoseWithCovarianceStamped,
+//             latched): the start pose, +-5 cm, +-0.03 rad, for the localization
 // Reads TF:   base_link -> the antennas' and the left camera's frames (fixed mounts)
 // Parameters: ~config_file (launch/config/simulator.yaml), and overrides ~world_file, ~seed,
 //             ~real_time_factor, ~device_dir.
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
+#include "rfid_stereo_nav/core/sim/camera_mount.h"
 #include "rfid_stereo_nav/core/sim/frame_worker.h"
 #include "rfid_stereo_nav/core/sim/robot_simulator.h"
 #include "rfid_stereo_nav/core/sim/scene.h"
@@ -147,10 +149,18 @@ class SimulatorNodelet : public nodelet::Nodelet
     NODELET_INFO("simulating %s (seed %lu) at %.2fx real time; devices in %s", world_.file.c_str(),
                  static_cast<unsigned long>(config_.seed), config_.real_time_factor,
                  config_.device_dir.c_str());
+    const mrpt::math::TPose2D start{world_.start_x_m, world_.start_y_m, world_.start_yaw_rad};
     if (config_.publish_map_to_odom) {
-      static_tf_.sendTransform(toTransform(world_.start_x_m, world_.start_y_m, 0.0,
-                                           world_.start_yaw_rad, config_.map_frame,
+      static_tf_.sendTransform(toTransform(start.x, start.y, 0.0, start.phi, config_.map_frame,
                                            config_.odom_frame, simRosTime(0.0)));
+    } else {
+      // The localization is told where the robot was put down, as an operator tells it with
+      // rviz's 2D Pose Estimate: in every world, not only the one its configuration names.
+      initial_pose_pub_ = getNodeHandle().advertise<geometry_msgs::PoseWithCovarianceStamped>(
+          "initialpose", 1, true);
+      const Eigen::Vector3d variance(0.05 * 0.05, 0.05 * 0.05, 0.03 * 0.03);
+      initial_pose_pub_.publish(toPoseWithCovarianceStamped(start, variance.asDiagonal(),
+                                                            config_.map_frame, simRosTime(0.0)));
     }
     if (config_.camera.rate_hz > 0.0) {
       renderer_ =
@@ -230,9 +240,7 @@ class SimulatorNodelet : public nodelet::Nodelet
 
   void draw(const core::FrameJob& job)
   {
-    Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-    base.translation() = Eigen::Vector3d(job.pose.x, job.pose.y, 0.0);
-    base.linear() = Eigen::AngleAxisd(job.pose.phi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Isometry3d base = core::baseInMap(job.pose.x, job.pose.y, job.pose.phi);
     renderer_->render(core::buildScene(job.world, job.time_s), base * camera_in_base_, frame_);
     camera_pub_->publish(frame_, simRosTime(job.time_s));
   }
@@ -267,7 +275,7 @@ class SimulatorNodelet : public nodelet::Nodelet
   std::unique_ptr<core::RobotSimulator> robot_;
   Eigen::Isometry3d camera_in_base_ = Eigen::Isometry3d::Identity();
 
-  ros::Publisher clock_pub_, gt_odom_pub_, gt_objects_pub_, gt_markers_pub_;
+  ros::Publisher clock_pub_, gt_odom_pub_, gt_objects_pub_, gt_markers_pub_, initial_pose_pub_;
   std::unique_ptr<StereoFramePublisher> camera_pub_;  // null without a camera
   tf2_ros::Buffer tf_buffer_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;

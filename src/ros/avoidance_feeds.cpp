@@ -3,7 +3,10 @@
 #include "rfid_stereo_nav/ros/inventory_conversions.h"
 #include "rfid_stereo_nav/ros/navigation_conversions.h"
 
+#include <tf2/utils.h>
+
 #include <algorithm>
+#include <cmath>
 
 namespace rfid_stereo_nav
 {
@@ -62,18 +65,24 @@ void AvoidanceFeeds::onEstimates(const TagEstimateArray& msg)
     if (e.kind != TagEstimate::KIND_OBSTACLE || e.state == TagEstimate::STATE_LOST ||
         d == descriptions_.end())
       continue;
-    const core::TagDescription& m = d->second;
-    supervisor_.onPosterior(e.tag_id, toPositionEstimate(e.pose), e.area90_m2, m.radius_m,
-                            m.halfNarrowerSideM(), msg.header.stamp.toSec());
+    supervisor_.onPosterior(e.tag_id, toPositionEstimate(e.pose), e.area90_m2,
+                            core::sizeFromMemory(d->second), msg.header.stamp.toSec());
   }
 }
 
 void AvoidanceFeeds::onObstacles(const DetectedObjectArray& msg)
 {
   if (!inMapFrame(msg.header, "perception/obstacles")) return;
-  for (const DetectedObject& o : msg.objects)
-    supervisor_.onObstacleSeen(o.tag_id, toPositionEstimate(o.pose), o.radius_m,
-                               msg.header.stamp.toSec());
+  for (const DetectedObject& o : msg.objects) {
+    // The footprint's sides come from the tag's memory; without it the circle r alone.
+    const auto d = descriptions_.find(o.tag_id);
+    const core::ObstacleSize size = d != descriptions_.end()
+                                        ? core::sizeFromMemory(d->second)
+                                        : core::ObstacleSize{o.radius_m, 0.0, 0.0};
+    supervisor_.onObstacleSeen(
+        o.tag_id, toPositionEstimate(o.pose), size, tf2::getYaw(o.pose.pose.orientation),
+        std::sqrt(std::max(0.0, o.pose.covariance[35])), msg.header.stamp.toSec());
+  }
 }
 
 void AvoidanceFeeds::onPeople(const DetectedObjectArray& msg)

@@ -99,6 +99,15 @@ visualization_msgs::MarkerArray toAvoidanceMarkers(
     m.scale.x = m.scale.y = 2.0 * o.avoidanceRadius();
     m.scale.z = 0.05;
     out.markers.push_back(m);
+    if (!o.moving() && o.box.known()) {
+      Marker b =
+          makeMarker(kAvoidanceBoxNs, m.id, Marker::CUBE, frame, stamp, 1.0f, 0.3f, 0.0f, 0.4f);
+      b.pose = toPoseMsg(o.x_m, o.y_m, o.box.yaw_rad);
+      b.scale.x = 2.0 * (o.box.half_length_m + o.position_error_m);
+      b.scale.y = 2.0 * (o.box.half_width_m + o.position_error_m);
+      b.scale.z = 0.06;
+      out.markers.push_back(b);
+    }
     if (!o.moving()) continue;
     Marker v =
         makeMarker(kAvoidanceVelocityNs, m.id, Marker::ARROW, frame, stamp, 1.0f, 0.5f, 0.0f, 0.8f);

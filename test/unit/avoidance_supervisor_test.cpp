@@ -22,6 +22,9 @@ using mrpt::math::TPose2D;
 namespace
 {
 
+/// A stereo yaw so uncertain that it bounds no orientation: the footprint is its circle.
+constexpr double kUnknownYawSigmaRad = M_PI;
+
 const std::string kMap = std::string(RSN_SOURCE_DIR) + "/maps/corridor.topo.yaml";
 
 NavigatorConfig testConfig()
@@ -61,15 +64,17 @@ TEST(AvoidanceSupervisor, AvoidsNarrowPosteriorsStereoFirstAndWalkersWhereTheyWi
 {
   Fixture f;
   AvoidanceSupervisor& s = *f.supervisor;
-  s.onPosterior("wide", at(3.0, 0.0, 1.0), 9.0, 0.3, 0.0, 0.0);  // 90 % region 9 m^2: not yet
+  s.onPosterior("wide", at(3.0, 0.0, 1.0), 9.0, ObstacleSize{0.3},
+                0.0);  // 90 % region 9 m^2: not yet
   // Long and thin, 0.43 m^2 but r_err 1.2 m along the corridor: not yet either.
-  s.onPosterior("thin", PositionEstimate{4.0, 0.0, 0.36, 0.0, 0.0025}, 0.43, 0.32, 0.0, 0.0);
-  s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 0.0, 0.0);
+  s.onPosterior("thin", PositionEstimate{4.0, 0.0, 0.36, 0.0, 0.0025}, 0.43, ObstacleSize{0.32},
+                0.0);
+  s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, ObstacleSize{0.32}, 0.0);
   ASSERT_EQ(s.obstacles(0.0).size(), 1u);
   EXPECT_NEAR(s.obstacles(0.0)[0].position_error_m, 0.2, 1e-9);  // 2 sigma
   // Stereo refines it; a later posterior does not undo that.
-  s.onObstacleSeen("chair", at(5.1, 0.45, 0.02), 0.32, 1.0);
-  s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 0.0, 2.0);
+  s.onObstacleSeen("chair", at(5.1, 0.45, 0.02), ObstacleSize{0.32}, 0.0, kUnknownYawSigmaRad, 1.0);
+  s.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, ObstacleSize{0.32}, 2.0);
   EXPECT_NEAR(s.obstacles(2.0)[0].x_m, 5.1, 1e-9);
   // A walker seen twice 0.5 s apart: predicted on at 0.8 m/s, less certain with time.
   EXPECT_TRUE(s.onPersonSeen("walker", at(10.0, 0.0, 0.05), 0.25, 2.0));
@@ -167,9 +172,8 @@ TEST(AvoidanceSupervisor, DropsAWalkersTrackWhereTheCameraLookedAndFoundNobody)
   EXPECT_EQ(s.onPeopleSearched(looked, 5.2), 0);
   EXPECT_TRUE(tracked("here", 5.2));
   // Standing obstacles are not the camera's people search's to drop.
-  s.onObstacleSeen("chair", at(10.0, 0.5, 0.05), 0.4, 5.2);
-  for (int i = 1; i <= kTracks.misses_to_drop; ++i)
-    s.onPeopleSearched(looked, 5.2 + 0.2 * i);
+  s.onObstacleSeen("chair", at(10.0, 0.5, 0.05), ObstacleSize{0.4}, 0.0, kUnknownYawSigmaRad, 5.2);
+  for (int i = 1; i <= kTracks.misses_to_drop; ++i) s.onPeopleSearched(looked, 5.2 + 0.2 * i);
   EXPECT_TRUE(tracked("chair", 5.8));
   EXPECT_FALSE(tracked("here", 5.8)) << "three misses in a row at last";
 }
@@ -228,7 +232,8 @@ TEST(AvoidanceSupervisor, KeepsAClearRouteAndDetoursRoundAChair)
   EXPECT_STREQ(toString(AvoidanceDecision::kBackToRoute), "back to route");
   EXPECT_STREQ(toString(AvoidanceDecision::kStop), "stop");
   EXPECT_EQ(f.supervisor->decide(f.navigator, f.start, 0.0).action, AvoidanceDecision::kKeep);
-  f.supervisor->onObstacleSeen("chair", at(3.0, 0.0, 0.02), 0.32, 0.0);
+  f.supervisor->onObstacleSeen("chair", at(3.0, 0.0, 0.02), ObstacleSize{0.32}, 0.0,
+                               kUnknownYawSigmaRad, 0.0);
   const AvoidanceDecision d = f.supervisor->decide(f.navigator, f.start, 0.0);
   ASSERT_EQ(d.action, AvoidanceDecision::kDetour) << d.why;
   EXPECT_FALSE(d.yielding);
@@ -277,7 +282,7 @@ TEST(AvoidanceSupervisor, MakesWayBesideAWidePosteriorRatherThanWaitInTheWalkers
   // of the chair's r_err there is room to the right.
   Fixture f;
   AvoidanceSupervisor& s = *f.supervisor;
-  s.onPosterior("chair", at(9.0, -0.9, 0.49), 1.5, 0.32, 0.0, 0.0);
+  s.onPosterior("chair", at(9.0, -0.9, 0.49), 1.5, ObstacleSize{0.32}, 0.0);
   s.onPersonSeen("walker", at(12.25, 0.3, 0.02), 0.25, 0.0);
   s.onPersonSeen("walker", at(12.0, 0.3, 0.02), 0.25, 0.4);
   const TPose2D here(8.0, 0.3, 0.0);
@@ -295,7 +300,8 @@ TEST(AvoidanceSupervisor, MakesWayBesideAWidePosteriorRatherThanWaitInTheWalkers
 TEST(AvoidanceSupervisor, StopsWithoutYieldingWhenAStandingObstacleClosesTheCorridor)
 {
   Fixture f;
-  f.supervisor->onObstacleSeen("cupboard", at(3.0, 0.0, 0.02), 1.0, 0.0);
+  f.supervisor->onObstacleSeen("cupboard", at(3.0, 0.0, 0.02), ObstacleSize{1.0}, 0.0,
+                               kUnknownYawSigmaRad, 0.0);
   const AvoidanceDecision d = f.supervisor->decide(f.navigator, f.start, 0.0);
   EXPECT_EQ(d.action, AvoidanceDecision::kStop);
   EXPECT_FALSE(d.yielding);
@@ -389,7 +395,8 @@ TEST(AvoidanceSupervisor, TurnsOnTheSpotWhenNoForwardCurvePassesFromItsHeading)
   // Standing before the table, facing it: the planner's curves go forward only, no tighter
   // than 0.3 m, and none passes from this heading.
   Fixture f;
-  f.supervisor->onObstacleSeen("table", at(2.5, -0.75, 0.1), 0.67, 0.0);
+  f.supervisor->onObstacleSeen("table", at(2.5, -0.75, 0.1), ObstacleSize{0.67}, 0.0,
+                               kUnknownYawSigmaRad, 0.0);
   const TPose2D here(1.53, 0.12, -0.6);
   const AvoidanceDecision d = f.supervisor->decide(f.navigator, here, 0.0);
   ASSERT_EQ(d.action, AvoidanceDecision::kStop) << "a route from its own heading: " << d.why;
@@ -407,7 +414,7 @@ TEST(AvoidanceSupervisor, LooksAtAnObstacleTheReadsAlonePlaceBeforeTryingOtherHe
   // passes with r alone, the robot would face the wall, and the camera would never measure
   // the table. Here even r alone closes the corridor.
   Fixture f;
-  f.supervisor->onPosterior("table", at(3.0, 0.0, 0.225), 0.8, 0.67, 0.0, 0.0);
+  f.supervisor->onPosterior("table", at(3.0, 0.0, 0.225), 0.8, ObstacleSize{0.67}, 0.0);
   const AvoidanceDecision d = f.supervisor->decide(f.navigator, TPose2D(1.0, 0.0, 1.2), 0.0);
   ASSERT_EQ(d.action, AvoidanceDecision::kStop) << d.why;
   ASSERT_TRUE(d.face_yaw_rad.has_value()) << d.why;
@@ -421,9 +428,11 @@ TEST(AvoidanceSupervisor, LooksAtAnObstacleTheReadsAlonePlaceBeforeTryingOtherHe
   EXPECT_EQ(then.action, AvoidanceDecision::kStop);
   EXPECT_EQ(then.why.find("looking"), std::string::npos) << then.why;
   // Each halt looks anew: once a route passed, a new block looks again.
-  f.supervisor->onObstacleSeen("table", at(3.0, -0.9, 0.02), 0.3, done + 0.2);
+  f.supervisor->onObstacleSeen("table", at(3.0, -0.9, 0.02), ObstacleSize{0.3}, 0.0,
+                               kUnknownYawSigmaRad, done + 0.2);
   EXPECT_NE(f.supervisor->decide(f.navigator, facing, done + 0.4).action, AvoidanceDecision::kStop);
-  f.supervisor->onObstacleSeen("table", at(3.0, 0.0, 0.225), 0.67, done + 0.6);
+  f.supervisor->onObstacleSeen("table", at(3.0, 0.0, 0.225), ObstacleSize{0.67}, 0.0,
+                               kUnknownYawSigmaRad, done + 0.6);
   EXPECT_NE(f.supervisor->decide(f.navigator, facing, done + 0.8).why.find("looking"),
             std::string::npos);
 }
@@ -513,14 +522,14 @@ TEST(AvoidanceSupervisor, APosteriorsMeanBeyondAWallIsMovedOntoItItsErrorKept)
   // detour round a circle there leads into the chair, which stands inside the corridor.
   Fixture f;
   AvoidanceSupervisor& s = *f.supervisor;
-  s.onPosterior("beyond", at(5.0, -1.82, 0.2), 0.5, 0.32, 0.0, 0.0);
-  s.onPosterior("inside", at(9.0, -0.5, 0.2), 0.5, 0.32, 0.0, 0.0);
+  s.onPosterior("beyond", at(5.0, -1.82, 0.2), 0.5, ObstacleSize{0.32}, 0.0);
+  s.onPosterior("inside", at(9.0, -0.5, 0.2), 0.5, ObstacleSize{0.32}, 0.0);
   // A table (1.2 x 0.6 m) placed 0.1 m from the wall: passing that circle, the robot would
   // pass within centimetres of the table's edge. Its centre stands at least half its 0.6 m
   // width from the wall, also when the reads put it beyond one.
-  s.onPosterior("table", at(2.6, -1.06, 0.3), 0.9, 0.67, 0.3, 0.0);
-  s.onPosterior("table beyond", at(12.0, -1.5, 0.3), 0.9, 0.67, 0.3, 0.0);
-  s.onPosterior("table clear", at(14.0, 0.8, 0.3), 0.9, 0.67, 0.3, 0.0);
+  s.onPosterior("table", at(2.6, -1.06, 0.3), 0.9, ObstacleSize{0.67, 2.0 * 0.3, 0.3}, 0.0);
+  s.onPosterior("table beyond", at(12.0, -1.5, 0.3), 0.9, ObstacleSize{0.67, 2.0 * 0.3, 0.3}, 0.0);
+  s.onPosterior("table clear", at(14.0, 0.8, 0.3), 0.9, ObstacleSize{0.67, 2.0 * 0.3, 0.3}, 0.0);
   std::map<std::string, CircularObstacle> by_id;
   for (const CircularObstacle& o : s.obstacles(0.0)) by_id[o.id] = o;
   ASSERT_EQ(by_id.count("beyond"), 1u);

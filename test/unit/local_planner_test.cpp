@@ -4,6 +4,8 @@
 // a walking person, and stillValid once the person steps onto the plan.
 #include "rfid_stereo_nav/core/planning/local_planner.h"
 
+#include "rfid_stereo_nav/core/planning/obstacle_memory.h"
+
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 #include "rfid_stereo_nav/core/eval/navigation_trial.h"
 
@@ -386,4 +388,82 @@ TEST(LocalPlanner, ARobotLeftNearAWallStillGetsARoute)
   const TPose2D touching(2.0, -kHalfWidth_m + 0.29, 0.0);
   EXPECT_NE(planWithLargestMargin(touching, route, kCorridor, chairs, params).plan.status,
             LocalPlanResult::kPlanned);
+}
+
+namespace
+{
+
+/// Distance from (x, y) to a 1.2 x 0.6 m table centred at (cx, cy) along the x axis [m],
+/// written apart from the library's boxes.
+double tableDistance(double x, double y, double cx, double cy)
+{
+  const double u = std::max(0.0, std::abs(x - cx) - 0.6), v = std::max(0.0, std::abs(y - cy) - 0.3);
+  return std::hypot(u, v);
+}
+
+}  // namespace
+
+TEST(LocalPlanner, ATableAlongTheWallOfANarrowCorridorIsPassedWithItsWholeError)
+{
+  // A 1.7 m corridor, a 1.2 x 0.6 m table 1 cm off its right wall, localized to +-0.15 m. Its
+  // circle R = 0.67 + 0.15 leaves 0.57 m beside it, less than the robot's 0.6 m disc; its
+  // footprint, which can only stand nearly along the wall, leaves 0.77 m.
+  const std::vector<CorridorStrip> corridor{{PathPoint{-1.0, 0.0}, PathPoint{12.0, 0.0}, 0.85}};
+  const double table_x = 5.0, table_y = -0.85 + 0.31;
+  NavigatorConfig config;
+  ObstacleMemory memory(config, corridor);
+  memory.onPosterior("table", PositionEstimate{table_x, table_y, 0.075 * 0.075, 0.0, 0.004}, 0.1,
+                     ObstacleSize{std::hypot(0.6, 0.3), 0.6, 0.3}, 0.0);
+  const std::vector<CircularObstacle> boxed = memory.obstacles(0.0);
+  ASSERT_EQ(boxed.size(), 1u);
+  ASSERT_TRUE(boxed[0].box.known());
+  ASSERT_NEAR(boxed[0].position_error_m, 0.15, 0.01);
+
+  const std::vector<double> fractions{0.75, 0.5, 0.25, 0.0};
+  const MarginPlanResult r =
+      planWithLargestMargin(kStart, kRoute, corridor, boxed, testParams(), fractions);
+  ASSERT_EQ(r.plan.status, LocalPlanResult::kPlanned) << r.plan.detail;
+  EXPECT_EQ(r.error_fraction, 1.0);
+  EXPECT_TRUE(r.too_narrow.empty());
+  // The disc keeps off the table wherever within its error the table really is (here: the
+  // estimate itself, and 0.15 m nearer the middle).
+  for (const TPose2D& p : r.plan.path) {
+    EXPECT_GE(tableDistance(p.x, p.y, table_x, table_y + 0.15), 0.25) << p.x << ", " << p.y;
+    EXPECT_LE(std::abs(p.y), 0.85 - 0.25);
+  }
+  // As its circle alone, the table leaves room only by giving up part of its error.
+  std::vector<CircularObstacle> circle = boxed;
+  circle[0].box = {};
+  const MarginPlanResult c =
+      planWithLargestMargin(kStart, kRoute, corridor, circle, testParams(), fractions);
+  EXPECT_LT(c.error_fraction, 1.0);
+}
+
+TEST(LocalPlanner, APassageTooNarrowForTheRobotIsReportedAsSuch)
+{
+  // A 1.1 m corridor with a 0.6 m wide table along its wall leaves 0.5 m: the robot needs 0.6.
+  const std::vector<CorridorStrip> corridor{{PathPoint{-1.0, 0.0}, PathPoint{12.0, 0.0}, 0.55}};
+  CircularObstacle table;
+  table.id = "table";
+  table.x_m = 5.0;
+  table.y_m = -0.55 + 0.3;
+  table.radius_m = std::hypot(0.6, 0.3);
+  table.position_error_m = 0.05;
+  table.box = FootprintBox{0.6, 0.3, 0.0};
+  const MarginPlanResult r =
+      planWithLargestMargin(kStart, kRoute, corridor, {table}, testParams(), {0.5, 0.0});
+  EXPECT_EQ(r.plan.status, LocalPlanResult::kNoRoute);
+  EXPECT_NE(r.too_narrow.find("too narrow"), std::string::npos) << r.too_narrow;
+  EXPECT_NE(r.too_narrow.find("'table'"), std::string::npos) << r.too_narrow;
+  EXPECT_NE(r.too_narrow.find("0.50 m"), std::string::npos) << r.too_narrow;
+  EXPECT_EQ(r.plan.detail.rfind("too narrow", 0), 0u) << r.plan.detail;
+  // Blocked by its error alone (a wide posterior) is no narrow passage: nothing is said.
+  const std::vector<CorridorStrip> wider{{PathPoint{-1.0, 0.0}, PathPoint{12.0, 0.0}, 0.85}};
+  table.y_m = -0.85 + 0.3;
+  table.position_error_m = 0.6;
+  table.box = {};
+  const MarginPlanResult wide =
+      planWithLargestMargin(kStart, kRoute, wider, {table}, testParams(), std::vector<double>{});
+  EXPECT_EQ(wide.plan.status, LocalPlanResult::kNoRoute);
+  EXPECT_TRUE(wide.too_narrow.empty()) << wide.too_narrow;
 }

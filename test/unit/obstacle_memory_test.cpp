@@ -2,8 +2,8 @@
 // it widens again, stereo takes precedence over later posteriors, an obstacle not
 // re-estimated for obstacle_timeout_s is forgotten; and the look at an obstacle the reads
 // alone place (ObstacleLooks): the nearest uncertain one in range, once per halt.
-#include "rfid_stereo_nav/core/planning/obstacle_looks.h"
 #include "rfid_stereo_nav/core/planning/obstacle_memory.h"
+#include "rfid_stereo_nav/core/planning/obstacle_looks.h"
 
 #include "rfid_stereo_nav/core/common/yaml_params.h"
 
@@ -17,6 +17,9 @@ using mrpt::math::TPose2D;
 namespace
 {
 
+/// A stereo yaw so uncertain that it bounds no orientation: the footprint is its circle.
+constexpr double kUnknownYawSigmaRad = M_PI;
+
 const std::vector<CorridorStrip> kCorridor{CorridorStrip{{0.0, 0.0}, {16.0, 0.0}, 1.165}};
 
 PositionEstimate at(double x, double y, double sigma_m)
@@ -26,7 +29,7 @@ PositionEstimate at(double x, double y, double sigma_m)
 
 CircularObstacle standing(const std::string& id, double x, double y, double r_err)
 {
-  return CircularObstacle{id, x, y, 0.3, r_err, 0.0, 0.0};
+  return CircularObstacle{id, x, y, 0.3, r_err, 0.0, 0.0, {}};
 }
 
 }  // namespace
@@ -35,13 +38,13 @@ TEST(ObstacleMemory, ANarrowPosteriorIsAvoidedAWidenedOneForgotten)
 {
   NavigatorConfig config;
   ObstacleMemory memory(config, kCorridor);
-  memory.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 0.0, 0.0);
+  memory.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, ObstacleSize{0.32}, 0.0);
   ASSERT_EQ(memory.obstacles(0.0).size(), 1u);
   EXPECT_NEAR(memory.obstacles(0.0)[0].position_error_m, 0.2, 1e-9) << "2 sigma";
-  memory.onPosterior("chair", at(5.0, 0.5, 0.1), config.max_obstacle_area_m2 + 0.1, 0.32, 0.0,
-                     1.0);
+  memory.onPosterior("chair", at(5.0, 0.5, 0.1), config.max_obstacle_area_m2 + 0.1,
+                     ObstacleSize{0.32}, 1.0);
   EXPECT_TRUE(memory.obstacles(1.0).empty()) << "wider than max_obstacle_area_m2";
-  memory.onPosterior("chair", at(5.0, 0.5, 0.6), 0.2, 0.32, 0.0, 2.0);
+  memory.onPosterior("chair", at(5.0, 0.5, 0.6), 0.2, ObstacleSize{0.32}, 2.0);
   EXPECT_TRUE(memory.obstacles(2.0).empty()) << "r_err above max_obstacle_error_m";
 }
 
@@ -49,8 +52,9 @@ TEST(ObstacleMemory, StereoTakesPrecedenceAndAnObstacleNotReestimatedIsForgotten
 {
   NavigatorConfig config;
   ObstacleMemory memory(config, kCorridor);
-  memory.onObstacleSeen("chair", at(5.1, 0.45, 0.02), 0.32, 0.0);
-  memory.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, 0.32, 0.0, 10.0);
+  memory.onObstacleSeen("chair", at(5.1, 0.45, 0.02), ObstacleSize{0.32}, 0.0, kUnknownYawSigmaRad,
+                        0.0);
+  memory.onPosterior("chair", at(5.0, 0.5, 0.1), 0.2, ObstacleSize{0.32}, 10.0);
   ASSERT_EQ(memory.obstacles(10.0).size(), 1u);
   EXPECT_DOUBLE_EQ(memory.obstacles(10.0)[0].x_m, 5.1) << "the posterior only refreshes it";
   EXPECT_EQ(memory.obstacles(10.0 + config.obstacle_timeout_s).size(), 1u);

@@ -39,9 +39,11 @@ visualization_msgs::MarkerArray toGraphMarkers(const core::TopologicalMap& map,
                                                const std::vector<int>& route,
                                                const std::string& frame, const ros::Time& stamp);
 
-/// Namespaces of toAvoidanceMarkers: the discs, and the arrows of the moving ones.
+/// Namespaces of toAvoidanceMarkers: the discs, the arrows of the moving ones, the boxes of
+/// the standing ones whose orientation is bounded.
 inline constexpr const char* kAvoidanceNs = "avoidance";
 inline constexpr const char* kAvoidanceVelocityNs = "avoidance_velocity";
+inline constexpr const char* kAvoidanceBoxNs = "avoidance_box";
 /// A moving obstacle's arrow ends where it is predicted this long after the stamp [s].
 inline constexpr double kAvoidanceVelocityArrowS = 1.0;
 
@@ -49,7 +51,9 @@ inline constexpr double kAvoidanceVelocityArrowS = 1.0;
  * What the robot avoids, in @p frame: namespace "avoidance", a flat orange disc of radius
  * R = r + r_err per obstacle (walkers where predicted at @p stamp); namespace
  * "avoidance_velocity", for each one that moves, an arrow (same marker id as its disc) from its
- * centre to where it is predicted kAvoidanceVelocityArrowS later. Starts with a DELETEALL.
+ * centre to where it is predicted kAvoidanceVelocityArrowS later; namespace "avoidance_box",
+ * for a standing one with a footprint box, that box grown by r_err (same id; the region
+ * avoided is where disc and box overlap). Starts with a DELETEALL.
  */
 visualization_msgs::MarkerArray toAvoidanceMarkers(
     const std::vector<core::CircularObstacle>& obstacles, const std::string& frame,

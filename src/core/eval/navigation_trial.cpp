@@ -240,8 +240,7 @@ class Trial
       const PositionEstimate p{e.x_m, e.y_m, e.posterior.cov_xx_m2, e.posterior.cov_xy_m2,
                                e.posterior.cov_yy_m2};
       const TagDescription& m = e.description;
-      supervisor_->onPosterior(e.tag_id, p, e.posterior.credible_area_m2, m.radius_m,
-                               m.halfNarrowerSideM(), t);
+      supervisor_->onPosterior(e.tag_id, p, e.posterior.credible_area_m2, sizeFromMemory(m), t);
     }
   }
 
@@ -324,8 +323,10 @@ class Trial
       if (f.near_field_ahead_m) safety_.onNearField(*f.near_field_ahead_m, f.stamp_s);
       if (f.landmarks) localize(f);
       for (const ObstacleDetection& d : f.perception.obstacles) {
-        if (agreesWithPosterior(d, f.tags))
-          supervisor_->onObstacleSeen(d.tag_id, positionOf(d.fused), d.radius_m, f.stamp_s);
+        const auto m = descriptions_.find(d.tag_id);
+        if (m != descriptions_.end() && agreesWithPosterior(d, f.tags))
+          supervisor_->onObstacleSeen(d.tag_id, positionOf(d.fused), sizeFromMemory(m->second),
+                                      d.pose.theta_rad, d.theta_sigma_rad, f.stamp_s);
       }
       // People by stereo alone: the search region's "posterior" is no information to fuse.
       for (const ObstacleDetection& d : f.perception.people)

@@ -112,15 +112,29 @@ PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStr
   return best;
 }
 
-double obstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s)
+double footprintDistance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s)
 {
   const PathPoint c = obstacle.centreAt(time_s);
-  return std::hypot(x_m - c.x_m, y_m - c.y_m) - obstacle.avoidanceRadius();
+  const double circle = std::hypot(x_m - c.x_m, y_m - c.y_m) - obstacle.radius_m;
+  if (obstacle.moving() || !obstacle.box.known()) return circle;
+  const FootprintBox& b = obstacle.box;
+  const double cy = std::cos(b.yaw_rad), sy = std::sin(b.yaw_rad);
+  const double u = std::abs((x_m - c.x_m) * cy + (y_m - c.y_m) * sy) - b.half_length_m;
+  const double v = std::abs(-(x_m - c.x_m) * sy + (y_m - c.y_m) * cy) - b.half_width_m;
+  const double box =
+      u > 0.0 || v > 0.0 ? std::hypot(std::max(u, 0.0), std::max(v, 0.0)) : std::max(u, v);
+  return std::max(circle, box);
+}
+
+double obstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s)
+{
+  return footprintDistance(x_m, y_m, obstacle, time_s) - obstacle.position_error_m;
 }
 
 double sweptObstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle,
                               double from_s, double to_s)
 {
+  if (!obstacle.moving()) return obstacleClearance(x_m, y_m, obstacle, from_s);
   return segmentDistance(x_m, y_m, obstacle.centreAt(from_s), obstacle.centreAt(to_s)) -
          obstacle.avoidanceRadius();
 }

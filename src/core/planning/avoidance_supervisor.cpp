@@ -14,20 +14,19 @@ AvoidanceSupervisor::AvoidanceSupervisor(const NavigatorConfig& config,
       people_(config_, strips_),
       looks_(config_.person_looks),
       yield_(config_, strips_)
-{
-}
+{}
 
 void AvoidanceSupervisor::onPosterior(const std::string& tag_id, const PositionEstimate& e,
-                                      double area90_m2, double radius_m, double half_width_m,
-                                      double time_s)
+                                      double area90_m2, const ObstacleSize& size, double time_s)
 {
-  standing_.onPosterior(tag_id, e, area90_m2, radius_m, half_width_m, time_s);
+  standing_.onPosterior(tag_id, e, area90_m2, size, time_s);
 }
 
 void AvoidanceSupervisor::onObstacleSeen(const std::string& tag_id, const PositionEstimate& e,
-                                         double radius_m, double time_s)
+                                         const ObstacleSize& size, double yaw_rad,
+                                         double yaw_sigma_rad, double time_s)
 {
-  standing_.onObstacleSeen(tag_id, e, radius_m, time_s);
+  standing_.onObstacleSeen(tag_id, e, size, yaw_rad, yaw_sigma_rad, time_s);
 }
 
 bool AvoidanceSupervisor::onPersonSeen(const std::string& tag_id, const PositionEstimate& e,

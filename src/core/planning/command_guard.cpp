@@ -23,12 +23,12 @@ void CommandGuardParams::validate() const
 namespace
 {
 
-/// The gap [m] between a disc of @p radius_m at (@p x, @p y) and @p o's circle where it is now:
-/// r for a standing obstacle, R for a walker.
+/// The gap [m] between a disc of @p radius_m at (@p x, @p y) and @p o where it is now: its
+/// footprint without r_err for a standing obstacle (footprintDistance), R for a walker.
 double gapTo(double x, double y, double radius_m, const CircularObstacle& o)
 {
-  const double circle_m = o.moving() ? o.avoidanceRadius() : o.radius_m;
-  return std::hypot(x - o.x_m, y - o.y_m) - circle_m - radius_m;
+  if (o.moving()) return std::hypot(x - o.x_m, y - o.y_m) - o.avoidanceRadius() - radius_m;
+  return footprintDistance(x, y, o, 0.0) - radius_m;
 }
 
 /// Per obstacle, the least gap [m] between the disc and its circle over the horizon while the

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <string>
@@ -431,6 +432,60 @@ LocalPlanResult planAroundObstacles(const mrpt::math::TPose2D& start,
   return result;
 }
 
+double passageWidthBeside(const CircularObstacle& obstacle,
+                          const std::vector<CorridorStrip>& strips,
+                          const std::vector<CircularObstacle>& obstacles)
+{
+  if (strips.empty()) return 0.0;
+  const CorridorStrip* deepest = &strips.front();
+  for (const CorridorStrip& s : strips)
+    if (wallClearance(obstacle.x_m, obstacle.y_m, {s}) >
+        wallClearance(obstacle.x_m, obstacle.y_m, {*deepest}))
+      deepest = &s;
+  const double dx = deepest->to.x_m - deepest->from.x_m, dy = deepest->to.y_m - deepest->from.y_m;
+  const double len = std::hypot(dx, dy);
+  const double ux = dx / len, uy = dy / len;  // along the strip; across it is (-uy, ux)
+  const double along =
+      (obstacle.x_m - deepest->from.x_m) * ux + (obstacle.y_m - deepest->from.y_m) * uy;
+  const double cx = deepest->from.x_m + along * ux, cy = deepest->from.y_m + along * uy;
+  constexpr int kSamples = 400;
+  double widest_m = 0.0;
+  for (int k = 0; k <= kSamples; ++k) {
+    const double a = deepest->half_width_m * (2.0 * k / kSamples - 1.0);
+    widest_m =
+        std::max(widest_m, 2.0 * clearance(cx - a * uy, cy + a * ux, strips, obstacles, 0.0));
+  }
+  return widest_m;
+}
+
+namespace
+{
+
+/// When no route passes even at r alone: the standing obstacle the route meets first and the
+/// widest gap beside it, if that is narrower than the robot's disc and margins; else empty.
+std::string tooNarrow(const mrpt::math::TPose2D& start, const std::vector<PathPoint>& route,
+                      const std::vector<CorridorStrip>& strips,
+                      const std::vector<CircularObstacle>& obstacles,
+                      const LocalPlannerParams& params)
+{
+  std::vector<CircularObstacle> standing;
+  for (const CircularObstacle& o : withErrorFraction(obstacles, 0.0))
+    if (!o.moving()) standing.push_back(o);
+  const std::optional<std::size_t> first =
+      firstBlockingObstacle(driveAhead(start, route), strips, standing, params.sweep());
+  if (!first) return {};
+  const double width_m = passageWidthBeside(standing[*first], strips, standing);
+  const double needed_m = 2.0 * params.sweep().required();
+  if (width_m >= needed_m) return {};
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "too narrow: the widest gap beside '%s' is %.2f m, the robot needs %.2f m",
+                standing[*first].id.c_str(), width_m, needed_m);
+  return text;
+}
+
+}  // namespace
+
 MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
                                        const std::vector<PathPoint>& route,
                                        const std::vector<CorridorStrip>& strips,
@@ -476,13 +531,19 @@ MarginPlanResult planWithLargestMargin(const mrpt::math::TPose2D& start,
       o.position_error_m = 0.0;
       const double d = std::hypot(start.x - o.x_m, start.y - o.y_m);
       const double room = d - start_required - 0.02;
-      if (room < o.radius_m) {
-        o.radius_m = std::max(0.0, room);
+      if (footprintDistance(start.x, start.y, o, 0.0) < start_required + 0.02) {
+        // The circle alone, shrunk: the box it was cut by holds the start too.
+        o.box = {};
+        o.radius_m = std::max(0.0, std::min(o.radius_m, room));
         r.shrunk_at_start.push_back(o.id);
       }
     }
     r.plan = planAroundObstacles(start, route, strips, shrunk, params);
     r.error_fraction = 0.0;
+  }
+  if (r.plan.status == LocalPlanResult::kNoRoute) {
+    r.too_narrow = tooNarrow(start, route, strips, obstacles, params);
+    if (!r.too_narrow.empty()) r.plan.detail = r.too_narrow + " (" + r.plan.detail + ")";
   }
   return r;
 }

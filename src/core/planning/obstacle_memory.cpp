@@ -14,9 +14,27 @@ ObstacleMemory::ObstacleMemory(const NavigatorConfig& config, std::vector<Corrid
   config.validate();
 }
 
+namespace
+{
+
+/// The smaller of two boxes by area; an unknown box is the largest.
+FootprintBox tighter(const FootprintBox& a, const FootprintBox& b)
+{
+  if (!a.known()) return b;
+  if (!b.known()) return a;
+  return a.half_length_m * a.half_width_m <= b.half_length_m * b.half_width_m ? a : b;
+}
+
+}  // namespace
+
+ObstacleSize sizeFromMemory(const TagDescription& memory)
+{
+  return ObstacleSize{memory.radius_m, 0.5 * memory.footprint_length_m,
+                      0.5 * memory.footprint_width_m};
+}
+
 void ObstacleMemory::onPosterior(const std::string& tag_id, const PositionEstimate& e,
-                                 double area90_m2, double radius_m, double half_width_m,
-                                 double time_s)
+                                 double area90_m2, const ObstacleSize& size, double time_s)
 {
   auto it = known_.find(tag_id);
   // Stereo measured it more precisely: the posterior only refreshes it.
@@ -34,18 +52,26 @@ void ObstacleMemory::onPosterior(const std::string& tag_id, const PositionEstima
   // side from a wall. The circle keeps its r_err (moved r inside, a wide circle closes the
   // corridor).
   PathPoint at{e.x_m, e.y_m};
-  const double inset_m = std::max(0.0, half_width_m);
+  const double inset_m = std::max(0.0, size.halfNarrowerSideM());
   if (!strips_.empty() && wallClearance(e.x_m, e.y_m, strips_) < inset_m)
     at = nearestFreePoint(e.x_m, e.y_m, strips_, inset_m);
-  known_[tag_id] = Known{CircularObstacle{tag_id, at.x_m, at.y_m, radius_m, radiusError(e), 0, 0},
-                         time_s, false};
+  const double error_m = radiusError(e);
+  CircularObstacle o{tag_id, at.x_m, at.y_m, size.radius_m, error_m, 0, 0, {}};
+  o.box = footprintBetweenWalls(size.half_length_m, size.half_width_m, at.x_m, at.y_m, error_m,
+                                strips_);
+  known_[tag_id] = Known{o, time_s, false};
 }
 
 void ObstacleMemory::onObstacleSeen(const std::string& tag_id, const PositionEstimate& e,
-                                    double radius_m, double time_s)
+                                    const ObstacleSize& size, double yaw_rad, double yaw_sigma_rad,
+                                    double time_s)
 {
-  known_[tag_id] =
-      Known{CircularObstacle{tag_id, e.x_m, e.y_m, radius_m, radiusError(e), 0, 0}, time_s, true};
+  const double error_m = radiusError(e);
+  CircularObstacle o{tag_id, e.x_m, e.y_m, size.radius_m, error_m, 0, 0, {}};
+  o.box = tighter(
+      footprintWithin(size.half_length_m, size.half_width_m, yaw_rad, 2.0 * yaw_sigma_rad),
+      footprintBetweenWalls(size.half_length_m, size.half_width_m, e.x_m, e.y_m, error_m, strips_));
+  known_[tag_id] = Known{o, time_s, true};
 }
 
 std::vector<CircularObstacle> ObstacleMemory::obstacles(double time_s) const

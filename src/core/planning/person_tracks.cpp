@@ -46,7 +46,8 @@ bool PersonTracks::onPersonSeen(const std::string& tag_id, const PositionEstimat
   // there is something else (a landmark's sign), which must not replace the person's track.
   if (wallClearance(e.x_m, e.y_m, strips_) < params_.min_wall_clearance_m) return false;
   const std::string id = trackFor(tag_id, e, time_s);
-  Track t{CircularObstacle{id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0}, time_s, {}, 0};
+  Track t{
+      CircularObstacle{id, e.x_m, e.y_m, radius_m, radiusError(e), 0.0, 0.0, {}}, time_s, {}, 0};
   const auto last = tracks_.find(id);
   if (last != tracks_.end()) t.sightings = recentSightings(last->second, e, time_s);
   t.sightings.push_back(Sighting{time_s, e.x_m, e.y_m});

@@ -1,5 +1,6 @@
 // Free space for local obstacle avoidance (paper section 5): corridor strips the robot may use
-// and circular obstacles it must keep out of, with the avoidance radius R = r + r_err. All
+// and obstacles it must keep out of: the avoidance circle R = r + r_err, and for a standing
+// obstacle whose orientation is bounded, its footprint's box grown by r_err too. All
 // coordinates in the map frame (REP 103: x forward along the corridor, y left) [m]; times [s]
 // from the moment the obstacles were observed. ROS-free.
 #pragma once
@@ -16,7 +17,20 @@
 namespace rfid_stereo_nav::core
 {
 
-/// An obstacle localized by RFID and stereo (a chair), or a walking person.
+/**
+ * A box that holds an obstacle's footprint wherever its orientation may be: centred on the
+ * obstacle, |u| <= half_length_m along the direction yaw_rad and |v| <= half_width_m across
+ * it [m, rad, map frame]. Half sizes 0: no box, the footprint is bounded by its circumscribed
+ * circle alone.
+ */
+struct FootprintBox
+{
+  double half_length_m = 0.0, half_width_m = 0.0;
+  double yaw_rad = 0.0;
+  bool known() const { return half_length_m > 0.0 && half_width_m > 0.0; }
+};
+
+/// An obstacle localized by RFID and stereo (a chair, a table), or a walking person.
 struct CircularObstacle
 {
   std::string id;
@@ -24,6 +38,13 @@ struct CircularObstacle
   double radius_m = 0.0;              ///< circumscribed radius r [m]
   double position_error_m = 0.0;      ///< position error r_err of the localization [m]
   double vx_mps = 0.0, vy_mps = 0.0;  ///< constant velocity (people; 0 for furniture) [m/s]
+  /**
+   * Standing obstacles: the box their footprint lies in (footprint_box.h). The region avoided is
+   * then the circle R = r + r_err intersected with the box grown by r_err: a table along a wall
+   * leaves the room its 1.2 x 0.6 m leaves, not that of its 0.67 m circle. Ignored for moving
+   * obstacles (people are discs).
+   */
+  FootprintBox box;
 
   /// R = r + r_err: the circle the robot's disc must stay out of [m].
   double avoidanceRadius() const { return radius_m + position_error_m; }
@@ -75,18 +96,26 @@ std::function<bool(double x_m, double y_m)> insideStrips(std::vector<CorridorStr
 PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStrip>& strips,
                            double inset_m = 0.0);
 
-/// Signed distance from (x, y) to @p obstacle's avoidance circle at @p time_s [m].
+/**
+ * Distance from (x, y) to what @p obstacle can cover at @p time_s without its position
+ * error: its circle of radius r, intersected with its box when it stands [m] (a lower bound
+ * of the distance to the intersection, negative inside).
+ */
+double footprintDistance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s);
+
+/// Signed distance from (x, y) to @p obstacle's avoidance region at @p time_s: its
+/// footprintDistance less r_err [m].
 double obstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s);
 
 /**
  * Signed distance from (x, y) to every avoidance circle @p obstacle covers while it moves from
- * time @p from_s to @p to_s (a capsule) [m]; equals obstacleClearance for one that stands.
+ * time @p from_s to @p to_s (a capsule) [m]; obstacleClearance for one that stands.
  */
 double sweptObstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle,
                               double from_s, double to_s);
 
 /**
- * Signed distance from the point (x, y) to the nearest wall or avoidance circle, the obstacles
+ * Signed distance from the point (x, y) to the nearest wall or avoidance region, the obstacles
  * predicted at @p time_s [m]. The robot's disc of radius r fits where this is >= r.
  */
 double clearance(double x_m, double y_m, const std::vector<CorridorStrip>& strips,

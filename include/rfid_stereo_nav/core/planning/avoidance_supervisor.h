@@ -41,9 +41,10 @@ class AvoidanceSupervisor
 
   /// An obstacle tag's posterior (ObstacleMemory::onPosterior).
   void onPosterior(const std::string& tag_id, const PositionEstimate& e, double area90_m2,
-                   double radius_m, double half_width_m, double time_s);
+                   const ObstacleSize& size, double time_s);
   /// An obstacle measured by stereo (ObstacleMemory::onObstacleSeen).
-  void onObstacleSeen(const std::string& tag_id, const PositionEstimate& e, double radius_m,
+  void onObstacleSeen(const std::string& tag_id, const PositionEstimate& e,
+                      const ObstacleSize& size, double yaw_rad, double yaw_sigma_rad,
                       double time_s);
   /// A person seen by stereo (PersonTracks::onPersonSeen); false: ignored (outside the
   /// corridors, or against a wall). An accepted sighting also tells PersonLooks that the

@@ -117,6 +117,13 @@ struct MarginPlanResult
   /// The robot stood nearer a wall than robot_radius_m + clearance_margin_m: the plan keeps
   /// the smaller margin it had.
   bool reduced_wall_margin = false;
+  /**
+   * No route (kNoRoute) and the passage is truly too narrow: even the footprint without its
+   * error leaves the robot's disc and margins no gap beside the first standing obstacle on the
+   * route ("too narrow: the widest gap beside 'table' is 0.52 m, the robot needs 0.60 m");
+   * also leads plan.detail. Empty otherwise.
+   */
+  std::string too_narrow;
 };
 
 /**
@@ -134,6 +141,15 @@ MarginPlanResult planWithLargestMargin(
     const std::vector<CorridorStrip>& strips, const std::vector<CircularObstacle>& obstacles,
     const LocalPlannerParams& params,
     const std::vector<double>& fractions = {0.75, 0.5, 0.25, 0.0});
+
+/**
+ * The widest gap beside @p obstacle across the strip its centre lies deepest in: twice the
+ * largest clearance() (walls, @p obstacles as they are at time 0) on the line through its
+ * centre across that strip [m]; a disc fits through where this exceeds its diameter.
+ */
+double passageWidthBeside(const CircularObstacle& obstacle,
+                          const std::vector<CorridorStrip>& strips,
+                          const std::vector<CircularObstacle>& obstacles);
 
 /**
  * Whether @p remaining_path (the part of a plan still ahead, its first pose where the robot is

@@ -17,14 +17,21 @@ struct CameraMount
   double half_baseline_m = 0.06;  ///< the left optical centre is this far left [m]
 };
 
+/// base_link in the map for a robot at (x, y, yaw) [m, rad] on the floor.
+inline Eigen::Isometry3d baseInMap(double x_m, double y_m, double yaw_rad)
+{
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.translation() = Eigen::Vector3d(x_m, y_m, 0.0);
+  base.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return base;
+}
+
 /// The left optical frame (REP 103 optical: z forward, x right, y down) in the map for a
 /// robot at (x, y, yaw) [m, rad] on the floor.
 inline Eigen::Isometry3d leftOpticalInMap(double x_m, double y_m, double yaw_rad,
                                           const CameraMount& mount = {})
 {
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  base.translation() = Eigen::Vector3d(x_m, y_m, 0.0);
-  base.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Isometry3d base = baseInMap(x_m, y_m, yaw_rad);
   Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
   camera.translation() = Eigen::Vector3d(mount.x_m, 0.0, mount.z_m);
   camera.linear() = Eigen::AngleAxisd(mount.pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
