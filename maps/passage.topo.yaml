@@ -10,4 +10,4 @@ nodes:
 edges: ["414200", "424118", "424300", "434218", "434400", "444318", "444500", "454418"]
 corridors:
   - {from: [-1.0, 0.0], to: [6.0, 0.0], half_width_m: 1.1}   # the wide part
-  - {from: [4.5, 0.0], to: [16.0, 0.0], half_width_m: 0.8}   # the passage, joined inside the wide part
+  - {from: [4.5, 0.0], to: [16.0, 0.0], half_width_m: 0.9}   # the passage, joined inside the wide part

@@ -77,25 +77,33 @@ TEST(FootprintBox, EveryOrientationThatFitsBetweenTheWallsStaysInsideTheGrownBox
   int boxed = 0, checked = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const double l = side(rng), w = side(rng), r = std::hypot(l, w);
-    const double offset = 0.2 * unit(rng);
+    // A posterior's 2-sigma ellipse, often long along the corridor: sigmas up to 0.2 and
+    // 0.1 m, turned by up to 30 degrees.
+    const double sa = 0.2 * unit(rng), sb = 0.1 * unit(rng), tilt = (unit(rng) - 0.5) * M_PI / 3;
+    const double ct = std::cos(tilt), st = std::sin(tilt);
     // The estimate between its narrower half side and r + 0.1 from the right-hand wall.
     const double from_wall = std::min(l, w) + (r + 0.1 - std::min(l, w)) * unit(rng);
-    const double ex = 0.0, ey = -1.0 + from_wall;
-    const FootprintBox box = footprintBetweenWalls(l, w, ex, ey, offset, corridor);
+    PositionEstimate e{0.0, -1.0 + from_wall, 0.0, 0.0, 0.0};
+    e.cov_xx_m2 = sa * sa * ct * ct + sb * sb * st * st;
+    e.cov_yy_m2 = sa * sa * st * st + sb * sb * ct * ct;
+    e.cov_xy_m2 = (sa * sa - sb * sb) * ct * st;
+    const FootprintBox box = footprintBetweenWalls(l, w, e, corridor);
     if (!box.known()) continue;
     ++boxed;
     for (int k = 0; k < 200; ++k) {
-      const double d = offset * std::sqrt(unit(rng)), a = 2.0 * M_PI * unit(rng);
-      const double cx = ex + d * std::cos(a), cy = ey + d * std::sin(a), t = angle(rng);
-      const std::array<Corner, 4> c = corners(cx, cy, l, w, t);
+      // A true centre inside the 2-sigma ellipse.
+      const double rho = std::sqrt(unit(rng)), a = 2.0 * M_PI * unit(rng);
+      const double da = 2.0 * sa * rho * std::cos(a), db = 2.0 * sb * rho * std::sin(a);
+      const double cx = e.x_m + da * ct - db * st, cy = e.y_m + da * st + db * ct;
+      const std::array<Corner, 4> c = corners(cx, cy, l, w, angle(rng));
       const bool fits =
           std::all_of(c.begin(), c.end(), [](const Corner& p) { return std::abs(p.y) <= 1.0; });
       if (!fits) continue;
       ++checked;
       for (const Corner& p : c) {
-        const auto [u, v] = reach(p, ex, ey, box);
-        EXPECT_LE(u, box.half_length_m + offset + 1e-9) << l << " x " << w << " at " << ey;
-        EXPECT_LE(v, box.half_width_m + offset + 1e-9) << l << " x " << w << " at " << ey;
+        const auto [u, v] = reach(p, e.x_m, e.y_m, box);
+        EXPECT_LE(u, box.half_length_m + box.error_length_m + 1e-9) << l << " x " << w;
+        EXPECT_LE(v, box.half_width_m + box.error_width_m + 1e-9) << l << " x " << w;
       }
     }
   }
@@ -108,14 +116,25 @@ TEST(FootprintBox, ATableNearAWallIsBoundedNearlyAlongItAChairMidCorridorByItsCi
   const std::vector<CorridorStrip> corridor{{PathPoint{-1.0, 0.0}, PathPoint{16.0, 0.0}, 1.165}};
   // maps/corridor.world.yaml's table, 1.2 x 0.6 m, its centre 0.415 m from the wall, +-0.1 m:
   // only orientations whose reach across is at most 0.515 m fit.
-  const FootprintBox table = footprintBetweenWalls(0.6, 0.3, 2.5, -0.75, 0.1, corridor);
+  const FootprintBox table =
+      footprintBetweenWalls(0.6, 0.3, PositionEstimate{2.5, -0.75, 0.0025, 0.0, 0.0025}, corridor);
   ASSERT_TRUE(table.known());
   EXPECT_NEAR(table.yaw_rad, 0.0, 1e-12);
   EXPECT_GE(table.half_width_m, 0.515);
   EXPECT_LE(table.half_width_m, 0.53);
   EXPECT_LE(table.half_length_m, std::hypot(0.6, 0.3) + 0.01);
   // A 0.45 m chair in the middle fits at every orientation: no box.
-  EXPECT_FALSE(footprintBetweenWalls(0.225, 0.225, 6.0, 0.0, 0.1, corridor).known());
+  EXPECT_FALSE(
+      footprintBetweenWalls(0.225, 0.225, PositionEstimate{6.0, 0.0, 0.0025, 0.0, 0.0025}, corridor)
+          .known());
+  // Known +-0.4 m along the corridor but +-0.04 m across it, the table still stands along the
+  // wall, and its box grows little across.
+  const FootprintBox long_posterior =
+      footprintBetweenWalls(0.6, 0.3, PositionEstimate{2.5, -0.75, 0.04, 0.0, 0.0004}, corridor);
+  ASSERT_TRUE(long_posterior.known());
+  EXPECT_NEAR(long_posterior.error_length_m, 0.4, 1e-9);
+  EXPECT_NEAR(long_posterior.error_width_m, 0.04, 1e-9);
+  EXPECT_LE(long_posterior.half_width_m, 0.415 + 0.04 + 0.01);
 }
 
 TEST(FootprintBox, TheRegionAvoidedIsWhereTheCircleAndTheBoxOverlap)
@@ -123,7 +142,7 @@ TEST(FootprintBox, TheRegionAvoidedIsWhereTheCircleAndTheBoxOverlap)
   CircularObstacle table;
   table.radius_m = std::hypot(0.6, 0.3);
   table.position_error_m = 0.1;
-  table.box = FootprintBox{0.6, 0.3, 0.0};
+  table.box = FootprintBox{0.6, 0.3, 0.0, 0.1, 0.1};
   // Beside the long side: the box is nearer the truth than the circle.
   EXPECT_NEAR(footprintDistance(0.0, 0.5, table, 0.0), 0.2, 1e-12);
   EXPECT_NEAR(obstacleClearance(0.0, 0.5, table, 0.0), 0.1, 1e-12);

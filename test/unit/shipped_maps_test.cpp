@@ -6,6 +6,7 @@
 #include "rfid_stereo_nav/core/nav/topological_map.h"
 #include "rfid_stereo_nav/core/planning/footprint_box.h"
 #include "rfid_stereo_nav/core/planning/local_planner.h"
+#include "rfid_stereo_nav/core/planning/navigator_config.h"
 #include "rfid_stereo_nav/core/sim/world.h"
 
 #include <gtest/gtest.h>
@@ -19,7 +20,14 @@ namespace
 {
 
 const std::string kMaps = std::string(RSN_SOURCE_DIR) + "/maps/";
-constexpr double kRequiredM = 0.25 + 0.05;  // the robot's disc and its clearance margin
+/// The navigator's robot_radius_m + clearance_margin_m [m].
+double requiredM()
+{
+  const NavigatorConfig c =
+      loadNavigatorConfig(std::string(RSN_SOURCE_DIR) + "/launch/config/navigator.yaml");
+  return c.planner.robot_radius_m + c.planner.clearance_margin_m;
+}
+const double kRequiredM = requiredM();
 
 class ShippedMap : public ::testing::TestWithParam<std::string>
 {
@@ -124,9 +132,10 @@ TEST(ShippedMaps, InThePassageTheFurnituresCirclesWouldCloseItTheirFootprintsDoN
     estimate.radius_m = o.description.radius_m;
     estimate.position_error_m = kErrorM;
     EXPECT_LT(passageWidthBeside(estimate, strips, {estimate}), 2.0 * kRequiredM) << o.id;
-    estimate.box =
-        footprintBetweenWalls(0.5 * o.description.footprint_length_m,
-                              0.5 * o.description.footprint_width_m, o.x_m, o.y_m, kErrorM, strips);
+    const double sigma_m = 0.5 * kErrorM;
+    estimate.box = footprintBetweenWalls(
+        0.5 * o.description.footprint_length_m, 0.5 * o.description.footprint_width_m,
+        PositionEstimate{o.x_m, o.y_m, sigma_m * sigma_m, 0.0, sigma_m * sigma_m}, strips);
     EXPECT_GT(passageWidthBeside(estimate, strips, {estimate}), 2.0 * kRequiredM) << o.id;
   }
 }

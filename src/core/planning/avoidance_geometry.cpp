@@ -32,8 +32,12 @@ bool finite(std::initializer_list<double> values)
 std::vector<CircularObstacle> withErrorFraction(std::vector<CircularObstacle> obstacles,
                                                 double fraction)
 {
-  for (CircularObstacle& o : obstacles)
-    if (!o.moving()) o.position_error_m *= fraction;
+  for (CircularObstacle& o : obstacles) {
+    if (o.moving()) continue;
+    o.position_error_m *= fraction;
+    o.box.error_length_m *= fraction;
+    o.box.error_width_m *= fraction;
+  }
   return obstacles;
 }
 
@@ -112,23 +116,42 @@ PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStr
   return best;
 }
 
+namespace
+{
+
+/// Signed distance from (x, y) to @p obstacle's box, its half sides grown by @p grow_length_m
+/// and @p grow_width_m, centred where the obstacle is at @p time_s [m].
+double boxDistance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s,
+                   double grow_length_m, double grow_width_m)
+{
+  const PathPoint c = obstacle.centreAt(time_s);
+  const FootprintBox& b = obstacle.box;
+  const double cy = std::cos(b.yaw_rad), sy = std::sin(b.yaw_rad);
+  const double u =
+      std::abs((x_m - c.x_m) * cy + (y_m - c.y_m) * sy) - b.half_length_m - grow_length_m;
+  const double v =
+      std::abs(-(x_m - c.x_m) * sy + (y_m - c.y_m) * cy) - b.half_width_m - grow_width_m;
+  return u > 0.0 || v > 0.0 ? std::hypot(std::max(u, 0.0), std::max(v, 0.0)) : std::max(u, v);
+}
+
+}  // namespace
+
 double footprintDistance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s)
 {
   const PathPoint c = obstacle.centreAt(time_s);
   const double circle = std::hypot(x_m - c.x_m, y_m - c.y_m) - obstacle.radius_m;
   if (obstacle.moving() || !obstacle.box.known()) return circle;
-  const FootprintBox& b = obstacle.box;
-  const double cy = std::cos(b.yaw_rad), sy = std::sin(b.yaw_rad);
-  const double u = std::abs((x_m - c.x_m) * cy + (y_m - c.y_m) * sy) - b.half_length_m;
-  const double v = std::abs(-(x_m - c.x_m) * sy + (y_m - c.y_m) * cy) - b.half_width_m;
-  const double box =
-      u > 0.0 || v > 0.0 ? std::hypot(std::max(u, 0.0), std::max(v, 0.0)) : std::max(u, v);
-  return std::max(circle, box);
+  return std::max(circle, boxDistance(x_m, y_m, obstacle, time_s, 0.0, 0.0));
 }
 
 double obstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s)
 {
-  return footprintDistance(x_m, y_m, obstacle, time_s) - obstacle.position_error_m;
+  const PathPoint c = obstacle.centreAt(time_s);
+  const double circle = std::hypot(x_m - c.x_m, y_m - c.y_m) - obstacle.avoidanceRadius();
+  if (obstacle.moving() || !obstacle.box.known()) return circle;
+  const FootprintBox& b = obstacle.box;
+  return std::max(circle,
+                  boxDistance(x_m, y_m, obstacle, time_s, b.error_length_m, b.error_width_m));
 }
 
 double sweptObstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle,

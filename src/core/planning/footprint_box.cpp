@@ -22,29 +22,61 @@ FootprintBox footprintWithin(double half_length_m, double half_width_m, double y
   return FootprintBox{along, across, yaw};
 }
 
-FootprintBox footprintBetweenWalls(double half_length_m, double half_width_m, double x_m,
-                                   double y_m, double offset_m,
+namespace
+{
+
+/// Twice the standard deviation of @p e's position along the unit vector (@p ux, @p uy) [m].
+double errorAlong(const PositionEstimate& e, double ux, double uy)
+{
+  const double var = ux * ux * e.cov_xx_m2 + 2.0 * ux * uy * e.cov_xy_m2 + uy * uy * e.cov_yy_m2;
+  return 2.0 * std::sqrt(std::max(0.0, var));
+}
+
+}  // namespace
+
+FootprintBox withPositionError(FootprintBox box, const PositionEstimate& e)
+{
+  const double c = std::cos(box.yaw_rad), s = std::sin(box.yaw_rad);
+  box.error_length_m = errorAlong(e, c, s);
+  box.error_width_m = errorAlong(e, -s, c);
+  return box;
+}
+
+FootprintBox footprintBetweenWalls(double half_length_m, double half_width_m,
+                                   const PositionEstimate& e,
                                    const std::vector<CorridorStrip>& strips)
 {
   const double l = half_length_m, w = half_width_m;
   if (!(l > 0.0) || !(w > 0.0) || strips.empty()) return {};
-  const CorridorStrip* deepest = &strips.front();
-  double deepest_m = -std::numeric_limits<double>::infinity();
-  for (const CorridorStrip& s : strips) {
-    const double c = wallClearance(x_m, y_m, {s});
-    if (c > deepest_m) {
-      deepest_m = c;
-      deepest = &s;
-    }
-  }
-  const double frame =
-      std::atan2(deepest->to.y_m - deepest->from.y_m, deepest->to.x_m - deepest->from.x_m);
+  std::size_t deepest = 0;
+  for (std::size_t i = 1; i < strips.size(); ++i)
+    if (wallClearance(e.x_m, e.y_m, {strips[i]}) > wallClearance(e.x_m, e.y_m, {strips[deepest]}))
+      deepest = i;
+  const CorridorStrip& d = strips[deepest];
+  const double len = std::hypot(d.to.x_m - d.from.x_m, d.to.y_m - d.from.y_m);
+  const double ux = (d.to.x_m - d.from.x_m) / len, uy = (d.to.y_m - d.from.y_m) / len;
+  // How far the true centre may lie from the estimate: across and along the deepest strip (its
+  // walls are straight), anywhere for the other strips.
+  const double across_m = errorAlong(e, -uy, ux), along_m = errorAlong(e, ux, uy);
+  const double anywhere_m = radiusError(e);
   constexpr int kSteps = 180;  // orientations over half a turn (the footprint is symmetric)
   const double step = M_PI / kSteps;
   // A corner moves at most r per radian: every orientation that fits lies within half a step of
   // a sample that passes with this much more room, and reaches at most this much further.
   const double slack = 0.5 * step * std::hypot(l, w);
-  double along = 0.0, across = 0.0;
+  // Whether a corner at (x, y) is outside the free space wherever the centre truly is.
+  const auto outside = [&](double x, double y) {
+    const double rx = x - d.from.x_m, ry = y - d.from.y_m;
+    const double along = rx * ux + ry * uy, across = std::abs(-rx * uy + ry * ux);
+    const double beyond_deepest =
+        std::max({across - d.half_width_m - across_m, -along - along_m, along - len - along_m});
+    if (beyond_deepest <= slack) return false;
+    for (std::size_t i = 0; i < strips.size(); ++i)
+      if (i != deepest && wallClearance(x, y, {strips[i]}) >= -anywhere_m - slack) return false;
+    return true;
+  };
+  const double frame = std::atan2(uy, ux);
+  double reach_along = 0.0, reach_across = 0.0;
   int fitting = 0;
   for (int k = 0; k < kSteps; ++k) {
     const double t = k * step;  // relative to the strip
@@ -52,16 +84,15 @@ FootprintBox footprintBetweenWalls(double half_length_m, double half_width_m, do
     bool fits = true;
     for (const double su : {-1.0, 1.0})
       for (const double sv : {-1.0, 1.0})
-        fits = fits && wallClearance(x_m + su * l * c - sv * w * s, y_m + su * l * s + sv * w * c,
-                                     strips) >= -offset_m - slack;
+        fits = fits && !outside(e.x_m + su * l * c - sv * w * s, e.y_m + su * l * s + sv * w * c);
     if (!fits) continue;
     ++fitting;
-    along = std::max(along, l * std::abs(std::cos(t)) + w * std::abs(std::sin(t)));
-    across = std::max(across, l * std::abs(std::sin(t)) + w * std::abs(std::cos(t)));
+    reach_along = std::max(reach_along, l * std::abs(std::cos(t)) + w * std::abs(std::sin(t)));
+    reach_across = std::max(reach_across, l * std::abs(std::sin(t)) + w * std::abs(std::cos(t)));
   }
-  // Nothing fits: the centre is off by more than offset_m; the circle alone bounds it.
+  // Nothing fits: the estimate is off by more than its error; the circle alone bounds it.
   if (fitting == 0 || fitting == kSteps) return {};
-  return FootprintBox{along + slack, across + slack, frame};
+  return withPositionError(FootprintBox{reach_along + slack, reach_across + slack, frame}, e);
 }
 
 }  // namespace rfid_stereo_nav::core

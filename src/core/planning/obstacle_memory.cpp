@@ -22,7 +22,10 @@ FootprintBox tighter(const FootprintBox& a, const FootprintBox& b)
 {
   if (!a.known()) return b;
   if (!b.known()) return a;
-  return a.half_length_m * a.half_width_m <= b.half_length_m * b.half_width_m ? a : b;
+  const auto area = [](const FootprintBox& x) {
+    return (x.half_length_m + x.error_length_m) * (x.half_width_m + x.error_width_m);
+  };
+  return area(a) <= area(b) ? a : b;
 }
 
 }  // namespace
@@ -55,10 +58,11 @@ void ObstacleMemory::onPosterior(const std::string& tag_id, const PositionEstima
   const double inset_m = std::max(0.0, size.halfNarrowerSideM());
   if (!strips_.empty() && wallClearance(e.x_m, e.y_m, strips_) < inset_m)
     at = nearestFreePoint(e.x_m, e.y_m, strips_, inset_m);
-  const double error_m = radiusError(e);
-  CircularObstacle o{tag_id, at.x_m, at.y_m, size.radius_m, error_m, 0, 0, {}};
-  o.box = footprintBetweenWalls(size.half_length_m, size.half_width_m, at.x_m, at.y_m, error_m,
-                                strips_);
+  CircularObstacle o{tag_id, at.x_m, at.y_m, size.radius_m, radiusError(e), 0, 0, {}};
+  PositionEstimate moved = e;
+  moved.x_m = at.x_m;
+  moved.y_m = at.y_m;
+  o.box = footprintBetweenWalls(size.half_length_m, size.half_width_m, moved, strips_);
   known_[tag_id] = Known{o, time_s, false};
 }
 
@@ -66,11 +70,11 @@ void ObstacleMemory::onObstacleSeen(const std::string& tag_id, const PositionEst
                                     const ObstacleSize& size, double yaw_rad, double yaw_sigma_rad,
                                     double time_s)
 {
-  const double error_m = radiusError(e);
-  CircularObstacle o{tag_id, e.x_m, e.y_m, size.radius_m, error_m, 0, 0, {}};
+  CircularObstacle o{tag_id, e.x_m, e.y_m, size.radius_m, radiusError(e), 0, 0, {}};
   o.box = tighter(
-      footprintWithin(size.half_length_m, size.half_width_m, yaw_rad, 2.0 * yaw_sigma_rad),
-      footprintBetweenWalls(size.half_length_m, size.half_width_m, e.x_m, e.y_m, error_m, strips_));
+      withPositionError(
+          footprintWithin(size.half_length_m, size.half_width_m, yaw_rad, 2.0 * yaw_sigma_rad), e),
+      footprintBetweenWalls(size.half_length_m, size.half_width_m, e, strips_));
   known_[tag_id] = Known{o, time_s, true};
 }
 

@@ -20,13 +20,15 @@ namespace rfid_stereo_nav::core
 /**
  * A box that holds an obstacle's footprint wherever its orientation may be: centred on the
  * obstacle, |u| <= half_length_m along the direction yaw_rad and |v| <= half_width_m across
- * it [m, rad, map frame]. Half sizes 0: no box, the footprint is bounded by its circumscribed
- * circle alone.
+ * it [m, rad, map frame]; and how far the centre's position error may move it along each of
+ * those axes (twice the standard deviation of the position along the axis) [m]. Half sizes 0:
+ * no box, the footprint is bounded by its circumscribed circle alone.
  */
 struct FootprintBox
 {
   double half_length_m = 0.0, half_width_m = 0.0;
   double yaw_rad = 0.0;
+  double error_length_m = 0.0, error_width_m = 0.0;
   bool known() const { return half_length_m > 0.0 && half_width_m > 0.0; }
 };
 
@@ -40,9 +42,10 @@ struct CircularObstacle
   double vx_mps = 0.0, vy_mps = 0.0;  ///< constant velocity (people; 0 for furniture) [m/s]
   /**
    * Standing obstacles: the box their footprint lies in (footprint_box.h). The region avoided is
-   * then the circle R = r + r_err intersected with the box grown by r_err: a table along a wall
-   * leaves the room its 1.2 x 0.6 m leaves, not that of its 0.67 m circle. Ignored for moving
-   * obstacles (people are discs).
+   * then the circle R = r + r_err intersected with the box grown by its position errors along
+   * its axes: a table along a wall leaves the room its 1.2 x 0.6 m leaves, not that of its
+   * 0.67 m circle, and a posterior long along the corridor does not widen it across. Ignored
+   * for moving obstacles (people are discs).
    */
   FootprintBox box;
 
@@ -56,8 +59,8 @@ struct CircularObstacle
   }
 };
 
-/// @p obstacles with the standing ones' r_err scaled by @p fraction [-] (walkers keep theirs:
-/// their error is where they may be).
+/// @p obstacles with the standing ones' r_err (and their boxes' errors) scaled by @p fraction
+/// [-] (walkers keep theirs: their error is where they may be).
 std::vector<CircularObstacle> withErrorFraction(std::vector<CircularObstacle> obstacles,
                                                 double fraction);
 
@@ -103,8 +106,8 @@ PathPoint nearestFreePoint(double x_m, double y_m, const std::vector<CorridorStr
  */
 double footprintDistance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s);
 
-/// Signed distance from (x, y) to @p obstacle's avoidance region at @p time_s: its
-/// footprintDistance less r_err [m].
+/// Signed distance from (x, y) to @p obstacle's avoidance region at @p time_s: its circle
+/// R = r + r_err, intersected with its box grown by the box's errors when it stands [m].
 double obstacleClearance(double x_m, double y_m, const CircularObstacle& obstacle, double time_s);
 
 /**
