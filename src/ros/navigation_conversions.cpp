@@ -103,8 +103,8 @@ visualization_msgs::MarkerArray toAvoidanceMarkers(
       Marker b =
           makeMarker(kAvoidanceBoxNs, m.id, Marker::CUBE, frame, stamp, 1.0f, 0.3f, 0.0f, 0.4f);
       b.pose = toPoseMsg(o.x_m, o.y_m, o.box.yaw_rad);
-      b.scale.x = 2.0 * (o.box.half_length_m + o.position_error_m);
-      b.scale.y = 2.0 * (o.box.half_width_m + o.position_error_m);
+      b.scale.x = 2.0 * (o.box.half_length_m + o.box.error_length_m);
+      b.scale.y = 2.0 * (o.box.half_width_m + o.box.error_width_m);
       b.scale.z = 0.06;
       out.markers.push_back(b);
     }

@@ -1,4 +1,5 @@
 // The ros tier: grid and estimate messages, names, and antenna poses from TF (incl. missing).
+#include "rfid_stereo_nav/core/planning/footprint_box.h"
 #include "rfid_stereo_nav/core/rfid/simplified_sensor_model.h"
 #include "rfid_stereo_nav/ros/avoidance_feeds.h"
 #include "rfid_stereo_nav/ros/conversions.h"
@@ -291,8 +292,8 @@ TEST(NavigationConversions, TheNearFieldsRangeReadsAsRep117Says)
 
 TEST(NavigationConversions, AvoidanceMarkersGiveBackCentreRadiusAndVelocity)
 {
-  core::CircularObstacle table{"table", 3.0, -0.4, 0.67, 0.10, 0.0, 0.0};
-  core::CircularObstacle walker{"visitor", 5.0, 0.2, 0.25, 0.15, -0.6, 0.1};
+  core::CircularObstacle table{"table", 3.0, -0.4, 0.67, 0.10, 0.0, 0.0, {}};
+  core::CircularObstacle walker{"visitor", 5.0, 0.2, 0.25, 0.15, -0.6, 0.1, {}};
   const visualization_msgs::MarkerArray markers =
       toAvoidanceMarkers({table, walker}, "map", ros::Time(1.0));
   // A DELETEALL, two discs and one arrow: the table does not move.
@@ -306,6 +307,65 @@ TEST(NavigationConversions, AvoidanceMarkersGiveBackCentreRadiusAndVelocity)
   EXPECT_NEAR(back[1].radius_m, 0.40, 1e-9);
   EXPECT_NEAR(back[1].vx_mps, -0.6, 1e-9);
   EXPECT_NEAR(back[1].vy_mps, 0.1, 1e-9);
+}
+
+TEST(NavigationConversions, AFootprintBoxIsDrawnGrownByItsErrorsOverItsDisc)
+{
+  core::CircularObstacle table{"table", 3.0, -0.4, 0.67, 0.10, 0.0, 0.0, {}};
+  table.box = core::FootprintBox{0.62, 0.35, 0.3, 0.08, 0.04};
+  const visualization_msgs::MarkerArray markers =
+      toAvoidanceMarkers({table}, "map", ros::Time(1.0));
+  ASSERT_EQ(markers.markers.size(), 3u) << "a DELETEALL, the disc, the box";
+  const visualization_msgs::Marker& box = markers.markers[2];
+  EXPECT_EQ(box.ns, kAvoidanceBoxNs);
+  EXPECT_EQ(box.type, visualization_msgs::Marker::CUBE);
+  EXPECT_EQ(box.id, markers.markers[1].id);
+  EXPECT_NEAR(box.scale.x, 2.0 * (0.62 + 0.08), 1e-9);
+  EXPECT_NEAR(box.scale.y, 2.0 * (0.35 + 0.04), 1e-9);
+  EXPECT_NEAR(2.0 * std::atan2(box.pose.orientation.z, box.pose.orientation.w), 0.3, 1e-9);
+  EXPECT_EQ(fromAvoidanceMarkers(markers).size(), 1u) << "the box is no second obstacle";
+}
+
+TEST(AvoidanceFeeds, AStereoMeasuredTableIsAvoidedByItsFootprintTurnedAsMeasured)
+{
+  core::NavigatorConfig config;
+  core::AvoidanceSupervisor supervisor(
+      config, {core::CorridorStrip{core::PathPoint{0.0, 0.0}, core::PathPoint{16.0, 0.0}, 1.165}});
+  AvoidanceFeeds feeds(supervisor, "map");
+  core::TagDescription described;
+  described.kind = core::TagKind::kObstacle;
+  described.object_class = core::ObjectClass::kTable;
+  described.footprint_length_m = 1.2;
+  described.footprint_width_m = 0.6;
+  described.radius_m = 0.68;
+  const auto bytes = core::encodeTagMemory(described);
+  RfidInventory inventory;
+  RfidReading reading;
+  reading.tag_id = "20000003";
+  reading.memory.assign(bytes.begin(), bytes.end());
+  inventory.readings.push_back(reading);
+  feeds.onInventory(inventory);
+
+  DetectedObjectArray obstacles;
+  obstacles.header.stamp = ros::Time(1.0);
+  obstacles.header.frame_id = "map";
+  DetectedObject table;
+  table.tag_id = "20000003";
+  table.radius_m = 0.68f;
+  // In the middle of the corridor, turned by 0.3 rad, yaw known to 0.05 rad (1 sigma).
+  table.pose = toPoseWithCovariance(mrpt::math::TPose2D(5.0, 0.0, 0.3),
+                                    Eigen::Vector3d(0.0025, 0.0004, 0.0025).asDiagonal());
+  obstacles.objects = {table};
+  feeds.onObstacles(obstacles);
+  const std::vector<core::CircularObstacle> avoided = supervisor.obstacles(1.0);
+  ASSERT_EQ(avoided.size(), 1u);
+  const core::FootprintBox expected = core::footprintWithin(0.6, 0.3, 0.3, 0.1);
+  ASSERT_TRUE(avoided[0].box.known());
+  EXPECT_NEAR(avoided[0].box.yaw_rad, 0.3, 1e-6);
+  EXPECT_NEAR(avoided[0].box.half_length_m, expected.half_length_m, 1e-6);
+  EXPECT_NEAR(avoided[0].box.half_width_m, expected.half_width_m, 1e-6);
+  EXPECT_GT(avoided[0].box.error_length_m, avoided[0].box.error_width_m)
+      << "the position is less certain along x than along y";
 }
 
 TEST(AvoidanceFeeds, ObstaclesNeedTheirMemoryForRAndPeopleGetRFromTheirWidth)

@@ -52,7 +52,7 @@ inline constexpr double kAvoidanceVelocityArrowS = 1.0;
  * R = r + r_err per obstacle (walkers where predicted at @p stamp); namespace
  * "avoidance_velocity", for each one that moves, an arrow (same marker id as its disc) from its
  * centre to where it is predicted kAvoidanceVelocityArrowS later; namespace "avoidance_box",
- * for a standing one with a footprint box, that box grown by r_err (same id; the region
+ * for a standing one with a footprint box, that box grown by its errors (same id; the region
  * avoided is where disc and box overlap). Starts with a DELETEALL.
  */
 visualization_msgs::MarkerArray toAvoidanceMarkers(
