@@ -73,17 +73,29 @@ std::string checkFreeSpace(const std::vector<CorridorStrip>& strips,
   return {};
 }
 
+double stripClearance(double x_m, double y_m, const CorridorStrip& s)
+{
+  const double dx = s.to.x_m - s.from.x_m, dy = s.to.y_m - s.from.y_m;
+  const double len = std::hypot(dx, dy);
+  const double along = ((x_m - s.from.x_m) * dx + (y_m - s.from.y_m) * dy) / len;
+  const double across = std::abs((y_m - s.from.y_m) * dx - (x_m - s.from.x_m) * dy) / len;
+  return std::min({s.half_width_m - across, along, len - along});
+}
+
 double wallClearance(double x_m, double y_m, const std::vector<CorridorStrip>& strips)
 {
   double best = -std::numeric_limits<double>::infinity();
-  for (const CorridorStrip& s : strips) {
-    const double dx = s.to.x_m - s.from.x_m, dy = s.to.y_m - s.from.y_m;
-    const double len = std::hypot(dx, dy);
-    const double along = ((x_m - s.from.x_m) * dx + (y_m - s.from.y_m) * dy) / len;
-    const double across = std::abs((y_m - s.from.y_m) * dx - (x_m - s.from.x_m) * dy) / len;
-    best = std::max(best, std::min({s.half_width_m - across, along, len - along}));
-  }
+  for (const CorridorStrip& s : strips) best = std::max(best, stripClearance(x_m, y_m, s));
   return best;
+}
+
+std::size_t deepestStrip(double x_m, double y_m, const std::vector<CorridorStrip>& strips)
+{
+  std::size_t deepest = 0;
+  for (std::size_t i = 1; i < strips.size(); ++i)
+    if (stripClearance(x_m, y_m, strips[i]) > stripClearance(x_m, y_m, strips[deepest]))
+      deepest = i;
+  return deepest;
 }
 
 std::function<bool(double, double)> insideStrips(std::vector<CorridorStrip> strips)

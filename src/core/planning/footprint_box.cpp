@@ -48,10 +48,7 @@ FootprintBox footprintBetweenWalls(double half_length_m, double half_width_m,
 {
   const double l = half_length_m, w = half_width_m;
   if (!(l > 0.0) || !(w > 0.0) || strips.empty()) return {};
-  std::size_t deepest = 0;
-  for (std::size_t i = 1; i < strips.size(); ++i)
-    if (wallClearance(e.x_m, e.y_m, {strips[i]}) > wallClearance(e.x_m, e.y_m, {strips[deepest]}))
-      deepest = i;
+  const std::size_t deepest = deepestStrip(e.x_m, e.y_m, strips);
   const CorridorStrip& d = strips[deepest];
   const double len = std::hypot(d.to.x_m - d.from.x_m, d.to.y_m - d.from.y_m);
   const double ux = (d.to.x_m - d.from.x_m) / len, uy = (d.to.y_m - d.from.y_m) / len;
@@ -72,7 +69,7 @@ FootprintBox footprintBetweenWalls(double half_length_m, double half_width_m,
         std::max({across - d.half_width_m - across_m, -along - along_m, along - len - along_m});
     if (beyond_deepest <= slack) return false;
     for (std::size_t i = 0; i < strips.size(); ++i)
-      if (i != deepest && wallClearance(x, y, {strips[i]}) >= -anywhere_m - slack) return false;
+      if (i != deepest && stripClearance(x, y, strips[i]) >= -anywhere_m - slack) return false;
     return true;
   };
   const double frame = std::atan2(uy, ux);

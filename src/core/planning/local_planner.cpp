@@ -437,11 +437,7 @@ double passageWidthBeside(const CircularObstacle& obstacle,
                           const std::vector<CircularObstacle>& obstacles)
 {
   if (strips.empty()) return 0.0;
-  const CorridorStrip* deepest = &strips.front();
-  for (const CorridorStrip& s : strips)
-    if (wallClearance(obstacle.x_m, obstacle.y_m, {s}) >
-        wallClearance(obstacle.x_m, obstacle.y_m, {*deepest}))
-      deepest = &s;
+  const CorridorStrip* deepest = &strips[deepestStrip(obstacle.x_m, obstacle.y_m, strips)];
   const double dx = deepest->to.x_m - deepest->from.x_m, dy = deepest->to.y_m - deepest->from.y_m;
   const double len = std::hypot(dx, dy);
   const double ux = dx / len, uy = dy / len;  // along the strip; across it is (-uy, ux)

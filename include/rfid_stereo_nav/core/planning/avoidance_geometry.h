@@ -89,6 +89,12 @@ std::string checkFreeSpace(const std::vector<CorridorStrip>& strips,
  */
 double wallClearance(double x_m, double y_m, const std::vector<CorridorStrip>& strips);
 
+/// How far (x, y) lies inside the one strip @p strip (negative outside it) [m].
+double stripClearance(double x_m, double y_m, const CorridorStrip& strip);
+
+/// Index of the strip (x, y) lies deepest in (the largest stripClearance); 0 for no strips.
+std::size_t deepestStrip(double x_m, double y_m, const std::vector<CorridorStrip>& strips);
+
 /// Whether (x, y) [m] lies in the strips' union (wallClearance >= 0): the prior of the tag
 /// posteriors (TagTracker::setFreeSpace). The strips are copied.
 std::function<bool(double x_m, double y_m)> insideStrips(std::vector<CorridorStrip> strips);
